@@ -1,0 +1,12 @@
+//! `harris-hdl`: a stream-based Harris corner detector in rust-hdl.
+//!
+//! - [`model`]: the bit-exact integer specification.
+//! - [`stages`]: one rust-hdl module per pipeline stage.
+//! - [`top`]: the top levels composed from the stages.
+//! - [`sim`]: native simulation of a top level on whole frames.
+
+pub mod model;
+pub mod params;
+pub mod stages;
+pub mod sim;
+pub mod top;

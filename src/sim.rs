@@ -1,0 +1,204 @@
+//! Native simulation of a top level, driven clock by clock.
+//!
+//! The loop sets the inputs with the clock low, lets the logic settle, raises
+//! the clock, settles again and reads the outputs: no testbench threads.
+
+use crate::model::{Corner, Image};
+use crate::top::{StreamIn, StreamOut, StreamTop};
+use anyhow::{Result, bail};
+use rust_hdl::prelude::*;
+
+/// Settling passes allowed per half clock before the logic counts as stuck.
+const MAX_SETTLE: usize = 1000;
+
+/// A top level under native simulation.
+pub struct Driver<T: StreamTop> {
+    uut: T,
+    /// Clock edges so far.
+    pub cycle: u64,
+}
+
+impl<T: StreamTop> Driver<T> {
+    /// Connects the design and settles it with the clock low and reset high.
+    pub fn new(mut uut: T) -> Self {
+        uut.connect_all();
+        uut.set_clock(false);
+        uut.set_inputs(&StreamIn::default());
+        simulate(&mut uut, MAX_SETTLE);
+        Self { uut, cycle: 0 }
+    }
+
+    /// One clock: `inp` is sampled at the rising edge; returns the outputs after it.
+    pub fn step(&mut self, inp: &StreamIn) -> StreamOut {
+        self.uut.set_clock(false);
+        self.uut.set_inputs(inp);
+        assert!(simulate(&mut self.uut, MAX_SETTLE), "logic did not settle");
+        self.uut.set_clock(true);
+        assert!(simulate(&mut self.uut, MAX_SETTLE), "logic did not settle");
+        self.cycle += 1;
+        self.uut.outputs()
+    }
+
+    /// The design, for probing.
+    pub fn uut(&self) -> &T {
+        &self.uut
+    }
+}
+
+/// What came out of the top level in one clock.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Event {
+    Corner { cycle: u64, corner: Corner },
+    FrameDone { cycle: u64 },
+}
+
+/// Runs `inputs`, one per clock, then idles (valid low) until `frames`
+/// `frame_done` pulses have come out or `idle_limit` idle clocks have passed.
+pub fn run<T: StreamTop>(
+    driver: &mut Driver<T>,
+    inputs: impl IntoIterator<Item = StreamIn>,
+    frames: usize,
+    idle_limit: usize,
+    mut progress: impl FnMut(u64),
+) -> Vec<Event> {
+    let mut events = Vec::new();
+    let mut done = 0;
+    let mut last = StreamIn::default();
+    let record = |out: StreamOut, cycle: u64, events: &mut Vec<Event>, done: &mut usize| {
+        if out.corner_valid {
+            events.push(Event::Corner {
+                cycle,
+                corner: Corner {
+                    x: out.corner_x,
+                    y: out.corner_y,
+                    score: out.corner_score,
+                },
+            });
+        }
+        if out.frame_done {
+            events.push(Event::FrameDone { cycle });
+            *done += 1;
+        }
+    };
+    for inp in inputs {
+        let out = driver.step(&inp);
+        record(out, driver.cycle, &mut events, &mut done);
+        last = inp;
+        if driver.cycle % 4096 == 0 {
+            progress(driver.cycle);
+        }
+    }
+    let idle = StreamIn {
+        pixel_valid: false,
+        sof: false,
+        reset: false,
+        ..last
+    };
+    for _ in 0..idle_limit {
+        if done >= frames {
+            break;
+        }
+        let out = driver.step(&idle);
+        record(out, driver.cycle, &mut events, &mut done);
+    }
+    progress(driver.cycle);
+    events
+}
+
+/// Splits events into frames at each `frame_done`; a trailing unfinished
+/// frame is dropped.
+pub fn corners_by_frame(events: &[Event]) -> Vec<Vec<Corner>> {
+    let mut frames = Vec::new();
+    let mut current = Vec::new();
+    for e in events {
+        match e {
+            Event::Corner { corner, .. } => current.push(*corner),
+            Event::FrameDone { .. } => frames.push(std::mem::take(&mut current)),
+        }
+    }
+    frames
+}
+
+/// A small deterministic generator for stimulus (SplitMix64).
+#[derive(Clone, Debug)]
+pub struct Rng(u64);
+
+impl Rng {
+    pub fn new(seed: u64) -> Self {
+        Self(seed)
+    }
+    pub fn next_u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+        z ^ (z >> 31)
+    }
+    /// True with probability `p`.
+    pub fn chance(&mut self, p: f64) -> bool {
+        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64 <= p
+    }
+}
+
+/// The input clocks that stream `frames` back to back, each pixel preceded
+/// by idle clocks while `gap()` says so; `sof` with every first pixel.
+pub fn frame_inputs(
+    frames: &[&Image],
+    threshold: u32,
+    mut gap: impl FnMut() -> bool,
+) -> Vec<StreamIn> {
+    let mut out = Vec::new();
+    for img in frames {
+        for (i, &p) in img.pixels.iter().enumerate() {
+            while gap() {
+                out.push(StreamIn {
+                    threshold,
+                    ..Default::default()
+                });
+            }
+            out.push(StreamIn {
+                pixel: p,
+                pixel_valid: true,
+                sof: i == 0,
+                reset: false,
+                threshold,
+            });
+        }
+    }
+    out
+}
+
+/// Streams `frames` through a fresh top level with one pixel per clock and
+/// returns the corners of each frame.
+pub fn detect_frames<T: StreamTop>(
+    uut: T,
+    frames: &[&Image],
+    threshold: u32,
+    progress: impl FnMut(u64),
+) -> Result<Vec<Vec<Corner>>> {
+    let (w, h) = uut.frame_size();
+    if let Some(img) = frames.iter().find(|i| (i.width, i.height) != (w, h)) {
+        bail!(
+            "frame is {} x {}, the top level was built for {w} x {h}",
+            img.width,
+            img.height
+        );
+    }
+    let mut driver = Driver::new(uut);
+    let events = run(
+        &mut driver,
+        frame_inputs(frames, threshold, || false),
+        frames.len(),
+        crate::top::conventional::LATENCY + 2,
+        progress,
+    );
+    let result = corners_by_frame(&events);
+    if result.len() != frames.len() {
+        bail!(
+            "{} of {} frames finished: the pipeline did not drain",
+            result.len(),
+            frames.len()
+        );
+    }
+    Ok(result)
+}

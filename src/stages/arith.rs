@@ -1,0 +1,80 @@
+//! Arithmetic primitives the stages share.
+//!
+//! rust-hdl 0.46 multiplies only `Bits<16> x Bits<16>`, and simulates signed
+//! values through BigInt. These two blocks keep wide and signed arithmetic
+//! fast in native simulation (plain `i64`) and plain in Verilog, where
+//! synthesis maps `*` to DSP blocks (MISTRAL_MUL* on Cyclone V).
+
+use rust_hdl::prelude::*;
+
+/// Sign-extends the low `n` bits of `v` to an `i64`.
+pub fn sign_extend(v: u64, n: usize) -> i64 {
+    ((v << (64 - n)) as i64) >> (64 - n)
+}
+
+fn mask(n: usize) -> u64 {
+    if n >= 64 { u64::MAX } else { (1u64 << n) - 1 }
+}
+
+/// Signed multiplier: `p = (a * b) >> SHIFT`, bits `SHIFT .. SHIFT+P` of
+/// the exact product of the two's complement inputs `a` (`A` bits) and `b`
+/// (`B` bits). Combinational. An unsigned operand is passed zero-extended by
+/// one bit. The shift is wiring, not logic.
+#[derive(LogicBlock, Default)]
+pub struct Mul<const A: usize, const B: usize, const P: usize, const SHIFT: usize> {
+    /// First factor, two's complement.
+    pub a: Signal<In, Bits<A>>,
+    /// Second factor, two's complement.
+    pub b: Signal<In, Bits<B>>,
+    /// Product bits `SHIFT .. SHIFT+P`.
+    pub p: Signal<Out, Bits<P>>,
+}
+
+impl<const A: usize, const B: usize, const P: usize, const SHIFT: usize> Logic
+    for Mul<A, B, P, SHIFT>
+{
+    fn update(&mut self) {
+        let a = sign_extend(self.a.val().to_u64(), A);
+        let b = sign_extend(self.b.val().to_u64(), B);
+        let p = ((a * b) >> SHIFT) as u64 & mask(P);
+        self.p.next = p.into();
+    }
+    fn connect(&mut self) {
+        assert!(A + B <= 64 && SHIFT + P <= A + B, "multiplier widths");
+        self.p.connect();
+    }
+    fn hdl(&self) -> Verilog {
+        Verilog::Custom(format!(
+            "wire signed [{full}:0] product = $signed(a) * $signed(b);\n\
+             always @(*) p = product[{SHIFT} +: {P}];",
+            full = A + B - 1
+        ))
+    }
+}
+
+/// Sign extension of a two's complement value from `A` to `B` bits (wiring).
+#[derive(LogicBlock, Default)]
+pub struct SignExtend<const A: usize, const B: usize> {
+    /// Value, `A` bits two's complement.
+    pub x: Signal<In, Bits<A>>,
+    /// The same value, `B` bits two's complement.
+    pub y: Signal<Out, Bits<B>>,
+}
+
+impl<const A: usize, const B: usize> Logic for SignExtend<A, B> {
+    fn update(&mut self) {
+        let v = sign_extend(self.x.val().to_u64(), A) as u64 & mask(B);
+        self.y.next = v.into();
+    }
+    fn connect(&mut self) {
+        assert!(A < B, "sign extension widens");
+        self.y.connect();
+    }
+    fn hdl(&self) -> Verilog {
+        Verilog::Custom(format!(
+            "always @(*) y = {{{{{n}{{x[{top}]}}}}, x}};",
+            n = B - A,
+            top = A - 1
+        ))
+    }
+}

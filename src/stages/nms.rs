@@ -1,0 +1,137 @@
+//! Non-Maximal Suppression.
+//!
+//! - Rule: the centre of a 3x3 window of scores is a corner iff `S > 0`,
+//!   `S >=` its four neighbours earlier in raster order (up-left, up,
+//!   up-right, left) and `S >` the four later ones (right, down-left, down,
+//!   down-right): a plateau gives exactly one corner, its last pixel.
+//! - Input: `score` (`S`, 32-bit unsigned) of the centre `(x-2, y-2)` of the
+//!   trigger `(x, y)` in `tag_in`.
+//! - Storage: two row buffers of scores, `RAM<Bits<32>, 10>` built empty
+//!   (block RAM), addressed by the trigger column; a 3x3 window of registers.
+//! - Output: `corner_valid` with `corner_x = x-3`, `corner_y = y-3` (10 bits
+//!   each) and `corner_score` (32 bits), registered.
+//! - Latency 3: row-buffer read, window shift, decision register.
+//! - Border rule: decisions at `3 <= x-3 <= W-4`, `3 <= y-3 <= H-4`, that is
+//!   for triggers with `x >= 6` and `y >= 6`; their windows hold scores of
+//!   the centre domain only, written in this frame.
+
+use super::response::Score;
+use super::tag::{Coord, Tag, TagPipe};
+use crate::params::ADDR_BITS;
+use rust_hdl::prelude::*;
+
+/// Clocks from a score to the decision it completes.
+pub const LATENCY: usize = 3;
+
+#[derive(LogicBlock)]
+pub struct Nms {
+    pub clock: Signal<In, Clock>,
+    pub reset: Signal<In, bool>,
+    pub score: Signal<In, Score>,
+    pub tag_in: Signal<In, Tag>,
+    pub corner_valid: Signal<Out, bool>,
+    pub corner_x: Signal<Out, Coord>,
+    pub corner_y: Signal<Out, Coord>,
+    pub corner_score: Signal<Out, Score>,
+    pub tag_out: Signal<Out, Tag>,
+    rows: [RAM<Score, ADDR_BITS>; 2],
+    score_d: DFF<Score>,
+    /// `[row * 3 + col]`, rows `y-2 ..= y`, oldest column first.
+    win: [DFF<Score>; 9],
+    is_max: Signal<Local, bool>,
+    decide: Signal<Local, bool>,
+    valid_r: DFF<bool>,
+    x_r: DFF<Coord>,
+    y_r: DFF<Coord>,
+    score_r: DFF<Score>,
+    tags: TagPipe<LATENCY>,
+    three: Constant<Coord>,
+    six: Constant<Coord>,
+    zero: Constant<Score>,
+}
+
+impl Default for Nms {
+    fn default() -> Self {
+        Self {
+            clock: Default::default(),
+            reset: Default::default(),
+            score: Default::default(),
+            tag_in: Default::default(),
+            corner_valid: Default::default(),
+            corner_x: Default::default(),
+            corner_y: Default::default(),
+            corner_score: Default::default(),
+            tag_out: Default::default(),
+            rows: std::array::from_fn(|_| RAM::new(Default::default())),
+            score_d: Default::default(),
+            win: std::array::from_fn(|_| Default::default()),
+            is_max: Default::default(),
+            decide: Default::default(),
+            valid_r: Default::default(),
+            x_r: Default::default(),
+            y_r: Default::default(),
+            score_r: Default::default(),
+            tags: Default::default(),
+            three: Constant::new(3.into()),
+            six: Constant::new(6.into()),
+            zero: Constant::new(0.into()),
+        }
+    }
+}
+
+impl Logic for Nms {
+    #[hdl_gen]
+    fn update(&mut self) {
+        dff_setup!(self, clock, score_d, valid_r, x_r, y_r, score_r);
+        self.tags.clock.next = self.clock.val();
+        self.tags.reset.next = self.reset.val();
+        self.tags.tag_in.next = self.tag_in.val();
+        self.score_d.d.next = self.score.val();
+        // Clock 1: read the scores of the two rows above.
+        for k in 0..2 {
+            self.rows[k].read_clock.next = self.clock.val();
+            self.rows[k].write_clock.next = self.clock.val();
+            self.rows[k].read_address.next = self.tag_in.val().get_bits::<10>(1);
+            self.rows[k].write_address.next = self.tags.taps[0].val().get_bits::<10>(1);
+            self.rows[k].write_enable.next = self.tags.taps[0].val().get_bit(0);
+        }
+        self.rows[0].write_data.next = self.score_d.q.val();
+        self.rows[1].write_data.next = self.rows[0].read_data.val();
+        // Clock 2: shift the column into the window.
+        for i in 0..9 {
+            self.win[i].clock.next = self.clock.val();
+            self.win[i].d.next = self.win[i].q.val();
+        }
+        if self.tags.taps[0].val().get_bit(0) {
+            for r in 0..3 {
+                self.win[r * 3].d.next = self.win[r * 3 + 1].q.val();
+                self.win[r * 3 + 1].d.next = self.win[r * 3 + 2].q.val();
+            }
+            self.win[2].d.next = self.rows[1].read_data.val();
+            self.win[5].d.next = self.rows[0].read_data.val();
+            self.win[8].d.next = self.score_d.q.val();
+        }
+        // Clock 3: the decision.
+        self.is_max.next = (self.win[4].q.val() > self.zero.val())
+            & (self.win[4].q.val() >= self.win[0].q.val())
+            & (self.win[4].q.val() >= self.win[1].q.val())
+            & (self.win[4].q.val() >= self.win[2].q.val())
+            & (self.win[4].q.val() >= self.win[3].q.val())
+            & (self.win[4].q.val() > self.win[5].q.val())
+            & (self.win[4].q.val() > self.win[6].q.val())
+            & (self.win[4].q.val() > self.win[7].q.val())
+            & (self.win[4].q.val() > self.win[8].q.val());
+        self.decide.next = self.tags.taps[1].val().get_bit(0)
+            & (self.tags.taps[1].val().get_bits::<10>(1) >= self.six.val())
+            & (self.tags.taps[1].val().get_bits::<10>(11) >= self.six.val());
+        self.valid_r.d.next = self.decide.val() & self.is_max.val() & !self.reset.val();
+        self.x_r.d.next = self.tags.taps[1].val().get_bits::<10>(1) - self.three.val();
+        self.y_r.d.next = self.tags.taps[1].val().get_bits::<10>(11) - self.three.val();
+        self.score_r.d.next = self.win[4].q.val();
+        self.corner_valid.next = self.valid_r.q.val();
+        self.corner_x.next = self.x_r.q.val();
+        self.corner_y.next = self.y_r.q.val();
+        self.corner_score.next = self.score_r.q.val();
+        self.tag_out.next = self.tags.taps[2].val();
+    }
+}

@@ -1,0 +1,70 @@
+//! Product of Gradients.
+//!
+//! - Formula: `Ixx = Ix*Ix`, `Iyy = Iy*Iy`, `Ixy = Ix*Iy`, for the three
+//!   gradient pairs of one column.
+//! - Input: `ix[k]`, `iy[k]`, 9-bit two's complement.
+//! - Output: `xx[k]`, `yy[k]` 16-bit unsigned (0 ..= 65 025), `xy[k]` 17-bit
+//!   two's complement (-65 025 ..= 65 025). Nine [`Mul`] blocks (DSPs).
+//! - Latency 1 (output registers).
+//! - Border rule: none (a product of whatever gradients come in).
+
+use super::arith::Mul;
+use super::gradient::Grad;
+use super::tag::{Tag, TagPipe};
+use crate::params::{CROSS_BITS, GRAD_BITS, SQ_BITS};
+use rust_hdl::prelude::*;
+
+/// A square `Ix*Ix` or `Iy*Iy`, unsigned.
+pub type Square = Bits<SQ_BITS>;
+/// A cross product `Ix*Iy`, two's complement.
+pub type Cross = Bits<CROSS_BITS>;
+
+/// Clocks from gradients to products.
+pub const LATENCY: usize = 1;
+
+#[derive(LogicBlock, Default)]
+pub struct Product {
+    pub clock: Signal<In, Clock>,
+    pub reset: Signal<In, bool>,
+    pub ix: [Signal<In, Grad>; 3],
+    pub iy: [Signal<In, Grad>; 3],
+    pub tag_in: Signal<In, Tag>,
+    pub xx: [Signal<Out, Square>; 3],
+    pub yy: [Signal<Out, Square>; 3],
+    pub xy: [Signal<Out, Cross>; 3],
+    pub tag_out: Signal<Out, Tag>,
+    mul_xx: [Mul<GRAD_BITS, GRAD_BITS, SQ_BITS, 0>; 3],
+    mul_yy: [Mul<GRAD_BITS, GRAD_BITS, SQ_BITS, 0>; 3],
+    mul_xy: [Mul<GRAD_BITS, GRAD_BITS, CROSS_BITS, 0>; 3],
+    xx_r: [DFF<Square>; 3],
+    yy_r: [DFF<Square>; 3],
+    xy_r: [DFF<Cross>; 3],
+    tags: TagPipe<LATENCY>,
+}
+
+impl Logic for Product {
+    #[hdl_gen]
+    fn update(&mut self) {
+        self.tags.clock.next = self.clock.val();
+        self.tags.reset.next = self.reset.val();
+        self.tags.tag_in.next = self.tag_in.val();
+        for k in 0..3 {
+            self.mul_xx[k].a.next = self.ix[k].val();
+            self.mul_xx[k].b.next = self.ix[k].val();
+            self.mul_yy[k].a.next = self.iy[k].val();
+            self.mul_yy[k].b.next = self.iy[k].val();
+            self.mul_xy[k].a.next = self.ix[k].val();
+            self.mul_xy[k].b.next = self.iy[k].val();
+            self.xx_r[k].clock.next = self.clock.val();
+            self.yy_r[k].clock.next = self.clock.val();
+            self.xy_r[k].clock.next = self.clock.val();
+            self.xx_r[k].d.next = self.mul_xx[k].p.val();
+            self.yy_r[k].d.next = self.mul_yy[k].p.val();
+            self.xy_r[k].d.next = self.mul_xy[k].p.val();
+            self.xx[k].next = self.xx_r[k].q.val();
+            self.yy[k].next = self.yy_r[k].q.val();
+            self.xy[k].next = self.xy_r[k].q.val();
+        }
+        self.tag_out.next = self.tags.taps[0].val();
+    }
+}

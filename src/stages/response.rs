@@ -1,0 +1,123 @@
+//! Corner Response and threshold.
+//!
+//! - Formula: `R = (a*c - b*b) - (((a+c)*(a+c)) >> 4)` (`k = 1/16`), then
+//!   `S = R` where `R > T`, else 0; `S = 0` outside the centre domain.
+//! - Input: `a`, `c` 16-bit unsigned, `b` 17-bit two's complement, the
+//!   threshold `T` 32-bit unsigned (a run-time port).
+//! - Widths: `a*c`, `b*b` 32 bits unsigned, `a+c` 17 bits unsigned,
+//!   `(a+c)^2 >> 4` 30 bits unsigned, `R` 34 bits two's complement (see
+//!   [`crate::params`]). A positive `R` is below 2^32.
+//! - Output: `score` = `S`, 32-bit unsigned.
+//! - Latency 2: the three products (DSPs), then `R`, compare and mask.
+//! - Border rule: the trigger `(x, y)` of the slot belongs to the centre
+//!   `(x-2, y-2)`, which is in the centre domain iff `x >= 4` and `y >= 4`
+//!   (the upper bounds hold for every pixel of the frame).
+
+use super::arith::Mul;
+use super::smoothing::{Ac, B};
+use super::tag::{Coord, Tag, TagPipe};
+use crate::params::{AC_BITS, B_BITS, KTERM_BITS, K_SHIFT, PROD_BITS, R_BITS, SCORE_BITS, TRACE_BITS};
+use rust_hdl::prelude::*;
+
+/// A score `S` or threshold `T`, unsigned.
+pub type Score = Bits<SCORE_BITS>;
+
+/// Clocks from smoothed values to score.
+pub const LATENCY: usize = 2;
+
+#[derive(LogicBlock)]
+pub struct Response {
+    pub clock: Signal<In, Clock>,
+    pub reset: Signal<In, bool>,
+    pub a: Signal<In, Ac>,
+    pub b: Signal<In, B>,
+    pub c: Signal<In, Ac>,
+    /// The threshold `T`.
+    pub threshold: Signal<In, Score>,
+    pub tag_in: Signal<In, Tag>,
+    /// `S` of the centre `(x-2, y-2)` of the trigger in `tag_out`.
+    pub score: Signal<Out, Score>,
+    pub tag_out: Signal<Out, Tag>,
+    // Unsigned factors enter the signed multipliers zero-extended by a bit.
+    mul_ac: Mul<{ AC_BITS + 1 }, { AC_BITS + 1 }, PROD_BITS, 0>,
+    mul_bb: Mul<B_BITS, B_BITS, PROD_BITS, 0>,
+    mul_kk: Mul<{ TRACE_BITS + 1 }, { TRACE_BITS + 1 }, KTERM_BITS, K_SHIFT>,
+    trace: Signal<Local, Bits<TRACE_BITS>>,
+    ac_r: DFF<Bits<PROD_BITS>>,
+    bb_r: DFF<Bits<PROD_BITS>>,
+    kk_r: DFF<Bits<KTERM_BITS>>,
+    r: Signal<Local, Bits<R_BITS>>,
+    score_r: DFF<Score>,
+    tags: TagPipe<LATENCY>,
+    four: Constant<Coord>,
+    zero: Constant<Score>,
+}
+
+impl Default for Response {
+    fn default() -> Self {
+        Self {
+            clock: Default::default(),
+            reset: Default::default(),
+            a: Default::default(),
+            b: Default::default(),
+            c: Default::default(),
+            threshold: Default::default(),
+            tag_in: Default::default(),
+            score: Default::default(),
+            tag_out: Default::default(),
+            mul_ac: Default::default(),
+            mul_bb: Default::default(),
+            mul_kk: Default::default(),
+            trace: Default::default(),
+            ac_r: Default::default(),
+            bb_r: Default::default(),
+            kk_r: Default::default(),
+            r: Default::default(),
+            score_r: Default::default(),
+            tags: Default::default(),
+            four: Constant::new(4.into()),
+            zero: Constant::new(0.into()),
+        }
+    }
+}
+
+impl Logic for Response {
+    #[hdl_gen]
+    fn update(&mut self) {
+        dff_setup!(self, clock, ac_r, bb_r, kk_r, score_r);
+        self.tags.clock.next = self.clock.val();
+        self.tags.reset.next = self.reset.val();
+        self.tags.tag_in.next = self.tag_in.val();
+        // Clock 1: a*c, b*b and (a+c)^2 >> 4.
+        self.mul_ac.a.next = bit_cast::<17, 16>(self.a.val());
+        self.mul_ac.b.next = bit_cast::<17, 16>(self.c.val());
+        self.mul_bb.a.next = self.b.val();
+        self.mul_bb.b.next = self.b.val();
+        self.trace.next = bit_cast::<17, 16>(self.a.val()) + bit_cast::<17, 16>(self.c.val());
+        self.mul_kk.a.next = bit_cast::<18, 17>(self.trace.val());
+        self.mul_kk.b.next = bit_cast::<18, 17>(self.trace.val());
+        self.ac_r.d.next = self.mul_ac.p.val();
+        self.bb_r.d.next = self.mul_bb.p.val();
+        self.kk_r.d.next = self.mul_kk.p.val();
+        // Clock 2: R in 34-bit two's complement, threshold, centre mask.
+        self.r.next = bit_cast::<34, 32>(self.ac_r.q.val())
+            - bit_cast::<34, 32>(self.bb_r.q.val())
+            - bit_cast::<34, 30>(self.kk_r.q.val());
+        self.score_r.d.next = self.zero.val();
+        if (self.tags.taps[0].val().get_bits::<10>(1) >= self.four.val())
+            & (self.tags.taps[0].val().get_bits::<10>(11) >= self.four.val())
+            & !self.r.val().get_bit(33)
+            & (self.r.val() > bit_cast::<34, 32>(self.threshold.val()))
+        {
+            self.score_r.d.next = self.r.val().get_bits::<32>(0);
+        }
+        self.score.next = self.score_r.q.val();
+        self.tag_out.next = self.tags.taps[1].val();
+    }
+}
+
+// hdl_gen needs literal widths in `bit_cast` and `get_bits`; they are these.
+const _: () = assert!(
+    AC_BITS == 16 && B_BITS == 17 && TRACE_BITS == 17 && PROD_BITS == 32 && KTERM_BITS == 30
+);
+const _: () = assert!(R_BITS == 34 && SCORE_BITS == 32);

@@ -1,0 +1,79 @@
+//! Stream tags: which pixel a pipeline slot belongs to.
+//!
+//! A tag is `Bits<TAG_BITS>`: bit 0 `valid`, bits 1..=10 the column `x`,
+//! bits 11..=20 the row `y` of the *trigger* pixel, the input pixel whose
+//! arrival produced the slot. Each stage delays the tag by its latency, so a
+//! stage output always says whose result it is; `reset` clears the tags in
+//! flight, so nothing of an interrupted frame comes out after it.
+
+use crate::params::{COORD_BITS, TAG_BITS};
+use rust_hdl::prelude::*;
+
+/// A stream tag.
+pub type Tag = Bits<TAG_BITS>;
+/// A pixel coordinate.
+pub type Coord = Bits<COORD_BITS>;
+
+/// Packs a tag.
+pub fn tag(valid: bool, x: usize, y: usize) -> Tag {
+    ((y as u64) << (1 + COORD_BITS) | (x as u64) << 1 | valid as u64).into()
+}
+
+/// Unpacks a tag into `(valid, x, y)`.
+pub fn untag(t: Tag) -> (bool, usize, usize) {
+    let v = t.to_u64();
+    let m = (1u64 << COORD_BITS) - 1;
+    (
+        v & 1 == 1,
+        ((v >> 1) & m) as usize,
+        ((v >> (1 + COORD_BITS)) & m) as usize,
+    )
+}
+
+/// `L` registers of tags: `taps[i]` is the input delayed by `i + 1` clocks.
+#[derive(LogicBlock)]
+pub struct TagPipe<const L: usize> {
+    pub clock: Signal<In, Clock>,
+    /// Synchronous: clears every tag in flight.
+    pub reset: Signal<In, bool>,
+    /// Tag of the slot entering the stage.
+    pub tag_in: Signal<In, Tag>,
+    /// The tag delayed by 1 ..= L clocks.
+    pub taps: [Signal<Out, Tag>; L],
+    regs: [DFF<Tag>; L],
+    none: Constant<Tag>,
+}
+
+impl<const L: usize> Default for TagPipe<L> {
+    fn default() -> Self {
+        Self {
+            clock: Default::default(),
+            reset: Default::default(),
+            tag_in: Default::default(),
+            taps: std::array::from_fn(|_| Default::default()),
+            regs: std::array::from_fn(|_| Default::default()),
+            none: Constant::new(0.into()),
+        }
+    }
+}
+
+impl<const L: usize> Logic for TagPipe<L> {
+    #[hdl_gen]
+    fn update(&mut self) {
+        for i in 0..L {
+            self.regs[i].clock.next = self.clock.val();
+        }
+        self.regs[0].d.next = self.tag_in.val();
+        for i in 1..L {
+            self.regs[i].d.next = self.regs[i - 1].q.val();
+        }
+        if self.reset.val() {
+            for i in 0..L {
+                self.regs[i].d.next = self.none.val();
+            }
+        }
+        for i in 0..L {
+            self.taps[i].next = self.regs[i].q.val();
+        }
+    }
+}

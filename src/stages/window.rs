@@ -1,0 +1,106 @@
+//! Row buffers and the 5x3 pixel window (feeds Gradient Computation).
+//!
+//! - Input: `pixel` (8-bit unsigned) with its `tag_in` (trigger `(x, y)`).
+//! - Storage: four row buffers, rust-hdl `RAM<Bits<8>, 10>` built empty so
+//!   that synthesis infers block RAM (one M10K each on Cyclone V). Row buffer
+//!   `k` holds row `y-1-k`; a pixel read from buffer `k` is written to buffer
+//!   `k+1` at the same address one clock later, the incoming pixel to buffer 0.
+//! - Output: `window[r * 3 + c]`, rows `r = 0..5` are image rows `y-4 ..= y`,
+//!   columns `c = 0..3` are image columns `x-2 ..= x`, of the trigger
+//!   `(x, y)` in `tag_out`. The window shifts by one column per valid pixel
+//!   and holds otherwise.
+//! - Latency 2: clock 1 reads the row buffers (registered read), clock 2
+//!   shifts the column into the window registers.
+//! - Border rule: none here. Near the left edge the window still holds
+//!   columns of the previous row, in the first four rows older rows or
+//!   unwritten words; every result computed from those lies outside the
+//!   centre domain and is masked downstream, so no decision reads them.
+
+use super::tag::{Tag, TagPipe};
+use crate::params::{ADDR_BITS, PIXEL_BITS};
+use rust_hdl::prelude::*;
+
+/// A gray pixel.
+pub type Pixel = Bits<PIXEL_BITS>;
+
+/// Clocks from a pixel on the input to its window on the output.
+pub const LATENCY: usize = 2;
+
+#[derive(LogicBlock)]
+pub struct RowWindow {
+    pub clock: Signal<In, Clock>,
+    pub reset: Signal<In, bool>,
+    /// The incoming pixel.
+    pub pixel: Signal<In, Pixel>,
+    /// Its tag (valid, x, y).
+    pub tag_in: Signal<In, Tag>,
+    /// The 5x3 window, `[row * 3 + col]`, oldest row and column first.
+    pub window: [Signal<Out, Pixel>; 15],
+    /// Tag of the trigger pixel of `window`.
+    pub tag_out: Signal<Out, Tag>,
+    rows: [RAM<Pixel, ADDR_BITS>; 4],
+    pixel_d: DFF<Pixel>,
+    win: [DFF<Pixel>; 15],
+    tags: TagPipe<LATENCY>,
+}
+
+impl Default for RowWindow {
+    fn default() -> Self {
+        Self {
+            clock: Default::default(),
+            reset: Default::default(),
+            pixel: Default::default(),
+            tag_in: Default::default(),
+            window: std::array::from_fn(|_| Default::default()),
+            tag_out: Default::default(),
+            // Built empty, so that they become block RAM.
+            rows: std::array::from_fn(|_| RAM::new(Default::default())),
+            pixel_d: Default::default(),
+            win: std::array::from_fn(|_| Default::default()),
+            tags: Default::default(),
+        }
+    }
+}
+
+impl Logic for RowWindow {
+    #[hdl_gen]
+    fn update(&mut self) {
+        dff_setup!(self, clock, pixel_d);
+        self.tags.clock.next = self.clock.val();
+        self.tags.reset.next = self.reset.val();
+        self.tags.tag_in.next = self.tag_in.val();
+        self.pixel_d.d.next = self.pixel.val();
+        // Clock 1: read column x of the rows above; write one clock later.
+        for k in 0..4 {
+            self.rows[k].read_clock.next = self.clock.val();
+            self.rows[k].write_clock.next = self.clock.val();
+            self.rows[k].read_address.next = self.tag_in.val().get_bits::<10>(1);
+            self.rows[k].write_address.next = self.tags.taps[0].val().get_bits::<10>(1);
+            self.rows[k].write_enable.next = self.tags.taps[0].val().get_bit(0);
+        }
+        self.rows[0].write_data.next = self.pixel_d.q.val();
+        for k in 1..4 {
+            self.rows[k].write_data.next = self.rows[k - 1].read_data.val();
+        }
+        // Clock 2: shift the column (rows y-4 ..= y) into the window.
+        for i in 0..15 {
+            self.win[i].clock.next = self.clock.val();
+            self.win[i].d.next = self.win[i].q.val();
+        }
+        if self.tags.taps[0].val().get_bit(0) {
+            for r in 0..5 {
+                self.win[r * 3].d.next = self.win[r * 3 + 1].q.val();
+                self.win[r * 3 + 1].d.next = self.win[r * 3 + 2].q.val();
+            }
+            self.win[2].d.next = self.rows[3].read_data.val();
+            self.win[5].d.next = self.rows[2].read_data.val();
+            self.win[8].d.next = self.rows[1].read_data.val();
+            self.win[11].d.next = self.rows[0].read_data.val();
+            self.win[14].d.next = self.pixel_d.q.val();
+        }
+        for i in 0..15 {
+            self.window[i].next = self.win[i].q.val();
+        }
+        self.tag_out.next = self.tags.taps[1].val();
+    }
+}

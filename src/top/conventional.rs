@@ -1,0 +1,168 @@
+//! The conventional architecture: the five stages in a row.
+//!
+//! ```text
+//! pixel ─► RowWindow ─► Gradient ─► Product ─► Smoothing ─► Response ─► Nms ─► corner events
+//!          (4 rows)     (3 pairs)    (9 muls)   (3 x 3x3)    (+ T)       (2 rows)
+//! ```
+//!
+//! Ports (all synchronous to `clock`):
+//! - `reset` in, 1 bit: synchronous, active high; clears the position
+//!   counter and every slot in flight (pixels during `reset` are ignored).
+//! - `pixel` in, 8 bits unsigned, qualified by `pixel_valid` in, 1 bit
+//!   (may be low on any clock; no back-pressure: one pixel per clock is
+//!   always accepted).
+//! - `sof` in, 1 bit: high with the first pixel of a frame; resynchronises
+//!   the position. Frames may also follow each other without it.
+//! - `threshold` in, 32 bits unsigned: `T`, sampled each clock.
+//! - `corner_valid` out, 1 bit, with `corner_x`, `corner_y` (10 bits each)
+//!   and `corner_score` (32 bits): one corner event per clock at most, in
+//!   raster order.
+//! - `frame_done` out, 1 bit: a one-clock pulse one clock after the frame's
+//!   last decision; no event of the frame comes after it.
+//!
+//! Latency: the decision for `(x, y)` is completed by the pixel `(x+3, y+3)`
+//! (the 5x3 window is centred one column behind the incoming pixel, so that
+//! is the column after the last pixel the decision depends on, `(x+2, y+3)`);
+//! its `corner_valid` is high [`LATENCY`] clocks after that pixel's clock.
+//! `frame_done` follows the frame's last pixel by `LATENCY + 1` clocks. The
+//! pipeline drains by itself: no pixel of the next frame is needed.
+
+use super::impl_stream_top;
+use crate::params::check_frame_size;
+use crate::stages::{
+    gradient::{self, Gradient},
+    nms::{self, Nms},
+    position::PositionCounter,
+    product::{self, Product},
+    response::{self, Response, Score},
+    smoothing::{self, Smoothing},
+    tag::{self, Coord, Tag},
+    window::{self, Pixel, RowWindow},
+};
+use rust_hdl::prelude::*;
+
+/// Clocks from the pixel that completes a decision to its `corner_valid`.
+pub const LATENCY: usize = window::LATENCY
+    + gradient::LATENCY
+    + product::LATENCY
+    + smoothing::LATENCY
+    + response::LATENCY
+    + nms::LATENCY;
+
+#[derive(LogicBlock)]
+pub struct HarrisConventional {
+    pub clock: Signal<In, Clock>,
+    pub reset: Signal<In, bool>,
+    pub pixel: Signal<In, Pixel>,
+    pub pixel_valid: Signal<In, bool>,
+    pub sof: Signal<In, bool>,
+    pub threshold: Signal<In, Score>,
+    pub corner_valid: Signal<Out, bool>,
+    pub corner_x: Signal<Out, Coord>,
+    pub corner_y: Signal<Out, Coord>,
+    pub corner_score: Signal<Out, Score>,
+    pub frame_done: Signal<Out, bool>,
+    position: PositionCounter,
+    window: RowWindow,
+    gradient: Gradient,
+    product: Product,
+    smoothing: Smoothing,
+    response: Response,
+    nms: Nms,
+    done: DFF<bool>,
+    /// The tag of a frame's last pixel, `(W-1, H-1)`.
+    last: Constant<Tag>,
+}
+
+impl HarrisConventional {
+    /// A detector for `width x height` frames; fails with a clear message
+    /// for sizes the row buffers and counters cannot hold.
+    pub fn new(width: usize, height: usize) -> Result<Self, String> {
+        check_frame_size(width, height)?;
+        Ok(Self {
+            clock: Default::default(),
+            reset: Default::default(),
+            pixel: Default::default(),
+            pixel_valid: Default::default(),
+            sof: Default::default(),
+            threshold: Default::default(),
+            corner_valid: Default::default(),
+            corner_x: Default::default(),
+            corner_y: Default::default(),
+            corner_score: Default::default(),
+            frame_done: Default::default(),
+            position: PositionCounter::new(width, height),
+            window: Default::default(),
+            gradient: Default::default(),
+            product: Default::default(),
+            smoothing: Default::default(),
+            response: Default::default(),
+            nms: Default::default(),
+            done: Default::default(),
+            last: Constant::new(tag::tag(true, width - 1, height - 1)),
+        })
+    }
+}
+
+impl Logic for HarrisConventional {
+    #[hdl_gen]
+    fn update(&mut self) {
+        dff_setup!(self, clock, done);
+        self.position.clock.next = self.clock.val();
+        self.window.clock.next = self.clock.val();
+        self.gradient.clock.next = self.clock.val();
+        self.product.clock.next = self.clock.val();
+        self.smoothing.clock.next = self.clock.val();
+        self.response.clock.next = self.clock.val();
+        self.nms.clock.next = self.clock.val();
+        self.position.reset.next = self.reset.val();
+        self.window.reset.next = self.reset.val();
+        self.gradient.reset.next = self.reset.val();
+        self.product.reset.next = self.reset.val();
+        self.smoothing.reset.next = self.reset.val();
+        self.response.reset.next = self.reset.val();
+        self.nms.reset.next = self.reset.val();
+        // Input handshake -> tags.
+        self.position.valid.next = self.pixel_valid.val();
+        self.position.sof.next = self.sof.val();
+        // Row buffers and window.
+        self.window.pixel.next = self.pixel.val();
+        self.window.tag_in.next = self.position.tag.val();
+        // Gradient Computation.
+        for i in 0..15 {
+            self.gradient.window[i].next = self.window.window[i].val();
+        }
+        self.gradient.tag_in.next = self.window.tag_out.val();
+        // Product of Gradients.
+        for k in 0..3 {
+            self.product.ix[k].next = self.gradient.ix[k].val();
+            self.product.iy[k].next = self.gradient.iy[k].val();
+        }
+        self.product.tag_in.next = self.gradient.tag_out.val();
+        // Gaussian Smoothing.
+        for k in 0..3 {
+            self.smoothing.xx[k].next = self.product.xx[k].val();
+            self.smoothing.yy[k].next = self.product.yy[k].val();
+            self.smoothing.xy[k].next = self.product.xy[k].val();
+        }
+        self.smoothing.tag_in.next = self.product.tag_out.val();
+        // Corner Response and threshold.
+        self.response.a.next = self.smoothing.a.val();
+        self.response.b.next = self.smoothing.b.val();
+        self.response.c.next = self.smoothing.c.val();
+        self.response.threshold.next = self.threshold.val();
+        self.response.tag_in.next = self.smoothing.tag_out.val();
+        // Non-Maximal Suppression.
+        self.nms.score.next = self.response.score.val();
+        self.nms.tag_in.next = self.response.tag_out.val();
+        self.corner_valid.next = self.nms.corner_valid.val();
+        self.corner_x.next = self.nms.corner_x.val();
+        self.corner_y.next = self.nms.corner_y.val();
+        self.corner_score.next = self.nms.corner_score.val();
+        // End of frame.
+        self.done.d.next = (self.nms.tag_out.val() == self.last.val()) & !self.reset.val();
+        self.frame_done.next = self.done.q.val();
+    }
+}
+
+impl_stream_top!(HarrisConventional);
