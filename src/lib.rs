@@ -5,8 +5,10 @@
 //! - [`top`]: the top levels composed from the stages.
 //! - [`sim`]: native simulation of a top level on whole frames.
 
+pub mod fixtures;
+pub mod io;
 pub mod model;
 pub mod params;
-pub mod stages;
 pub mod sim;
+pub mod stages;
 pub mod top;

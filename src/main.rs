@@ -1,10 +1,197 @@
-use harris_hdl::{model, sim, top::HarrisConventional};
-fn main() {
-    let img = model::Image::from_fn(64, 48, |x, y| if (x / 8 + y / 8) % 2 == 0 { 30 } else { 220 });
-    let want = model::detect(&img, 1000);
-    let t0 = std::time::Instant::now();
-    let got = sim::detect_frames(HarrisConventional::new(64, 48).unwrap(), &[&img, &img], 1000, |_| {}).unwrap();
-    let dt = t0.elapsed().as_secs_f64();
-    println!("model {} corners, rtl {} / {}; equal {} {}; {:.0} clocks/s", want.len(), got[0].len(), got[1].len(), got[0] == want, got[1] == want, 2.0*64.0*48.0/dt);
-    if got[0] != want { println!("{:?}\n{:?}", &want[..want.len().min(5)], &got[0][..got[0].len().min(5)]); }
+//! `harris-hdl`: the command line.
+
+use anyhow::{Result, bail};
+use clap::{Parser, Subcommand, ValueEnum};
+use harris_hdl::{io, model, sim, top::HarrisConventional};
+use indicatif::{ProgressBar, ProgressStyle};
+use serde::Serialize;
+use std::path::PathBuf;
+use std::process::ExitCode;
+use std::time::Instant;
+
+#[derive(Parser)]
+#[command(
+    name = "harris-hdl",
+    version,
+    about = "Stream-based Harris corner detector: bit-exact model and rust-hdl hardware"
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Detect the corners of one image.
+    Detect(DetectArgs),
+}
+
+#[derive(clap::Args)]
+struct DetectArgs {
+    /// Image to read (PNG, JPEG, PGM/PPM); converted to 8-bit gray.
+    image: PathBuf,
+    /// What computes the corners: the integer model, or the native
+    /// simulation of the rust-hdl top level.
+    #[arg(long, value_enum, default_value_t = Engine::Model)]
+    engine: Engine,
+    /// Architecture.
+    #[arg(long, value_enum, default_value_t = Arch::Conventional)]
+    arch: Arch,
+    /// Corner threshold T: a corner needs a response R > T (0 ..= 4294967295).
+    #[arg(long, default_value_t = 1_000_000)]
+    threshold: u32,
+    /// Print exactly one JSON object on stdout instead of the summary.
+    #[arg(long)]
+    json: bool,
+    /// Write the image with the corners marked to this PNG file.
+    #[arg(long, value_name = "OUT.png")]
+    overlay: Option<PathBuf>,
+    /// Replace the overlay file if it exists.
+    #[arg(long)]
+    force: bool,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum Engine {
+    Model,
+    Rtl,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum Arch {
+    Conventional,
+}
+
+impl Engine {
+    fn name(self) -> &'static str {
+        match self {
+            Engine::Model => "model",
+            Engine::Rtl => "rtl",
+        }
+    }
+}
+
+impl Arch {
+    fn name(self) -> &'static str {
+        match self {
+            Arch::Conventional => "conventional",
+        }
+    }
+}
+
+#[derive(Serialize)]
+struct DetectReport<'a> {
+    width: usize,
+    height: usize,
+    arch: &'a str,
+    engine: &'a str,
+    threshold: u32,
+    corners: &'a [model::Corner],
+}
+
+fn detect(args: &DetectArgs) -> Result<()> {
+    if let Some(out) = &args.overlay {
+        if out.exists() && out.canonicalize().ok() == args.image.canonicalize().ok() {
+            bail!("--overlay {} would replace the input image", out.display());
+        }
+        if out.exists() && !args.force {
+            bail!(
+                "{} exists already; pass --force to replace it",
+                out.display()
+            );
+        }
+    }
+    let img = io::load_gray(&args.image)?;
+    let start = Instant::now();
+    let corners = match args.engine {
+        Engine::Model => model::detect(&img, args.threshold),
+        Engine::Rtl => {
+            let clocks = (img.width * img.height) as u64;
+            let bar = ProgressBar::new(clocks).with_style(
+                ProgressStyle::with_template(
+                    "rtl simulation {bar:40} {pos}/{len} clocks, {per_sec}, eta {eta}",
+                )
+                .expect("template"),
+            );
+            let top = HarrisConventional::new(img.width, img.height).map_err(anyhow::Error::msg)?;
+            let mut frames = sim::detect_frames(top, &[&img], args.threshold, |c| {
+                bar.set_position(c.min(clocks))
+            })?;
+            bar.finish_and_clear();
+            frames.remove(0)
+        }
+    };
+    let seconds = start.elapsed().as_secs_f64();
+    if let Some(out) = &args.overlay {
+        io::write_new(out, &io::overlay_png(&img, &corners)?, args.force)?;
+    }
+    if args.json {
+        let report = DetectReport {
+            width: img.width,
+            height: img.height,
+            arch: args.arch.name(),
+            engine: args.engine.name(),
+            threshold: args.threshold,
+            corners: &corners,
+        };
+        println!("{}", serde_json::to_string(&report)?);
+    } else {
+        println!(
+            "{}: {} x {}, {} architecture, {} engine, T = {}: {} corners in {:.3} s",
+            args.image.display(),
+            img.width,
+            img.height,
+            args.arch.name(),
+            args.engine.name(),
+            args.threshold,
+            corners.len(),
+            seconds
+        );
+        let mut strongest = corners.clone();
+        strongest.sort_by(|a, b| b.score.cmp(&a.score).then((a.y, a.x).cmp(&(b.y, b.x))));
+        for c in strongest.iter().take(5) {
+            println!("  ({:4}, {:4})  S = {}", c.x, c.y, c.score);
+        }
+        if let Some(out) = &args.overlay {
+            println!("overlay written to {}", out.display());
+        }
+    }
+    Ok(())
+}
+
+/// clap's message folded into one line.
+fn one_line(err: &clap::Error) -> String {
+    err.render()
+        .to_string()
+        .lines()
+        .map(str::trim)
+        .filter(|l| {
+            !l.is_empty() && !l.starts_with("For more information") && !l.starts_with("Usage:")
+        })
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
+fn main() -> ExitCode {
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) if !e.use_stderr() => {
+            print!("{e}");
+            return ExitCode::SUCCESS;
+        }
+        Err(e) => {
+            eprintln!("harris-hdl: {}", one_line(&e).trim_start_matches("error: "));
+            return ExitCode::from(2);
+        }
+    };
+    let result = match &cli.command {
+        Command::Detect(args) => detect(args),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("harris-hdl: {e:#}");
+            ExitCode::FAILURE
+        }
+    }
 }

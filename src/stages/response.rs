@@ -16,7 +16,9 @@
 use super::arith::Mul;
 use super::smoothing::{Ac, B};
 use super::tag::{Coord, Tag, TagPipe};
-use crate::params::{AC_BITS, B_BITS, KTERM_BITS, K_SHIFT, PROD_BITS, R_BITS, SCORE_BITS, TRACE_BITS};
+use crate::params::{
+    AC_BITS, B_BITS, K_SHIFT, KTERM_BITS, PROD_BITS, R_BITS, SCORE_BITS, TRACE_BITS,
+};
 use rust_hdl::prelude::*;
 
 /// A score `S` or threshold `T`, unsigned.

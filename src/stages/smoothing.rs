@@ -19,7 +19,9 @@
 use super::arith::SignExtend;
 use super::product::{Cross, Square};
 use super::tag::{Tag, TagPipe};
-use crate::params::{AC_BITS, B_BITS, CROSS_BITS, GAUSS_SHIFT, SQ_BITS, SUM_CROSS_BITS, SUM_SQ_BITS};
+use crate::params::{
+    AC_BITS, B_BITS, CROSS_BITS, GAUSS_SHIFT, SQ_BITS, SUM_CROSS_BITS, SUM_SQ_BITS,
+};
 use rust_hdl::prelude::*;
 
 /// A smoothed `a` or `c`, unsigned.
