@@ -1,0 +1,367 @@
+//! Each pipeline stage alone, simulated natively against its model kernel.
+
+mod common;
+
+use common::twos;
+use harris_hdl::model;
+use harris_hdl::sim::Rng;
+use harris_hdl::stages::arith::sign_extend;
+use harris_hdl::stages::tag::{tag, untag};
+use harris_hdl::stages::{gradient, nms, product, response, smoothing, window};
+use rust_hdl::prelude::*;
+
+#[test]
+fn row_window_holds_the_5x3_neighbourhood_of_each_pixel() {
+    let (w, h) = (12, 9);
+    let mut rng = Rng::new(1);
+    let img = model::Image::from_fn(w, h, |x, y| ((x * 37 + y * 91 + x * y) % 256) as u8);
+    let mut uut = window::RowWindow::default();
+    uut.connect_all();
+    let mut sent = Vec::new(); // tag presented at each clock
+    let mut checked = 0;
+    // Two frames, so the second reads row buffers written by the first.
+    let order: Vec<(usize, usize)> = (0..2 * h)
+        .flat_map(|y| (0..w).map(move |x| (x, y % h)))
+        .collect();
+    let mut next = 0;
+    let mut flush = window::LATENCY;
+    while flush > 0 {
+        if next == order.len() {
+            flush -= 1;
+        }
+        let (t, p) = if next < order.len() && rng.chance(0.7) {
+            let (x, y) = order[next];
+            next += 1;
+            (tag(true, x, y), img.at(x, y))
+        } else {
+            (tag(false, 0, 0), rng.next_u64() as u8)
+        };
+        uut.pixel.next = (p as u64).into();
+        uut.tag_in.next = t;
+        sent.push(t);
+        tick!(uut);
+        let out = uut.tag_out.val();
+        let k = sent.len();
+        // Read after the edge: a stage of latency L shows the input of L - 1 clocks ago.
+        let expected = if k >= window::LATENCY {
+            sent[k - window::LATENCY]
+        } else {
+            tag(false, 0, 0)
+        };
+        assert_eq!(out, expected, "tag latency");
+        let (v, x, y) = untag(out);
+        if v && x >= 2 && y >= 4 {
+            for r in 0..5 {
+                for c in 0..3 {
+                    assert_eq!(
+                        uut.window[r * 3 + c].val().index() as u8,
+                        img.at(x - 2 + c, y - 4 + r),
+                        "window row {r} col {c} at trigger ({x}, {y})"
+                    );
+                }
+            }
+            checked += 1;
+        }
+    }
+    assert_eq!(
+        checked,
+        2 * (w - 2) * (h - 4),
+        "every window with x >= 2, y >= 4"
+    );
+}
+
+#[test]
+fn gradient_matches_model_on_random_and_extreme_windows() {
+    let mut uut = gradient::Gradient::default();
+    uut.connect_all();
+    let mut rng = Rng::new(2);
+    for n in 0..400 {
+        let win: [u8; 15] = std::array::from_fn(|_| match n % 4 {
+            0 => [0u8, 255][rng.next_u64() as usize % 2],
+            _ => rng.next_u64() as u8,
+        });
+        for i in 0..15 {
+            uut.window[i].next = (win[i] as u64).into();
+        }
+        uut.tag_in.next = tag(true, n % 7, n % 5);
+        tick!(uut);
+        {
+            let p = win;
+            for k in 0..3 {
+                let r = k + 1;
+                let (ix, iy) = model::gradient(
+                    p[r * 3],
+                    p[r * 3 + 2],
+                    p[(r - 1) * 3 + 1],
+                    p[(r + 1) * 3 + 1],
+                );
+                assert_eq!(uut.ix[k].val().to_u64(), twos(ix as i64, 9), "ix[{k}]");
+                assert_eq!(uut.iy[k].val().to_u64(), twos(iy as i64, 9), "iy[{k}]");
+            }
+        }
+    }
+    // Full range reached: +255 and -255.
+    let mut win = [0u8; 15];
+    win[5] = 255; // row 1, col 2
+    win[7] = 255; // row 2, col 1 (up of row 3)
+    for i in 0..15 {
+        uut.window[i].next = (win[i] as u64).into();
+    }
+    tick!(uut);
+    assert_eq!(sign_extend(uut.ix[0].val().to_u64(), 9), 255);
+    assert_eq!(sign_extend(uut.iy[2].val().to_u64(), 9), -255);
+}
+
+#[test]
+fn product_matches_model_including_full_range_gradients() {
+    let mut uut = product::Product::default();
+    uut.connect_all();
+    let mut rng = Rng::new(3);
+    let extremes = [-255i32, 255, 0, -1, 1];
+    for n in 0..300 {
+        let pick = |rng: &mut Rng| {
+            if n % 3 == 0 {
+                extremes[rng.next_u64() as usize % extremes.len()]
+            } else {
+                (rng.next_u64() % 511) as i32 - 255
+            }
+        };
+        let g: [(i32, i32); 3] = std::array::from_fn(|_| (pick(&mut rng), pick(&mut rng)));
+        for k in 0..3 {
+            uut.ix[k].next = twos(g[k].0 as i64, 9).into();
+            uut.iy[k].next = twos(g[k].1 as i64, 9).into();
+        }
+        tick!(uut);
+        for k in 0..3 {
+            let (xx, yy, xy) = model::product(g[k].0, g[k].1);
+            assert_eq!(uut.xx[k].val().to_u64(), xx as u64);
+            assert_eq!(uut.yy[k].val().to_u64(), yy as u64);
+            assert_eq!(
+                sign_extend(uut.xy[k].val().to_u64(), 17),
+                xy as i64,
+                "{:?}",
+                g[k]
+            );
+        }
+    }
+}
+
+#[test]
+fn smoothing_matches_model_with_gaps_and_negative_b() {
+    let mut uut = smoothing::Smoothing::default();
+    uut.connect_all();
+    let mut rng = Rng::new(4);
+    let mut cols: Vec<[(i32, i32, i32); 3]> = Vec::new(); // valid columns so far
+    let mut sent: Vec<(bool, usize)> = Vec::new(); // (valid, columns so far)
+    let mut checked = 0;
+    for n in 0..600 {
+        let valid = rng.chance(0.75);
+        let col: [(i32, i32, i32); 3] = std::array::from_fn(|_| match n / 100 {
+            // Extremes: all maximal, all most negative b.
+            0 => (65025, 65025, 65025),
+            1 => (65025, 65025, -65025),
+            _ => {
+                let (ix, iy) = (
+                    (rng.next_u64() % 511) as i32 - 255,
+                    (rng.next_u64() % 511) as i32 - 255,
+                );
+                model::product(ix, iy)
+            }
+        });
+        for k in 0..3 {
+            uut.xx[k].next = (col[k].0 as u64).into();
+            uut.yy[k].next = (col[k].1 as u64).into();
+            uut.xy[k].next = twos(col[k].2 as i64, 17).into();
+        }
+        uut.tag_in.next = tag(valid, n % 100, 0);
+        if valid {
+            cols.push(col);
+        }
+        sent.push((valid, cols.len()));
+        tick!(uut);
+        if sent.len() >= smoothing::LATENCY {
+            let (v, count) = sent[sent.len() - smoothing::LATENCY];
+            assert_eq!(untag(uut.tag_out.val()).0, v);
+            if v && count >= 3 {
+                let last = &cols[count - 3..count];
+                let window = |f: fn(&(i32, i32, i32)) -> i32| -> [[i32; 3]; 3] {
+                    std::array::from_fn(|r| std::array::from_fn(|c| f(&last[c][r])))
+                };
+                let a = model::smooth(&window(|p| p.0));
+                let c = model::smooth(&window(|p| p.1));
+                let b = model::smooth(&window(|p| p.2));
+                assert_eq!(uut.a.val().to_u64(), a as u64);
+                assert_eq!(uut.c.val().to_u64(), c as u64);
+                assert_eq!(sign_extend(uut.b.val().to_u64(), 17), b as i64);
+                checked += 1;
+            }
+        }
+    }
+    assert!(checked > 400);
+}
+
+#[test]
+fn response_matches_model_threshold_and_centre_mask() {
+    let mut uut = response::Response::default();
+    uut.connect_all();
+    let mut rng = Rng::new(5);
+    let mut sent = Vec::new();
+    let mut thresholds = Vec::new();
+    let edges = [0i32, 1, 65024, 65025];
+    for n in 0..800 {
+        let (a, b, c) = if n % 4 == 0 {
+            let e = |rng: &mut Rng| edges[rng.next_u64() as usize % 4];
+            let sign = if rng.chance(0.5) { -1 } else { 1 };
+            (e(&mut rng), sign * e(&mut rng), e(&mut rng))
+        } else {
+            let a = (rng.next_u64() % 65026) as i32;
+            let c = (rng.next_u64() % 65026) as i32;
+            let bmax = ((a as f64 * c as f64).sqrt() as i64 + 2000).min(65025);
+            let b = (rng.next_u64() % (2 * bmax as u64 + 1)) as i64 - bmax;
+            (a, b as i32, c)
+        };
+        let t = match n / 200 {
+            0 => 0,
+            1 => u32::MAX,
+            _ => (rng.next_u64() % 200_000_000) as u32,
+        };
+        let (x, y) = ((rng.next_u64() % 8) as usize, (rng.next_u64() % 8) as usize);
+        uut.a.next = (a as u64).into();
+        uut.b.next = twos(b as i64, 17).into();
+        uut.c.next = (c as u64).into();
+        uut.threshold.next = (t as u64).into();
+        uut.tag_in.next = tag(true, x, y);
+        sent.push((a, b, c, x, y));
+        thresholds.push(t);
+        tick!(uut);
+        let k = sent.len();
+        if k >= response::LATENCY {
+            let (a, b, c, x, y) = sent[k - response::LATENCY];
+            // T is compared in the stage's second clock.
+            let t = thresholds[k - response::LATENCY + 1];
+            let want = if x >= 4 && y >= 4 {
+                model::threshold(model::response(a, b, c), t)
+            } else {
+                0
+            };
+            assert_eq!(
+                uut.score.val().to_u64(),
+                want as u64,
+                "a {a} b {b} c {c} T {t} at ({x}, {y})"
+            );
+            assert_eq!(untag(uut.tag_out.val()), (true, x, y));
+        }
+    }
+}
+
+#[test]
+fn nms_matches_model_with_ties_gaps_and_two_frames() {
+    let (w, h) = (11, 9);
+    let mut rng = Rng::new(6);
+    let mut uut = nms::Nms::default();
+    uut.connect_all();
+    for frame in 0..3 {
+        // Few distinct values make plateaus and ties; frame 2 is one 3x2 plateau.
+        let mut plane = vec![0u32; w * h];
+        for y in 2..h - 2 {
+            for x in 2..w - 2 {
+                plane[y * w + x] = match frame {
+                    2 => u32::from((4..7).contains(&x) && (4..6).contains(&y)) * 7,
+                    _ => (rng.next_u64() % 4) as u32 * 1_000_000_007 % 4_000_000_000,
+                };
+            }
+        }
+        let plane = model::Plane {
+            width: w,
+            height: h,
+            data: plane,
+        };
+        let want = model::suppress(&plane);
+        let mut got = Vec::new();
+        let mut sent: Vec<(u64, usize, usize)> = Vec::new();
+        let mut cycle = 0u64;
+        let mut pixel_cycle = std::collections::HashMap::new();
+        for y in 0..h {
+            for x in 0..w {
+                while rng.chance(0.3) {
+                    uut.tag_in.next = tag(false, 0, 0);
+                    uut.score.next = (rng.next_u64() as u32 as u64).into();
+                    tick!(uut);
+                    cycle += 1;
+                    if uut.corner_valid.val() {
+                        got.push((
+                            uut.corner_x.val().index(),
+                            uut.corner_y.val().index(),
+                            uut.corner_score.val().to_u32(),
+                            cycle,
+                        ));
+                    }
+                }
+                // The score of centre (x-2, y-2) arrives with trigger (x, y);
+                // outside the centre domain the stage sees garbage.
+                let v = if x >= 2 && y >= 2 {
+                    plane.at(x - 2, y - 2)
+                } else {
+                    rng.next_u64() as u32
+                };
+                let v = if x >= 4 && y >= 4 || x < 2 || y < 2 {
+                    v
+                } else {
+                    0
+                };
+                uut.tag_in.next = tag(true, x, y);
+                uut.score.next = (v as u64).into();
+                tick!(uut);
+                cycle += 1;
+                pixel_cycle.insert((x, y), cycle);
+                sent.push((cycle, x, y));
+                if uut.corner_valid.val() {
+                    got.push((
+                        uut.corner_x.val().index(),
+                        uut.corner_y.val().index(),
+                        uut.corner_score.val().to_u32(),
+                        cycle,
+                    ));
+                }
+            }
+        }
+        for _ in 0..nms::LATENCY {
+            uut.tag_in.next = tag(false, 0, 0);
+            tick!(uut);
+            cycle += 1;
+            if uut.corner_valid.val() {
+                got.push((
+                    uut.corner_x.val().index(),
+                    uut.corner_y.val().index(),
+                    uut.corner_score.val().to_u32(),
+                    cycle,
+                ));
+            }
+        }
+        let corners: Vec<model::Corner> = got
+            .iter()
+            .map(|&(x, y, score, _)| model::Corner { x, y, score })
+            .collect();
+        assert_eq!(corners, want, "frame {frame}");
+        for &(x, y, _, at) in &got {
+            assert_eq!(
+                at,
+                pixel_cycle[&(x + 3, y + 3)] + nms::LATENCY as u64 - 1,
+                "latency of ({x}, {y})"
+            );
+        }
+        if frame == 2 {
+            assert_eq!(
+                want,
+                vec![model::Corner {
+                    x: 6,
+                    y: 5,
+                    score: 7
+                }],
+                "a plateau gives one corner"
+            );
+        } else {
+            assert!(want.len() >= 3, "frame {frame} has corners to find");
+        }
+    }
+}
