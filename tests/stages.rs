@@ -256,7 +256,7 @@ fn response_matches_model_threshold_and_centre_mask() {
 
 #[test]
 fn nms_matches_model_with_ties_gaps_and_two_frames() {
-    let (w, h) = (11, 9);
+    let (w, h) = (16, 12);
     let mut rng = Rng::new(6);
     let mut uut = nms::Nms::default();
     uut.connect_all();

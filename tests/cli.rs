@@ -1,0 +1,161 @@
+//! The command line as a user meets it.
+
+mod common;
+
+use std::path::Path;
+use std::process::{Command, Output};
+
+fn harris(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_harris-hdl"))
+        .args(args)
+        .output()
+        .expect("run harris-hdl")
+}
+
+fn fixture(name: &str) -> String {
+    common::fixtures_dir().join(name).display().to_string()
+}
+
+/// A failure: non-zero exit, one line on stderr, no panic, nothing on stdout.
+fn assert_clean_failure(out: &Output, needle: &str) {
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success(), "should fail: {err}");
+    assert_eq!(err.lines().count(), 1, "one line: {err:?}");
+    assert!(err.contains(needle), "{err:?} should mention {needle:?}");
+    assert!(
+        !err.contains("panicked") && !err.contains("backtrace"),
+        "{err}"
+    );
+    assert!(out.stdout.is_empty());
+}
+
+fn json(out: &Output) -> serde_json::Value {
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8(out.stdout.clone()).unwrap();
+    assert_eq!(
+        text.trim_end().lines().count(),
+        1,
+        "exactly one JSON object"
+    );
+    serde_json::from_str(&text).unwrap()
+}
+
+#[test]
+fn model_and_rtl_engines_give_the_same_json() {
+    let img = fixture("camera-160x120.png");
+    let model = json(&harris(&["detect", &img, "--json"]));
+    let rtl = json(&harris(&["detect", &img, "--json", "--engine", "rtl"]));
+    assert_eq!(model["engine"], "model");
+    assert_eq!(rtl["engine"], "rtl");
+    for key in ["width", "height", "arch", "threshold", "corners"] {
+        assert_eq!(model[key], rtl[key], "{key}");
+    }
+    assert_eq!(model["width"], 160);
+    assert_eq!(model["arch"], "conventional");
+    let corners = model["corners"].as_array().unwrap();
+    assert!(corners.len() > 50);
+    // Raster order.
+    let pos: Vec<(u64, u64)> = corners
+        .iter()
+        .map(|c| (c["y"].as_u64().unwrap(), c["x"].as_u64().unwrap()))
+        .collect();
+    assert!(pos.windows(2).all(|w| w[0] < w[1]));
+}
+
+#[test]
+fn human_summary_and_overlay() {
+    let dir = tempfile::tempdir().unwrap();
+    let out_png = dir.path().join("corners.png");
+    let out_s = out_png.display().to_string();
+    let out = harris(&["detect", &fixture("square.png"), "--overlay", &out_s]);
+    assert!(out.status.success());
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.contains("4 corners"), "{text}");
+    let overlay = image::open(&out_png).unwrap().to_rgb8();
+    assert_eq!(overlay.dimensions(), (32, 24));
+    assert!(
+        overlay.pixels().any(|p| p.0 == [255, 32, 32]),
+        "corners are marked"
+    );
+    // An existing file is not replaced without --force, and stays as it was.
+    let before = std::fs::read(&out_png).unwrap();
+    let again = harris(&["detect", &fixture("checker.png"), "--overlay", &out_s]);
+    assert_clean_failure(&again, "--force");
+    assert_eq!(std::fs::read(&out_png).unwrap(), before);
+    let forced = harris(&[
+        "detect",
+        &fixture("checker.png"),
+        "--overlay",
+        &out_s,
+        "--force",
+    ]);
+    assert!(forced.status.success());
+    assert_ne!(std::fs::read(&out_png).unwrap(), before);
+    // The input image is never the overlay.
+    let input = dir.path().join("in.png");
+    std::fs::copy(fixture("square.png"), &input).unwrap();
+    let inp = input.display().to_string();
+    let same = harris(&["detect", &inp, "--overlay", &inp, "--force"]);
+    assert_clean_failure(&same, "input image");
+    assert_eq!(
+        std::fs::read(&input).unwrap(),
+        std::fs::read(fixture("square.png")).unwrap()
+    );
+}
+
+fn write_png(path: &Path, w: u32, h: u32) {
+    image::GrayImage::from_pixel(w, h, image::Luma([7]))
+        .save(path)
+        .unwrap();
+}
+
+#[test]
+fn bad_input_gets_one_line_and_a_nonzero_exit() {
+    let dir = tempfile::tempdir().unwrap();
+    let p = |n: &str| dir.path().join(n).display().to_string();
+    // Missing file.
+    assert_clean_failure(&harris(&["detect", &p("missing.png")]), "cannot read");
+    // A file that is not an image.
+    std::fs::write(p("notes.txt"), "hello\n").unwrap();
+    assert_clean_failure(&harris(&["detect", &p("notes.txt")]), "not an image");
+    // A truncated PNG.
+    let full = std::fs::read(fixture("camera-160x120.png")).unwrap();
+    std::fs::write(p("cut.png"), &full[..full.len() / 2]).unwrap();
+    assert_clean_failure(&harris(&["detect", &p("cut.png")]), "cannot be decoded");
+    // Too small, too wide.
+    write_png(Path::new(&p("tiny.png")), 6, 20);
+    assert_clean_failure(&harris(&["detect", &p("tiny.png")]), "at least 7 x 7");
+    write_png(Path::new(&p("wide.png")), 1025, 8);
+    assert_clean_failure(
+        &harris(&["detect", &p("wide.png"), "--engine", "rtl"]),
+        "at most 1024",
+    );
+    // Unknown option values.
+    let img = fixture("square.png");
+    assert_clean_failure(
+        &harris(&["detect", &img, "--engine", "gpu"]),
+        "possible values",
+    );
+    assert_clean_failure(
+        &harris(&["detect", &img, "--arch", "fancy"]),
+        "possible values",
+    );
+    assert_clean_failure(
+        &harris(&["detect", &img, "--threshold", "4294967296"]),
+        "threshold",
+    );
+    assert_clean_failure(
+        &harris(&["detect", &img, "--threshold", "lots"]),
+        "threshold",
+    );
+    assert_clean_failure(&harris(&["frobnicate"]), "frobnicate");
+    // An unwritable overlay.
+    assert_clean_failure(
+        &harris(&["detect", &img, "--overlay", &p("no/such/dir/x.png")]),
+        "cannot write",
+    );
+}
