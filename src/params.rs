@@ -123,3 +123,30 @@ const _: () = {
     assert!(ADDR_BITS <= COORD_BITS);
     assert!(TAG_BITS <= 32);
 };
+
+// ------------------------------------------------- proposed architecture
+
+/// Bits of `|Ix|`, `|Iy|`.
+pub const ABS_BITS: usize = PIXEL_BITS;
+/// Bits of a column sum of three `|Ix|` (`3 * 255 = 765 < 2^10`).
+pub const COLSUM_BITS: usize = 10;
+/// Bits of `a'`, `c'` (`9 * 255 = 2295 < 2^12`).
+pub const ABSSUM_BITS: usize = 12;
+/// Bits of `q = a' * c'` (`2295^2 = 5 267 025 < 2^23`).
+pub const Q_BITS: usize = 23;
+/// Bits of the pruning numerator (`num < 512`).
+pub const FRAC_NUM_BITS: usize = 9;
+/// Bits of `M * num` and of `t` (`5 267 025 * 511 < 2^32`).
+pub const PRUNE_T_BITS: usize = 32;
+/// Bits of the per-frame count of pruned centres (`1020^2 < 2^20`).
+pub const COUNT_BITS: usize = 20;
+
+const _: () = {
+    let colsum = 3 * PIXEL_MAX;
+    assert!(colsum < 1 << COLSUM_BITS);
+    let abssum = 3 * colsum;
+    assert!(abssum < 1 << ABSSUM_BITS);
+    assert!(abssum * abssum < 1 << Q_BITS);
+    assert!(((1i64 << Q_BITS) - 1) * ((1 << FRAC_NUM_BITS) - 1) < 1 << PRUNE_T_BITS);
+    assert!(((MAX_WIDTH - 4) * (MAX_HEIGHT - 4)) < 1 << COUNT_BITS);
+};

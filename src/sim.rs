@@ -3,6 +3,7 @@
 //! The loop sets the inputs with the clock low, lets the logic settle, raises
 //! the clock, settles again and reads the outputs: no testbench threads.
 
+use crate::model::proposed::Pruning;
 use crate::model::{Corner, Image};
 use crate::top::{StreamIn, StreamOut, StreamTop};
 use anyhow::{Result, bail};
@@ -39,6 +40,15 @@ impl<T: StreamTop> Driver<T> {
         self.uut.outputs()
     }
 
+    /// The pruning statistics the design shows now.
+    pub fn pruning(&self) -> Option<Pruning> {
+        if self.uut.outputs().frame_done {
+            self.uut.pruning()
+        } else {
+            None
+        }
+    }
+
     /// The design, for probing.
     pub fn uut(&self) -> &T {
         &self.uut
@@ -48,8 +58,14 @@ impl<T: StreamTop> Driver<T> {
 /// What came out of the top level in one clock.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Event {
-    Corner { cycle: u64, corner: Corner },
-    FrameDone { cycle: u64 },
+    Corner {
+        cycle: u64,
+        corner: Corner,
+    },
+    FrameDone {
+        cycle: u64,
+        pruning: Option<Pruning>,
+    },
 }
 
 /// Runs `inputs`, one per clock, then idles (valid low) until `frames`
@@ -64,7 +80,11 @@ pub fn run<T: StreamTop>(
     let mut events = Vec::new();
     let mut done = 0;
     let mut last = StreamIn::default();
-    let record = |out: StreamOut, cycle: u64, events: &mut Vec<Event>, done: &mut usize| {
+    let record = |out: StreamOut,
+                  pruning: Option<Pruning>,
+                  cycle: u64,
+                  events: &mut Vec<Event>,
+                  done: &mut usize| {
         if out.corner_valid {
             events.push(Event::Corner {
                 cycle,
@@ -76,13 +96,13 @@ pub fn run<T: StreamTop>(
             });
         }
         if out.frame_done {
-            events.push(Event::FrameDone { cycle });
+            events.push(Event::FrameDone { cycle, pruning });
             *done += 1;
         }
     };
     for inp in inputs {
         let out = driver.step(&inp);
-        record(out, driver.cycle, &mut events, &mut done);
+        record(out, driver.pruning(), driver.cycle, &mut events, &mut done);
         last = inp;
         if driver.cycle % 4096 == 0 {
             progress(driver.cycle);
@@ -99,24 +119,42 @@ pub fn run<T: StreamTop>(
             break;
         }
         let out = driver.step(&idle);
-        record(out, driver.cycle, &mut events, &mut done);
+        record(out, driver.pruning(), driver.cycle, &mut events, &mut done);
     }
     progress(driver.cycle);
     events
 }
 
+/// One finished frame: its corners, and its pruning where the architecture has it.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct FrameResult {
+    pub corners: Vec<Corner>,
+    pub pruning: Option<Pruning>,
+}
+
 /// Splits events into frames at each `frame_done`; a trailing unfinished
 /// frame is dropped.
-pub fn corners_by_frame(events: &[Event]) -> Vec<Vec<Corner>> {
+pub fn frame_results(events: &[Event]) -> Vec<FrameResult> {
     let mut frames = Vec::new();
     let mut current = Vec::new();
     for e in events {
         match e {
             Event::Corner { corner, .. } => current.push(*corner),
-            Event::FrameDone { .. } => frames.push(std::mem::take(&mut current)),
+            Event::FrameDone { pruning, .. } => frames.push(FrameResult {
+                corners: std::mem::take(&mut current),
+                pruning: *pruning,
+            }),
         }
     }
     frames
+}
+
+/// The corners of each finished frame.
+pub fn corners_by_frame(events: &[Event]) -> Vec<Vec<Corner>> {
+    frame_results(events)
+        .into_iter()
+        .map(|f| f.corners)
+        .collect()
 }
 
 /// A small deterministic generator for stimulus (SplitMix64).
@@ -168,6 +206,9 @@ pub fn frame_inputs(
     out
 }
 
+/// Clocks a top level may take after its last input to finish a frame.
+pub const DRAIN_CLOCKS: usize = crate::top::conventional::LATENCY + 8;
+
 /// Streams `frames` through a fresh top level with one pixel per clock and
 /// returns the corners of each frame.
 pub fn detect_frames<T: StreamTop>(
@@ -176,6 +217,20 @@ pub fn detect_frames<T: StreamTop>(
     threshold: u32,
     progress: impl FnMut(u64),
 ) -> Result<Vec<Vec<Corner>>> {
+    Ok(run_frames(uut, frames, threshold, progress)?
+        .into_iter()
+        .map(|f| f.corners)
+        .collect())
+}
+
+/// Streams `frames` through a fresh top level with one pixel per clock and
+/// returns each finished frame.
+pub fn run_frames<T: StreamTop>(
+    uut: T,
+    frames: &[&Image],
+    threshold: u32,
+    progress: impl FnMut(u64),
+) -> Result<Vec<FrameResult>> {
     let (w, h) = uut.frame_size();
     if let Some(img) = frames.iter().find(|i| (i.width, i.height) != (w, h)) {
         bail!(
@@ -189,10 +244,10 @@ pub fn detect_frames<T: StreamTop>(
         &mut driver,
         frame_inputs(frames, threshold, || false),
         frames.len(),
-        crate::top::conventional::LATENCY + 2,
+        DRAIN_CLOCKS,
         progress,
     );
-    let result = corners_by_frame(&events);
+    let result = frame_results(&events);
     if result.len() != frames.len() {
         bail!(
             "{} of {} frames finished: the pipeline did not drain",

@@ -194,7 +194,7 @@ fn latency_is_fixed_with_and_without_gaps() {
                     assert_eq!(cycle + 1, trigger + LATENCY as u64, "{corner:?}");
                     corners += 1;
                 }
-                Event::FrameDone { cycle } => {
+                Event::FrameDone { cycle, .. } => {
                     assert_eq!(cycle + 1, at[at.len() - 1] + LATENCY as u64 + 1);
                 }
             }

@@ -8,10 +8,12 @@
 
 pub mod arith;
 pub mod gradient;
+pub mod ncdzp;
 pub mod nms;
 pub mod position;
 pub mod product;
 pub mod response;
+pub mod rpg;
 pub mod smoothing;
 pub mod tag;
 pub mod window;

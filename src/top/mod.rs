@@ -4,10 +4,12 @@
 //! implements [`StreamTop`], through which [`crate::sim`] drives it.
 
 pub mod conventional;
+pub mod proposed;
 
 use rust_hdl::prelude::*;
 
 pub use conventional::HarrisConventional;
+pub use proposed::HarrisProposed;
 
 /// Inputs of a top level for one clock.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -39,11 +41,32 @@ pub trait StreamTop: Block {
     fn set_inputs(&mut self, inp: &StreamIn);
     /// Reads the stream outputs.
     fn outputs(&self) -> StreamOut;
+    /// The pruning statistics of the last finished frame, where the
+    /// architecture has them.
+    fn pruning(&self) -> Option<crate::model::proposed::Pruning> {
+        None
+    }
 }
 
 /// Implements [`StreamTop`] for a top level with the standard port names.
 macro_rules! impl_stream_top {
     ($t:ty) => {
+        $crate::top::impl_stream_top!($t, {});
+    };
+    ($t:ty, pruning) => {
+        $crate::top::impl_stream_top!($t, {
+            fn pruning(&self) -> Option<$crate::model::proposed::Pruning> {
+                let (w, h) = $crate::top::StreamTop::frame_size(self);
+                Some($crate::model::proposed::Pruning {
+                    centres: ((w - 4) * (h - 4)) as u64,
+                    pruned: self.stat_pruned.val().to_u64(),
+                    frame_max: self.stat_frame_max.val().to_u32(),
+                    prune_threshold: self.stat_prune_threshold.val().to_u32(),
+                })
+            }
+        });
+    };
+    ($t:ty, { $($extra:tt)* }) => {
         impl $crate::top::StreamTop for $t {
             fn frame_size(&self) -> (usize, usize) {
                 let (_, x, y) = $crate::stages::tag::untag(self.last.val());
@@ -68,6 +91,7 @@ macro_rules! impl_stream_top {
                     frame_done: self.frame_done.val(),
                 }
             }
+            $($extra)*
         }
     };
 }

@@ -1,0 +1,421 @@
+//! NCDZP: non-corner detection and zero propagation (proposed architecture).
+//!
+//! Sits between Gradient Computation and Product of Gradients.
+//!
+//! - Formula: for the centre `(x-2, y-2)` of each trigger `(x, y)`:
+//!   `a' = sum |Ix|`, `c' = sum |Iy|` over the unweighted 3x3 gradient window,
+//!   `q = a' * c'`; NC iff `q <= t` or the centre is outside the centre domain
+//!   (`x < 4` or `y < 4`), with `t = (M_prev * num) >> shift` from the
+//!   previous frame's maximum `q` (`M_prev = 0` after `reset`). The current
+//!   frame's maximum is kept with one comparator and register and becomes
+//!   `M_prev` at the frame's last centre.
+//! - Zero propagation: each gradient column (three pairs, 9-bit two's
+//!   complement) is passed on after the NC flags of the centres using it are
+//!   known, replaced by zeros when `NC(left) & NC(here)` (paper mode) or
+//!   `NC(left) & NC(here) & NC(right)` (exact mode). The decision needs the
+//!   NC flags of one (paper) or two (exact) later columns, so the stage holds
+//!   that many columns; at the end of each row the columns it still holds are
+//!   flushed on the next clocks (their right neighbours lie outside the
+//!   centre domain, so they are NC), in the slots of the next row's first two
+//!   pixels, which start no column of any centre. Nothing waits for the next
+//!   row or frame.
+//! - Widths: `|Ix|` 8 bits, column sums 10, `a'`, `c'` 12, `q` 23 (all
+//!   unsigned), `M * num` and `t` 32, pruned count 20.
+//! - Output: the column with its tag (the trigger it belongs to, as from
+//!   Gradient Computation) and `nc_out`, the NC flag of that slot's centre
+//!   (used by RPG); frame statistics `stat_*`, updated at each frame's last
+//!   centre and held.
+//! - Latency: 1 clock after the arrival that completes the decision: the
+//!   column of trigger `x` leaves with the arrival of `x+1` (paper) or `x+2`
+//!   (exact), or in the flush after the row's last pixel.
+
+use super::arith::Mul;
+use super::gradient::Grad;
+use super::tag::{Coord, Tag};
+use crate::model::proposed::{Fraction, Mode};
+use crate::params::{ABSSUM_BITS, COUNT_BITS, FRAC_NUM_BITS, PRUNE_T_BITS, Q_BITS};
+use rust_hdl::prelude::*;
+
+/// The prune threshold `t`.
+pub type PruneT = Bits<PRUNE_T_BITS>;
+/// A value of `q`.
+pub type Q = Bits<Q_BITS>;
+
+#[derive(LogicBlock)]
+pub struct Ncdzp {
+    pub clock: Signal<In, Clock>,
+    pub reset: Signal<In, bool>,
+    pub ix: [Signal<In, Grad>; 3],
+    pub iy: [Signal<In, Grad>; 3],
+    pub tag_in: Signal<In, Tag>,
+    /// The column passed on, zeroed or not.
+    pub ix_out: [Signal<Out, Grad>; 3],
+    pub iy_out: [Signal<Out, Grad>; 3],
+    pub tag_out: Signal<Out, Tag>,
+    /// The NC flag of the centre of `tag_out`'s slot.
+    pub nc_out: Signal<Out, bool>,
+    /// NC centres of the last finished frame.
+    pub stat_pruned: Signal<Out, Bits<COUNT_BITS>>,
+    /// Maximum `q` of the last finished frame.
+    pub stat_frame_max: Signal<Out, Q>,
+    /// The `t` that frame used.
+    pub stat_prune_threshold: Signal<Out, PruneT>,
+    // |Ix|, |Iy| of the arriving column and their column sums.
+    abs_ix: [Signal<Local, Bits<8>>; 3],
+    abs_iy: [Signal<Local, Bits<8>>; 3],
+    sum_x: Signal<Local, Bits<10>>,
+    sum_y: Signal<Local, Bits<10>>,
+    /// Column sums of the previous two arrivals.
+    sum_x_w: [DFF<Bits<10>>; 2],
+    sum_y_w: [DFF<Bits<10>>; 2],
+    a1: Signal<Local, Bits<ABSSUM_BITS>>,
+    c1: Signal<Local, Bits<ABSSUM_BITS>>,
+    mul_q: Mul<{ ABSSUM_BITS + 1 }, { ABSSUM_BITS + 1 }, Q_BITS, 0>,
+    mul_t: Mul<{ Q_BITS + 1 }, { FRAC_NUM_BITS + 1 }, PRUNE_T_BITS, 0>,
+    t: Signal<Local, PruneT>,
+    /// This clock moves the column buffer: an arrival at x >= 2 or a flush.
+    step: Signal<Local, bool>,
+    real: Signal<Local, bool>,
+    centre: Signal<Local, bool>,
+    nc_cur: Signal<Local, bool>,
+    emit: Signal<Local, bool>,
+    zero: Signal<Local, bool>,
+    /// The held columns, newest first.
+    buf_ix0: [DFF<Grad>; 2],
+    buf_ix1: [DFF<Grad>; 2],
+    buf_ix2: [DFF<Grad>; 2],
+    buf_iy0: [DFF<Grad>; 2],
+    buf_iy1: [DFF<Grad>; 2],
+    buf_iy2: [DFF<Grad>; 2],
+    buf_tag: [DFF<Tag>; 2],
+    buf_nc: [DFF<bool>; 2],
+    /// Flush steps still to make at the end of a row.
+    flush: DFF<Bits<2>>,
+    out_ix: [DFF<Grad>; 3],
+    out_iy: [DFF<Grad>; 3],
+    out_tag: DFF<Tag>,
+    out_nc: DFF<bool>,
+    m_cur: DFF<Q>,
+    m_prev: DFF<Q>,
+    m_next: Signal<Local, Q>,
+    count: DFF<Bits<COUNT_BITS>>,
+    count_next: Signal<Local, Bits<COUNT_BITS>>,
+    stat_pruned_r: DFF<Bits<COUNT_BITS>>,
+    stat_max_r: DFF<Q>,
+    stat_t_r: DFF<PruneT>,
+    exact: Constant<bool>,
+    flush_len: Constant<Bits<2>>,
+    num: Constant<Bits<{ FRAC_NUM_BITS + 1 }>>,
+    shift: Constant<Bits<5>>,
+    last_x: Constant<Coord>,
+    last: Constant<Tag>,
+    c0: Constant<Coord>,
+    c1x: Constant<Coord>,
+    c2: Constant<Coord>,
+    c3: Constant<Coord>,
+    c4: Constant<Coord>,
+    first: Constant<Tag>,
+    zero_grad: Constant<Grad>,
+    none: Constant<Tag>,
+    one_count: Constant<Bits<COUNT_BITS>>,
+    zero_count: Constant<Bits<COUNT_BITS>>,
+    zero_q: Constant<Q>,
+    zero_t: Constant<PruneT>,
+    one2: Constant<Bits<2>>,
+    zero2: Constant<Bits<2>>,
+}
+
+impl Ncdzp {
+    /// The stage for `width x height` frames.
+    pub fn new(width: usize, height: usize, mode: Mode, fraction: Fraction) -> Self {
+        let exact = mode == Mode::Exact;
+        Self {
+            clock: Default::default(),
+            reset: Default::default(),
+            ix: Default::default(),
+            iy: Default::default(),
+            tag_in: Default::default(),
+            ix_out: Default::default(),
+            iy_out: Default::default(),
+            tag_out: Default::default(),
+            nc_out: Default::default(),
+            stat_pruned: Default::default(),
+            stat_frame_max: Default::default(),
+            stat_prune_threshold: Default::default(),
+            abs_ix: Default::default(),
+            abs_iy: Default::default(),
+            sum_x: Default::default(),
+            sum_y: Default::default(),
+            sum_x_w: Default::default(),
+            sum_y_w: Default::default(),
+            a1: Default::default(),
+            c1: Default::default(),
+            mul_q: Default::default(),
+            mul_t: Default::default(),
+            t: Default::default(),
+            step: Default::default(),
+            real: Default::default(),
+            centre: Default::default(),
+            nc_cur: Default::default(),
+            emit: Default::default(),
+            zero: Default::default(),
+            buf_ix0: Default::default(),
+            buf_ix1: Default::default(),
+            buf_ix2: Default::default(),
+            buf_iy0: Default::default(),
+            buf_iy1: Default::default(),
+            buf_iy2: Default::default(),
+            buf_tag: Default::default(),
+            buf_nc: Default::default(),
+            flush: Default::default(),
+            out_ix: Default::default(),
+            out_iy: Default::default(),
+            out_tag: Default::default(),
+            out_nc: Default::default(),
+            m_cur: Default::default(),
+            m_prev: Default::default(),
+            m_next: Default::default(),
+            count: Default::default(),
+            count_next: Default::default(),
+            stat_pruned_r: Default::default(),
+            stat_max_r: Default::default(),
+            stat_t_r: Default::default(),
+            exact: Constant::new(exact),
+            flush_len: Constant::new(if exact { 2 } else { 1 }.into()),
+            num: Constant::new(u64::from(fraction.num).into()),
+            shift: Constant::new(u64::from(fraction.shift).into()),
+            last_x: Constant::new((width as u64 - 1).into()),
+            last: Constant::new(super::tag::tag(true, width - 1, height - 1)),
+            c0: Constant::new(0.into()),
+            c1x: Constant::new(1.into()),
+            c2: Constant::new(2.into()),
+            c3: Constant::new(3.into()),
+            c4: Constant::new(4.into()),
+            first: Constant::new(super::tag::tag(true, 4, 4)),
+            zero_grad: Constant::new(0.into()),
+            none: Constant::new(0.into()),
+            one_count: Constant::new(1.into()),
+            zero_count: Constant::new(0.into()),
+            zero_q: Constant::new(0.into()),
+            zero_t: Constant::new(0.into()),
+            one2: Constant::new(1.into()),
+            zero2: Constant::new(0.into()),
+        }
+    }
+}
+
+impl Logic for Ncdzp {
+    #[hdl_gen]
+    fn update(&mut self) {
+        dff_setup!(
+            self,
+            clock,
+            flush,
+            out_tag,
+            out_nc,
+            m_cur,
+            m_prev,
+            count,
+            stat_pruned_r,
+            stat_max_r,
+            stat_t_r
+        );
+        for i in 0..2 {
+            self.sum_x_w[i].clock.next = self.clock.val();
+            self.sum_y_w[i].clock.next = self.clock.val();
+            self.sum_x_w[i].d.next = self.sum_x_w[i].q.val();
+            self.sum_y_w[i].d.next = self.sum_y_w[i].q.val();
+            self.buf_ix0[i].clock.next = self.clock.val();
+            self.buf_ix1[i].clock.next = self.clock.val();
+            self.buf_ix2[i].clock.next = self.clock.val();
+            self.buf_iy0[i].clock.next = self.clock.val();
+            self.buf_iy1[i].clock.next = self.clock.val();
+            self.buf_iy2[i].clock.next = self.clock.val();
+            self.buf_tag[i].clock.next = self.clock.val();
+            self.buf_nc[i].clock.next = self.clock.val();
+            self.buf_ix0[i].d.next = self.buf_ix0[i].q.val();
+            self.buf_ix1[i].d.next = self.buf_ix1[i].q.val();
+            self.buf_ix2[i].d.next = self.buf_ix2[i].q.val();
+            self.buf_iy0[i].d.next = self.buf_iy0[i].q.val();
+            self.buf_iy1[i].d.next = self.buf_iy1[i].q.val();
+            self.buf_iy2[i].d.next = self.buf_iy2[i].q.val();
+            self.buf_tag[i].d.next = self.buf_tag[i].q.val();
+            self.buf_nc[i].d.next = self.buf_nc[i].q.val();
+        }
+        for k in 0..3 {
+            self.out_ix[k].clock.next = self.clock.val();
+            self.out_iy[k].clock.next = self.clock.val();
+            self.out_ix[k].d.next = self.out_ix[k].q.val();
+            self.out_iy[k].d.next = self.out_iy[k].q.val();
+            // |Ix|, |Iy| (the range is -255 ..= 255, so 8 bits hold them).
+            self.abs_ix[k].next = self.ix[k].val().get_bits::<8>(0);
+            if self.ix[k].val().get_bit(8) {
+                self.abs_ix[k].next = (self.zero_grad.val() - self.ix[k].val()).get_bits::<8>(0);
+            }
+            self.abs_iy[k].next = self.iy[k].val().get_bits::<8>(0);
+            if self.iy[k].val().get_bit(8) {
+                self.abs_iy[k].next = (self.zero_grad.val() - self.iy[k].val()).get_bits::<8>(0);
+            }
+        }
+        // q of the centre (x-2, y-2) of this arrival, and t.
+        self.sum_x.next = bit_cast::<10, 8>(self.abs_ix[0].val())
+            + bit_cast::<10, 8>(self.abs_ix[1].val())
+            + bit_cast::<10, 8>(self.abs_ix[2].val());
+        self.sum_y.next = bit_cast::<10, 8>(self.abs_iy[0].val())
+            + bit_cast::<10, 8>(self.abs_iy[1].val())
+            + bit_cast::<10, 8>(self.abs_iy[2].val());
+        self.a1.next = bit_cast::<12, 10>(self.sum_x_w[1].q.val())
+            + bit_cast::<12, 10>(self.sum_x_w[0].q.val())
+            + bit_cast::<12, 10>(self.sum_x.val());
+        self.c1.next = bit_cast::<12, 10>(self.sum_y_w[1].q.val())
+            + bit_cast::<12, 10>(self.sum_y_w[0].q.val())
+            + bit_cast::<12, 10>(self.sum_y.val());
+        self.mul_q.a.next = bit_cast::<13, 12>(self.a1.val());
+        self.mul_q.b.next = bit_cast::<13, 12>(self.c1.val());
+        self.mul_t.a.next = bit_cast::<24, 23>(self.m_prev.q.val());
+        self.mul_t.b.next = self.num.val();
+        self.t.next = self.mul_t.p.val() >> self.shift.val();
+        self.centre.next = (self.tag_in.val().get_bits::<10>(1) >= self.c4.val())
+            & (self.tag_in.val().get_bits::<10>(11) >= self.c4.val());
+        self.nc_cur.next =
+            !self.centre.val() | (bit_cast::<32, 23>(self.mul_q.p.val()) <= self.t.val());
+        // A real step: an arrival that starts a column of some centre (x >= 2).
+        self.real.next = self.tag_in.val().get_bit(0)
+            & (self.tag_in.val().get_bits::<10>(1) >= self.c2.val())
+            & (self.flush.q.val() == self.zero2.val());
+        self.step.next = self.real.val() | (self.flush.q.val() != self.zero2.val());
+        if !self.real.val() {
+            // Flush steps: the centre beyond the row's end is NC.
+            self.nc_cur.next = true;
+        }
+        // Emit the oldest held column once its right neighbours are known.
+        self.emit.next = self.step.val() & !self.real.val();
+        if self.real.val() {
+            if self.exact.val() {
+                self.emit.next = self.tag_in.val().get_bits::<10>(1) >= self.c4.val();
+            } else {
+                self.emit.next = self.tag_in.val().get_bits::<10>(1) >= self.c3.val();
+            }
+        }
+        self.out_tag.d.next = self.none.val();
+        if self.exact.val() {
+            self.zero.next = self.buf_nc[1].q.val() & self.buf_nc[0].q.val() & self.nc_cur.val();
+        } else {
+            self.zero.next = self.buf_nc[0].q.val() & self.nc_cur.val();
+        }
+        if self.emit.val() {
+            if self.exact.val() {
+                self.out_ix[0].d.next = self.buf_ix0[1].q.val();
+                self.out_ix[1].d.next = self.buf_ix1[1].q.val();
+                self.out_ix[2].d.next = self.buf_ix2[1].q.val();
+                self.out_iy[0].d.next = self.buf_iy0[1].q.val();
+                self.out_iy[1].d.next = self.buf_iy1[1].q.val();
+                self.out_iy[2].d.next = self.buf_iy2[1].q.val();
+                self.out_tag.d.next = self.buf_tag[1].q.val();
+                self.out_nc.d.next = self.buf_nc[1].q.val();
+            } else {
+                self.out_ix[0].d.next = self.buf_ix0[0].q.val();
+                self.out_ix[1].d.next = self.buf_ix1[0].q.val();
+                self.out_ix[2].d.next = self.buf_ix2[0].q.val();
+                self.out_iy[0].d.next = self.buf_iy0[0].q.val();
+                self.out_iy[1].d.next = self.buf_iy1[0].q.val();
+                self.out_iy[2].d.next = self.buf_iy2[0].q.val();
+                self.out_tag.d.next = self.buf_tag[0].q.val();
+                self.out_nc.d.next = self.buf_nc[0].q.val();
+            }
+            if self.zero.val() {
+                for k in 0..3 {
+                    self.out_ix[k].d.next = self.zero_grad.val();
+                    self.out_iy[k].d.next = self.zero_grad.val();
+                }
+            }
+        }
+        // Shift the held columns.
+        if self.step.val() {
+            self.buf_ix0[1].d.next = self.buf_ix0[0].q.val();
+            self.buf_ix1[1].d.next = self.buf_ix1[0].q.val();
+            self.buf_ix2[1].d.next = self.buf_ix2[0].q.val();
+            self.buf_iy0[1].d.next = self.buf_iy0[0].q.val();
+            self.buf_iy1[1].d.next = self.buf_iy1[0].q.val();
+            self.buf_iy2[1].d.next = self.buf_iy2[0].q.val();
+            self.buf_tag[1].d.next = self.buf_tag[0].q.val();
+            self.buf_nc[1].d.next = self.buf_nc[0].q.val();
+            self.buf_ix0[0].d.next = self.ix[0].val();
+            self.buf_ix1[0].d.next = self.ix[1].val();
+            self.buf_ix2[0].d.next = self.ix[2].val();
+            self.buf_iy0[0].d.next = self.iy[0].val();
+            self.buf_iy1[0].d.next = self.iy[1].val();
+            self.buf_iy2[0].d.next = self.iy[2].val();
+            self.buf_tag[0].d.next = self.tag_in.val();
+            if !self.real.val() {
+                self.buf_tag[0].d.next = self.none.val();
+            }
+            self.buf_nc[0].d.next = self.nc_cur.val();
+        }
+        if self.real.val() {
+            self.sum_x_w[1].d.next = self.sum_x_w[0].q.val();
+            self.sum_y_w[1].d.next = self.sum_y_w[0].q.val();
+            self.sum_x_w[0].d.next = self.sum_x.val();
+            self.sum_y_w[0].d.next = self.sum_y.val();
+        }
+        // The row's last pixel starts the flush.
+        if self.flush.q.val() != self.zero2.val() {
+            self.flush.d.next = self.flush.q.val() - self.one2.val();
+        }
+        if self.real.val() & (self.tag_in.val().get_bits::<10>(1) == self.last_x.val()) {
+            self.flush.d.next = self.flush_len.val();
+        }
+        // Frame statistics: maximum q and pruned count over the centres.
+        self.m_next.next = self.m_cur.q.val();
+        if self.mul_q.p.val() > self.m_cur.q.val() {
+            self.m_next.next = self.mul_q.p.val();
+        }
+        self.count_next.next = self.count.q.val();
+        if self.nc_cur.val() {
+            self.count_next.next = self.count.q.val() + self.one_count.val();
+        }
+        if self.tag_in.val() == self.first.val() {
+            // The frame's first centre restarts both.
+            self.m_next.next = self.mul_q.p.val();
+            self.count_next.next = self.zero_count.val();
+            if self.nc_cur.val() {
+                self.count_next.next = self.one_count.val();
+            }
+        }
+        if self.real.val() & self.centre.val() {
+            self.m_cur.d.next = self.m_next.val();
+            self.count.d.next = self.count_next.val();
+            if self.tag_in.val() == self.last.val() {
+                self.m_prev.d.next = self.m_next.val();
+                self.stat_max_r.d.next = self.m_next.val();
+                self.stat_pruned_r.d.next = self.count_next.val();
+                self.stat_t_r.d.next = self.t.val();
+            }
+        }
+        if self.reset.val() {
+            self.flush.d.next = self.zero2.val();
+            self.out_tag.d.next = self.none.val();
+            self.m_cur.d.next = self.zero_q.val();
+            self.m_prev.d.next = self.zero_q.val();
+            self.count.d.next = self.zero_count.val();
+            self.stat_pruned_r.d.next = self.zero_count.val();
+            self.stat_max_r.d.next = self.zero_q.val();
+            self.stat_t_r.d.next = self.zero_t.val();
+            for i in 0..2 {
+                self.buf_tag[i].d.next = self.none.val();
+            }
+        }
+        for k in 0..3 {
+            self.ix_out[k].next = self.out_ix[k].q.val();
+            self.iy_out[k].next = self.out_iy[k].q.val();
+        }
+        self.tag_out.next = self.out_tag.q.val();
+        self.nc_out.next = self.out_nc.q.val();
+        self.stat_pruned.next = self.stat_pruned_r.q.val();
+        self.stat_frame_max.next = self.stat_max_r.q.val();
+        self.stat_prune_threshold.next = self.stat_t_r.q.val();
+    }
+}
+
+// hdl_gen needs literal widths; they are these.
+const _: () = assert!(ABSSUM_BITS == 12 && Q_BITS == 23 && PRUNE_T_BITS == 32);

@@ -1,0 +1,74 @@
+//! RPG: reset of the smoothed products of pruned centres (proposed architecture).
+//!
+//! - Formula: `a = b = c = 0` where the centre is a non-corner, so that the
+//!   Corner Response stage sees zeros there and `R = 0`.
+//! - Input: `a`, `c` (16-bit unsigned), `b` (17-bit two's complement) from
+//!   Gaussian Smoothing, and `nc_in`, the NC flag of the slot as it leaves
+//!   NCDZP; the flag is delayed here by the Product and Smoothing latencies
+//!   so that it meets the same slot's smoothed values.
+//! - Output: `a`, `b`, `c` gated. Latency 0 for the data (combinational).
+
+use super::smoothing::{Ac, B};
+use super::{product, smoothing};
+use rust_hdl::prelude::*;
+
+/// Clocks from NCDZP's output to Smoothing's output of the same slot.
+pub const FLAG_DELAY: usize = product::LATENCY + smoothing::LATENCY;
+
+#[derive(LogicBlock)]
+pub struct Rpg {
+    pub clock: Signal<In, Clock>,
+    /// NC flag of the slot leaving NCDZP.
+    pub nc_in: Signal<In, bool>,
+    pub a_in: Signal<In, Ac>,
+    pub b_in: Signal<In, B>,
+    pub c_in: Signal<In, Ac>,
+    pub a: Signal<Out, Ac>,
+    pub b: Signal<Out, B>,
+    pub c: Signal<Out, Ac>,
+    nc: [DFF<bool>; FLAG_DELAY],
+    zero_ac: Constant<Ac>,
+    zero_b: Constant<B>,
+}
+
+impl Default for Rpg {
+    fn default() -> Self {
+        Self {
+            clock: Default::default(),
+            nc_in: Default::default(),
+            a_in: Default::default(),
+            b_in: Default::default(),
+            c_in: Default::default(),
+            a: Default::default(),
+            b: Default::default(),
+            c: Default::default(),
+            nc: Default::default(),
+            zero_ac: Constant::new(0.into()),
+            zero_b: Constant::new(0.into()),
+        }
+    }
+}
+
+impl Logic for Rpg {
+    #[hdl_gen]
+    fn update(&mut self) {
+        for i in 0..FLAG_DELAY {
+            self.nc[i].clock.next = self.clock.val();
+        }
+        self.nc[0].d.next = self.nc_in.val();
+        for i in 1..FLAG_DELAY {
+            self.nc[i].d.next = self.nc[i - 1].q.val();
+        }
+        self.a.next = self.a_in.val();
+        self.b.next = self.b_in.val();
+        self.c.next = self.c_in.val();
+        if self.nc[2].q.val() {
+            self.a.next = self.zero_ac.val();
+            self.b.next = self.zero_b.val();
+            self.c.next = self.zero_ac.val();
+        }
+    }
+}
+
+// hdl_gen needs a literal index: the `2` above is `FLAG_DELAY - 1`.
+const _: () = assert!(FLAG_DELAY == 3);

@@ -1,0 +1,202 @@
+//! The proposed low-power architecture (paper mode and exact mode).
+//!
+//! The conventional stages, unchanged, with two additions where the paper
+//! puts them (marked `PROPOSED` in `update`):
+//!
+//! ```text
+//! pixel ─► RowWindow ─► Gradient ─► NCDZP ─► Product ─► Smoothing ─► RPG ─► Response ─► Nms ─► corner events
+//!                                    │ zeros for pruned columns             ▲ a=b=c=0 at NC centres
+//!                                    └────────────── NC flag ───────────────┘
+//! ```
+//!
+//! Ports: those of [`super::conventional`], plus the statistics of the last
+//! finished frame, valid from its `frame_done` on and held until the next
+//! frame finishes: `stat_pruned` (20 bits, NC centres), `stat_frame_max`
+//! (23 bits, maximum `q`), `stat_prune_threshold` (32 bits, the `t` used).
+//!
+//! Latency: NCDZP passes a column on one clock after the arrival of the
+//! column one (paper) or two (exact) pixels later, or in the flush after the
+//! row's last pixel; from there on the conventional latencies apply. Every
+//! decision still comes out without any pixel of the next row or frame.
+
+use super::impl_stream_top;
+use crate::model::proposed::{Fraction, Mode};
+use crate::params::{COUNT_BITS, check_frame_size};
+use crate::stages::{
+    gradient::Gradient,
+    ncdzp::{Ncdzp, PruneT, Q},
+    nms::Nms,
+    position::PositionCounter,
+    product::Product,
+    response::{Response, Score},
+    rpg::Rpg,
+    smoothing::Smoothing,
+    tag::{self, Coord, Tag},
+    window::{Pixel, RowWindow},
+};
+use rust_hdl::prelude::*;
+
+#[derive(LogicBlock)]
+pub struct HarrisProposed {
+    pub clock: Signal<In, Clock>,
+    pub reset: Signal<In, bool>,
+    pub pixel: Signal<In, Pixel>,
+    pub pixel_valid: Signal<In, bool>,
+    pub sof: Signal<In, bool>,
+    pub threshold: Signal<In, Score>,
+    pub corner_valid: Signal<Out, bool>,
+    pub corner_x: Signal<Out, Coord>,
+    pub corner_y: Signal<Out, Coord>,
+    pub corner_score: Signal<Out, Score>,
+    pub frame_done: Signal<Out, bool>,
+    pub stat_pruned: Signal<Out, Bits<COUNT_BITS>>,
+    pub stat_frame_max: Signal<Out, Q>,
+    pub stat_prune_threshold: Signal<Out, PruneT>,
+    position: PositionCounter,
+    window: RowWindow,
+    gradient: Gradient,
+    /// Public for probing (tests, activity counts).
+    pub ncdzp: Ncdzp,
+    /// Public for probing (tests, activity counts).
+    pub product: Product,
+    smoothing: Smoothing,
+    rpg: Rpg,
+    response: Response,
+    nms: Nms,
+    done: DFF<bool>,
+    last: Constant<Tag>,
+}
+
+impl HarrisProposed {
+    /// A detector for `width x height` frames in the given mode.
+    pub fn new(
+        width: usize,
+        height: usize,
+        mode: Mode,
+        fraction: Fraction,
+    ) -> Result<Self, String> {
+        check_frame_size(width, height)?;
+        Fraction::new(fraction.num, fraction.shift)?;
+        Ok(Self {
+            clock: Default::default(),
+            reset: Default::default(),
+            pixel: Default::default(),
+            pixel_valid: Default::default(),
+            sof: Default::default(),
+            threshold: Default::default(),
+            corner_valid: Default::default(),
+            corner_x: Default::default(),
+            corner_y: Default::default(),
+            corner_score: Default::default(),
+            frame_done: Default::default(),
+            stat_pruned: Default::default(),
+            stat_frame_max: Default::default(),
+            stat_prune_threshold: Default::default(),
+            position: PositionCounter::new(width, height),
+            window: Default::default(),
+            gradient: Default::default(),
+            ncdzp: Ncdzp::new(width, height, mode, fraction),
+            product: Default::default(),
+            smoothing: Default::default(),
+            rpg: Default::default(),
+            response: Default::default(),
+            nms: Default::default(),
+            done: Default::default(),
+            last: Constant::new(tag::tag(true, width - 1, height - 1)),
+        })
+    }
+
+    /// Whether every input of the Product of Gradients stage is zero now.
+    pub fn product_inputs_zero(&self) -> bool {
+        self.product
+            .ix
+            .iter()
+            .chain(&self.product.iy)
+            .all(|s| s.val().to_u64() == 0)
+    }
+
+    /// Tag on the input of the Product of Gradients stage.
+    pub fn product_tag(&self) -> Tag {
+        self.product.tag_in.val()
+    }
+}
+
+impl Logic for HarrisProposed {
+    #[hdl_gen]
+    fn update(&mut self) {
+        dff_setup!(self, clock, done);
+        self.position.clock.next = self.clock.val();
+        self.window.clock.next = self.clock.val();
+        self.gradient.clock.next = self.clock.val();
+        self.ncdzp.clock.next = self.clock.val();
+        self.product.clock.next = self.clock.val();
+        self.smoothing.clock.next = self.clock.val();
+        self.rpg.clock.next = self.clock.val();
+        self.response.clock.next = self.clock.val();
+        self.nms.clock.next = self.clock.val();
+        self.position.reset.next = self.reset.val();
+        self.window.reset.next = self.reset.val();
+        self.gradient.reset.next = self.reset.val();
+        self.ncdzp.reset.next = self.reset.val();
+        self.product.reset.next = self.reset.val();
+        self.smoothing.reset.next = self.reset.val();
+        self.response.reset.next = self.reset.val();
+        self.nms.reset.next = self.reset.val();
+        // Input handshake -> tags.
+        self.position.valid.next = self.pixel_valid.val();
+        self.position.sof.next = self.sof.val();
+        // Row buffers and window.
+        self.window.pixel.next = self.pixel.val();
+        self.window.tag_in.next = self.position.tag.val();
+        // Gradient Computation.
+        for i in 0..15 {
+            self.gradient.window[i].next = self.window.window[i].val();
+        }
+        self.gradient.tag_in.next = self.window.tag_out.val();
+        // PROPOSED: NCDZP between Gradient Computation and Product of Gradients.
+        for k in 0..3 {
+            self.ncdzp.ix[k].next = self.gradient.ix[k].val();
+            self.ncdzp.iy[k].next = self.gradient.iy[k].val();
+        }
+        self.ncdzp.tag_in.next = self.gradient.tag_out.val();
+        // Product of Gradients, fed by NCDZP.
+        for k in 0..3 {
+            self.product.ix[k].next = self.ncdzp.ix_out[k].val();
+            self.product.iy[k].next = self.ncdzp.iy_out[k].val();
+        }
+        self.product.tag_in.next = self.ncdzp.tag_out.val();
+        // Gaussian Smoothing.
+        for k in 0..3 {
+            self.smoothing.xx[k].next = self.product.xx[k].val();
+            self.smoothing.yy[k].next = self.product.yy[k].val();
+            self.smoothing.xy[k].next = self.product.xy[k].val();
+        }
+        self.smoothing.tag_in.next = self.product.tag_out.val();
+        // PROPOSED: RPG resets a, b, c of NC centres.
+        self.rpg.nc_in.next = self.ncdzp.nc_out.val();
+        self.rpg.a_in.next = self.smoothing.a.val();
+        self.rpg.b_in.next = self.smoothing.b.val();
+        self.rpg.c_in.next = self.smoothing.c.val();
+        // Corner Response and threshold.
+        self.response.a.next = self.rpg.a.val();
+        self.response.b.next = self.rpg.b.val();
+        self.response.c.next = self.rpg.c.val();
+        self.response.threshold.next = self.threshold.val();
+        self.response.tag_in.next = self.smoothing.tag_out.val();
+        // Non-Maximal Suppression.
+        self.nms.score.next = self.response.score.val();
+        self.nms.tag_in.next = self.response.tag_out.val();
+        self.corner_valid.next = self.nms.corner_valid.val();
+        self.corner_x.next = self.nms.corner_x.val();
+        self.corner_y.next = self.nms.corner_y.val();
+        self.corner_score.next = self.nms.corner_score.val();
+        // End of frame, and (PROPOSED) its pruning statistics.
+        self.done.d.next = (self.nms.tag_out.val() == self.last.val()) & !self.reset.val();
+        self.frame_done.next = self.done.q.val();
+        self.stat_pruned.next = self.ncdzp.stat_pruned.val();
+        self.stat_frame_max.next = self.ncdzp.stat_frame_max.val();
+        self.stat_prune_threshold.next = self.ncdzp.stat_prune_threshold.val();
+    }
+}
+
+impl_stream_top!(HarrisProposed, pruning);
