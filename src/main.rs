@@ -1,8 +1,10 @@
 //! `harris-hdl`: the command line.
 
 use anyhow::{Result, bail};
-use clap::{Parser, Subcommand, ValueEnum};
-use harris_hdl::{io, model, sim, top::HarrisConventional};
+use clap::{Parser, Subcommand};
+use harris_hdl::detect::{self as det, Arch, Engine};
+use harris_hdl::model::proposed::Pruning;
+use harris_hdl::{io, model};
 use indicatif::{ProgressBar, ProgressStyle};
 use serde::Serialize;
 use std::path::PathBuf;
@@ -34,9 +36,14 @@ struct DetectArgs {
     /// simulation of the rust-hdl top level.
     #[arg(long, value_enum, default_value_t = Engine::Model)]
     engine: Engine,
-    /// Architecture.
+    /// Architecture: the conventional pipeline, or the proposed low-power
+    /// one in the paper's mode or in the exact mode.
     #[arg(long, value_enum, default_value_t = Arch::Conventional)]
     arch: Arch,
+    /// Proposed architectures: report a single frame after reset instead of
+    /// the second of two identical frames (steady state, as with video).
+    #[arg(long)]
+    cold: bool,
     /// Corner threshold T: a corner needs a response R > T (0 ..= 4294967295).
     #[arg(long, default_value_t = 1_000_000)]
     threshold: u32,
@@ -51,34 +58,6 @@ struct DetectArgs {
     force: bool,
 }
 
-#[derive(Clone, Copy, ValueEnum)]
-enum Engine {
-    Model,
-    Rtl,
-}
-
-#[derive(Clone, Copy, ValueEnum)]
-enum Arch {
-    Conventional,
-}
-
-impl Engine {
-    fn name(self) -> &'static str {
-        match self {
-            Engine::Model => "model",
-            Engine::Rtl => "rtl",
-        }
-    }
-}
-
-impl Arch {
-    fn name(self) -> &'static str {
-        match self {
-            Arch::Conventional => "conventional",
-        }
-    }
-}
-
 #[derive(Serialize)]
 struct DetectReport<'a> {
     width: usize,
@@ -87,6 +66,8 @@ struct DetectReport<'a> {
     engine: &'a str,
     threshold: u32,
     corners: &'a [model::Corner],
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pruning: Option<Pruning>,
 }
 
 fn detect(args: &DetectArgs) -> Result<()> {
@@ -103,24 +84,26 @@ fn detect(args: &DetectArgs) -> Result<()> {
     }
     let img = io::load_gray(&args.image)?;
     let start = Instant::now();
-    let corners = match args.engine {
-        Engine::Model => model::detect(&img, args.threshold),
-        Engine::Rtl => {
-            let clocks = (img.width * img.height) as u64;
-            let bar = ProgressBar::new(clocks).with_style(
-                ProgressStyle::with_template(
-                    "rtl simulation {bar:40} {pos}/{len} clocks, {per_sec}, eta {eta}",
-                )
-                .expect("template"),
-            );
-            let top = HarrisConventional::new(img.width, img.height).map_err(anyhow::Error::msg)?;
-            let mut frames = sim::detect_frames(top, &[&img], args.threshold, |c| {
-                bar.set_position(c.min(clocks))
-            })?;
-            bar.finish_and_clear();
-            frames.remove(0)
-        }
+    let clocks = (img.width * img.height * det::frames_streamed(args.arch, args.cold)) as u64;
+    let bar = match args.engine {
+        Engine::Rtl => ProgressBar::new(clocks).with_style(
+            ProgressStyle::with_template(
+                "rtl simulation {bar:40} {pos}/{len} clocks, {per_sec}, eta {eta}",
+            )
+            .expect("template"),
+        ),
+        Engine::Model => ProgressBar::hidden(),
     };
+    let result = det::detect(
+        &img,
+        args.arch,
+        args.engine,
+        args.threshold,
+        args.cold,
+        |c| bar.set_position(c.min(clocks)),
+    )?;
+    bar.finish_and_clear();
+    let corners = result.corners;
     let seconds = start.elapsed().as_secs_f64();
     if let Some(out) = &args.overlay {
         io::write_new(out, &io::overlay_png(&img, &corners)?, args.force)?;
@@ -133,6 +116,7 @@ fn detect(args: &DetectArgs) -> Result<()> {
             engine: args.engine.name(),
             threshold: args.threshold,
             corners: &corners,
+            pruning: result.pruning,
         };
         println!("{}", serde_json::to_string(&report)?);
     } else {
@@ -147,6 +131,16 @@ fn detect(args: &DetectArgs) -> Result<()> {
             corners.len(),
             seconds
         );
+        if let Some(p) = result.pruning {
+            println!(
+                "  pruned centres: {} of {} ({:.2} %), frame max q = {}, prune threshold t = {}",
+                p.pruned,
+                p.centres,
+                100.0 * p.pruned as f64 / p.centres as f64,
+                p.frame_max,
+                p.prune_threshold
+            );
+        }
         let mut strongest = corners.clone();
         strongest.sort_by(|a, b| b.score.cmp(&a.score).then((a.y, a.x).cmp(&(b.y, b.x))));
         for c in strongest.iter().take(5) {

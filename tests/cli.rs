@@ -45,25 +45,60 @@ fn json(out: &Output) -> serde_json::Value {
 }
 
 #[test]
-fn model_and_rtl_engines_give_the_same_json() {
+fn model_and_rtl_engines_give_the_same_json_for_every_architecture() {
     let img = fixture("camera-160x120.png");
-    let model = json(&harris(&["detect", &img, "--json"]));
-    let rtl = json(&harris(&["detect", &img, "--json", "--engine", "rtl"]));
-    assert_eq!(model["engine"], "model");
-    assert_eq!(rtl["engine"], "rtl");
-    for key in ["width", "height", "arch", "threshold", "corners"] {
-        assert_eq!(model[key], rtl[key], "{key}");
+    for arch in ["conventional", "proposed", "proposed-exact"] {
+        let model = json(&harris(&["detect", &img, "--json", "--arch", arch]));
+        let rtl = json(&harris(&[
+            "detect", &img, "--json", "--arch", arch, "--engine", "rtl",
+        ]));
+        assert_eq!(model["engine"], "model");
+        assert_eq!(rtl["engine"], "rtl");
+        for key in ["width", "height", "arch", "threshold", "corners", "pruning"] {
+            assert_eq!(model[key], rtl[key], "{arch}: {key}");
+        }
+        assert_eq!(model["width"], 160);
+        assert_eq!(model["arch"], arch);
+        let corners = model["corners"].as_array().unwrap();
+        assert!(corners.len() > 50);
+        // Raster order.
+        let pos: Vec<(u64, u64)> = corners
+            .iter()
+            .map(|c| (c["y"].as_u64().unwrap(), c["x"].as_u64().unwrap()))
+            .collect();
+        assert!(pos.windows(2).all(|w| w[0] < w[1]));
+        if arch == "conventional" {
+            assert!(model.get("pruning").is_none());
+        } else {
+            let p = &model["pruning"];
+            assert_eq!(p["centres"], 156 * 116);
+            // Steady state: the second frame prunes most centres.
+            assert!(p["pruned"].as_u64().unwrap() * 2 > p["centres"].as_u64().unwrap());
+            assert!(p["prune_threshold"].as_u64().unwrap() > 0);
+        }
     }
-    assert_eq!(model["width"], 160);
-    assert_eq!(model["arch"], "conventional");
-    let corners = model["corners"].as_array().unwrap();
-    assert!(corners.len() > 50);
-    // Raster order.
-    let pos: Vec<(u64, u64)> = corners
-        .iter()
-        .map(|c| (c["y"].as_u64().unwrap(), c["x"].as_u64().unwrap()))
-        .collect();
-    assert!(pos.windows(2).all(|w| w[0] < w[1]));
+}
+
+#[test]
+fn cold_reports_the_first_frame_after_reset() {
+    let img = fixture("camera-160x120.png");
+    let cold = json(&harris(&[
+        "detect", &img, "--json", "--arch", "proposed", "--cold",
+    ]));
+    assert_eq!(cold["pruning"]["prune_threshold"], 0);
+    let warm = json(&harris(&["detect", &img, "--json", "--arch", "proposed"]));
+    let (pruned, centres) = (
+        warm["pruning"]["pruned"].as_u64().unwrap(),
+        warm["pruning"]["centres"].as_u64().unwrap(),
+    );
+    assert_ne!(cold["pruning"], warm["pruning"]);
+    // The summary shows the share, as the paper's Table II.
+    let text = String::from_utf8(harris(&["detect", &img, "--arch", "proposed"]).stdout).unwrap();
+    let share = format!(
+        "pruned centres: {pruned} of {centres} ({:.2} %)",
+        100.0 * pruned as f64 / centres as f64
+    );
+    assert!(text.contains(&share), "{text}");
 }
 
 #[test]

@@ -1,0 +1,318 @@
+//! The proposed architecture: NCDZP alone and both proposed top levels,
+//! simulated natively, against the model.
+
+mod common;
+
+use common::{all_fixtures, fixture, twos};
+use harris_hdl::model::proposed::{self, Fraction, Mode, Pruning};
+use harris_hdl::model::{self, Image};
+use harris_hdl::sim::{self, Driver, Rng, frame_inputs, frame_results};
+use harris_hdl::stages::arith::sign_extend;
+use harris_hdl::stages::ncdzp::Ncdzp;
+use harris_hdl::stages::tag::{tag, untag};
+use harris_hdl::top::{HarrisConventional, HarrisProposed, StreamIn};
+use rust_hdl::prelude::*;
+
+const T: u32 = 1_000_000;
+const MODES: [Mode; 2] = [Mode::Paper, Mode::Exact];
+
+fn top(img: &Image, mode: Mode) -> HarrisProposed {
+    HarrisProposed::new(img.width, img.height, mode, Fraction::default()).unwrap()
+}
+
+/// The model's frames as the hardware reports them.
+fn model_frames(frames: &[&Image], mode: Mode) -> Vec<(Vec<model::Corner>, Pruning)> {
+    proposed::detect_stream(frames, T, mode, Fraction::default())
+        .into_iter()
+        .map(|f| (f.corners, f.pruning))
+        .collect()
+}
+
+fn hw_frames(results: Vec<sim::FrameResult>) -> Vec<(Vec<model::Corner>, Pruning)> {
+    results
+        .into_iter()
+        .map(|f| (f.corners, f.pruning.expect("proposed tops report pruning")))
+        .collect()
+}
+
+/// Streams gradient columns as Gradient Computation would (column `x-1`,
+/// rows `y-3 ..= y-1` with trigger `(x, y)`) for the frames in order, with a
+/// reset before frame `reset_before`, and checks every column NCDZP passes
+/// on and the statistics of every frame against the model.
+fn check_ncdzp(frames: &[&Image], mode: Mode, reset_before: usize, gaps: f64, seed: u64) {
+    let (w, h) = (frames[0].width, frames[0].height);
+    let mut uut = Ncdzp::new(w, h, mode, Fraction::default());
+    uut.connect_all();
+    let mut rng = Rng::new(seed);
+    let mut m_prev = 0;
+    let mut expected = std::collections::VecDeque::new();
+    let mut checked = 0;
+    let tick = |uut: &mut Ncdzp, t, cols: [(i32, i32); 3], reset: bool| {
+        for k in 0..3 {
+            uut.ix[k].next = twos(cols[k].0 as i64, 9).into();
+            uut.iy[k].next = twos(cols[k].1 as i64, 9).into();
+        }
+        uut.tag_in.next = t;
+        uut.reset.next = reset;
+        tick!(*uut);
+    };
+    for (n, img) in frames.iter().enumerate() {
+        if n == reset_before {
+            tick(&mut uut, tag(false, 0, 0), [(0, 0); 3], true);
+            m_prev = 0;
+        }
+        let f = proposed::detect_frame(img, T, m_prev, mode, Fraction::default());
+        let (ix, iy) = model::gradients(img);
+        for y in 0..h {
+            for x in 0..w {
+                while rng.chance(gaps) {
+                    tick(&mut uut, tag(false, 0, 0), [(1, -1); 3], false);
+                    check_out(&uut, &mut expected, &mut checked);
+                }
+                let cols: [(i32, i32); 3] = std::array::from_fn(|k| {
+                    if x >= 2 && y >= 4 {
+                        (ix.at(x - 1, y - 3 + k), iy.at(x - 1, y - 3 + k))
+                    } else {
+                        (
+                            (rng.next_u64() % 511) as i32 - 255,
+                            (rng.next_u64() % 511) as i32 - 255,
+                        )
+                    }
+                });
+                if x >= 2 {
+                    let in_rows = y >= 4;
+                    let zero = !in_rows || f.zeroed.at(x - 1, y - 2);
+                    let nc = !(x >= 4 && y >= 4) || f.nc.at(x - 2, y - 2);
+                    let col = if zero { [(0, 0); 3] } else { cols };
+                    expected.push_back((x, y, col, nc));
+                }
+                tick(&mut uut, tag(true, x, y), cols, false);
+                check_out(&uut, &mut expected, &mut checked);
+            }
+        }
+        for _ in 0..3 {
+            tick(&mut uut, tag(false, 0, 0), [(0, 0); 3], false);
+            check_out(&uut, &mut expected, &mut checked);
+        }
+        assert!(
+            expected.is_empty(),
+            "frame {n}: {} columns never came out",
+            expected.len()
+        );
+        assert_eq!(
+            uut.stat_pruned.val().to_u64(),
+            f.pruning.pruned,
+            "frame {n}"
+        );
+        assert_eq!(
+            uut.stat_frame_max.val().to_u32(),
+            f.pruning.frame_max,
+            "frame {n}"
+        );
+        assert_eq!(
+            uut.stat_prune_threshold.val().to_u32(),
+            f.pruning.prune_threshold,
+            "frame {n}"
+        );
+        m_prev = f.pruning.frame_max;
+    }
+    assert!(checked >= frames.len() * (w - 2) * h);
+}
+
+type Expected = std::collections::VecDeque<(usize, usize, [(i32, i32); 3], bool)>;
+
+fn check_out(uut: &Ncdzp, expected: &mut Expected, checked: &mut usize) {
+    let (valid, x, y) = untag(uut.tag_out.val());
+    if !valid {
+        return;
+    }
+    let (ex, ey, col, nc) = expected.pop_front().expect("a column nobody sent");
+    assert_eq!((x, y), (ex, ey), "columns leave in order");
+    for k in 0..3 {
+        assert_eq!(
+            sign_extend(uut.ix_out[k].val().to_u64(), 9) as i32,
+            col[k].0,
+            "ix[{k}] of ({x}, {y})"
+        );
+        assert_eq!(
+            sign_extend(uut.iy_out[k].val().to_u64(), 9) as i32,
+            col[k].1,
+            "iy[{k}] of ({x}, {y})"
+        );
+    }
+    assert_eq!(uut.nc_out.val(), nc, "nc of ({x}, {y})");
+    *checked += 1;
+}
+
+#[test]
+fn ncdzp_alone_matches_model_across_frames_and_reset() {
+    let camera = fixture("camera-160x120.png");
+    let small = Image::from_fn(40, 30, |x, y| camera.at(x + 50, y + 40));
+    let other = Image::from_fn(40, 30, |x, y| camera.at(x + 10, y + 70));
+    for mode in MODES {
+        // Frames 1 and 2 use the maximum of the frame before; the reset
+        // before frame 3 returns M_prev to 0.
+        check_ncdzp(&[&small, &other, &small, &other, &small], mode, 3, 0.0, 11);
+        check_ncdzp(&[&other, &small], mode, 9, 0.35, 12);
+    }
+}
+
+#[test]
+fn both_proposed_tops_equal_the_model_on_every_fixture() {
+    let mut pruned_somewhere = false;
+    for (name, img) in all_fixtures() {
+        for mode in MODES {
+            let want = model_frames(&[&img, &img], mode);
+            let got =
+                hw_frames(sim::run_frames(top(&img, mode), &[&img, &img], T, |_| {}).unwrap());
+            assert_eq!(got, want, "{name}, {mode:?}");
+            pruned_somewhere |= want[1].1.pruned > want[1].1.centres / 2;
+        }
+    }
+    assert!(
+        pruned_somewhere,
+        "some fixture prunes most centres in steady state"
+    );
+}
+
+#[test]
+fn random_gaps_and_different_frames_back_to_back() {
+    let names = [
+        "square.png",
+        "checker.png",
+        "flat.png",
+        "step.png",
+        "square.png",
+    ];
+    let imgs: Vec<Image> = names.iter().map(|n| fixture(n)).collect();
+    let refs: Vec<&Image> = imgs.iter().collect();
+    for (mode, seed, p) in [(Mode::Paper, 21, 0.3), (Mode::Exact, 22, 0.6)] {
+        let mut rng = Rng::new(seed);
+        let inputs = frame_inputs(&refs, T, || rng.chance(p));
+        let mut driver = Driver::new(top(&imgs[0], mode));
+        let events = sim::run(&mut driver, inputs, refs.len(), sim::DRAIN_CLOCKS, |_| {});
+        assert_eq!(
+            hw_frames(frame_results(&events)),
+            model_frames(&refs, mode),
+            "{mode:?}"
+        );
+    }
+    // The natural image too, with gaps.
+    let camera = fixture("camera-160x120.png");
+    let mut rng = Rng::new(23);
+    let inputs = frame_inputs(&[&camera, &camera], T, || rng.chance(0.25));
+    let mut driver = Driver::new(top(&camera, Mode::Paper));
+    let events = sim::run(&mut driver, inputs, 2, sim::DRAIN_CLOCKS, |_| {});
+    assert_eq!(
+        hw_frames(frame_results(&events)),
+        model_frames(&[&camera, &camera], Mode::Paper)
+    );
+}
+
+#[test]
+fn reset_returns_to_a_cold_start() {
+    let img = fixture("camera-160x120.png");
+    for mode in MODES {
+        let mut inputs = frame_inputs(&[&img, &img], T, || false);
+        // Let the second frame finish, then reset.
+        inputs.extend(std::iter::repeat_n(
+            StreamIn {
+                threshold: T,
+                ..Default::default()
+            },
+            sim::DRAIN_CLOCKS,
+        ));
+        inputs.push(StreamIn {
+            reset: true,
+            threshold: T,
+            ..Default::default()
+        });
+        inputs.extend(frame_inputs(&[&img], T, || false));
+        let mut driver = Driver::new(top(&img, mode));
+        let events = sim::run(&mut driver, inputs, 3, sim::DRAIN_CLOCKS, |_| {});
+        let got = hw_frames(frame_results(&events));
+        let warm = model_frames(&[&img, &img], mode);
+        assert_eq!(got[..2], warm[..]);
+        assert_eq!(got[2], warm[0], "after reset M_prev = 0 again");
+        assert_ne!(got[2].1.prune_threshold, got[1].1.prune_threshold);
+    }
+}
+
+#[test]
+fn exact_mode_keeps_every_candidate_corner() {
+    let mut kept = 0;
+    for (name, img) in all_fixtures() {
+        let conventional = model::detect(&img, T);
+        let hw_conv = sim::detect_frames(
+            HarrisConventional::new(img.width, img.height).unwrap(),
+            &[&img],
+            T,
+            |_| {},
+        )
+        .unwrap();
+        assert_eq!(hw_conv[0], conventional);
+        let frames = sim::run_frames(top(&img, Mode::Exact), &[&img, &img], T, |_| {}).unwrap();
+        let exact = &frames[1].corners;
+        let nc = &proposed::detect_stream(&[&img, &img], T, Mode::Exact, Fraction::default())[1].nc;
+        for c in &conventional {
+            if !nc.at(c.x, c.y) {
+                assert!(exact.contains(c), "{name}: candidate corner {c:?} lost");
+                kept += 1;
+            }
+        }
+    }
+    assert!(kept > 50, "{kept} candidate corners checked");
+}
+
+#[test]
+fn zeros_really_reach_the_product_stage() {
+    let img = fixture("camera-160x120.png");
+    for mode in MODES {
+        let frames = proposed::detect_stream(&[&img, &img], T, mode, Fraction::default());
+        let f = &frames[1];
+        let (ix, iy) = model::gradients(&img);
+        // Expected zero columns on the Product stage's input in the second
+        // frame: the pruned ones and the ones whose gradients are all zero.
+        let mut predicted = 0;
+        for y in 4..img.height {
+            for x in 2..img.width {
+                let real_zero =
+                    (0..3).all(|k| ix.at(x - 1, y - 3 + k) == 0 && iy.at(x - 1, y - 3 + k) == 0);
+                predicted += usize::from(f.zeroed.at(x - 1, y - 2) || real_zero);
+            }
+        }
+        let mut driver = Driver::new(top(&img, mode));
+        let mut inputs = frame_inputs(&[&img, &img], T, || false);
+        inputs.extend(std::iter::repeat_n(
+            StreamIn {
+                threshold: T,
+                ..Default::default()
+            },
+            sim::DRAIN_CLOCKS,
+        ));
+        let (mut zero_slots, mut slots, mut second) = (0, 0, false);
+        for inp in &inputs {
+            driver.step(inp);
+            let (valid, x, y) = untag(driver.uut().product_tag());
+            // Second frame, centre rows 2 ..= H-3 (trigger rows 4 ..).
+            if valid && second && y >= 4 {
+                slots += 1;
+                zero_slots += usize::from(driver.uut().product_inputs_zero());
+            }
+            second |= valid && (x, y) == (img.width - 1, img.height - 1);
+        }
+        assert_eq!(
+            slots,
+            (img.width - 2) * (img.height - 4),
+            "every column reaches the Product stage once"
+        );
+        assert_eq!(
+            zero_slots, predicted,
+            "{mode:?}: zero columns on the Product input"
+        );
+        assert!(
+            zero_slots > slots / 2,
+            "{mode:?}: most columns are zeros ({zero_slots} of {slots})"
+        );
+    }
+}
