@@ -6,6 +6,7 @@
 //! - [`sim`]: native simulation of a top level on whole frames.
 
 pub mod detect;
+pub mod export;
 pub mod fixtures;
 pub mod io;
 pub mod model;

@@ -4,7 +4,7 @@ use anyhow::{Result, bail};
 use clap::{Parser, Subcommand};
 use harris_hdl::detect::{self as det, Arch, Engine};
 use harris_hdl::model::proposed::Pruning;
-use harris_hdl::{io, model};
+use harris_hdl::{export, io, model};
 use indicatif::{ProgressBar, ProgressStyle};
 use serde::Serialize;
 use std::path::PathBuf;
@@ -26,6 +26,121 @@ struct Cli {
 enum Command {
     /// Detect the corners of one image.
     Detect(DetectArgs),
+    /// Write the Verilog of a top level, its Quartus project and a testbench.
+    Export(ExportArgs),
+}
+
+#[derive(clap::Args)]
+struct ExportArgs {
+    /// Architecture.
+    #[arg(long, value_enum, default_value_t = Arch::Conventional)]
+    arch: Arch,
+    /// Frame width the hardware is built for (7 ..= 1024).
+    #[arg(long, default_value_t = 640)]
+    width: usize,
+    /// Frame height the hardware is built for (7 ..= 1024).
+    #[arg(long, default_value_t = 480)]
+    height: usize,
+    /// Clock frequency of the timing constraints.
+    #[arg(long, default_value_t = 65.0)]
+    clock_mhz: f64,
+    /// Pin map (see synth/pins.toml); without it the project is an
+    /// evaluation project with virtual pins.
+    #[arg(long, value_name = "FILE")]
+    pins: Option<PathBuf>,
+    /// Virtual pins for every port but the clock, even with --pins.
+    #[arg(long)]
+    evaluation: bool,
+    /// Output folder [default: synth/out/ARCH-WxH].
+    #[arg(long, value_name = "DIR")]
+    out: Option<PathBuf>,
+    /// Image for the testbench, resized to the frame size
+    /// [default: the bundled camera fixture].
+    #[arg(long, value_name = "IMAGE")]
+    image: Option<PathBuf>,
+    /// Threshold T of the testbench.
+    #[arg(long, default_value_t = 1_000_000)]
+    threshold: u32,
+    /// Frames the testbench streams.
+    #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u32).range(1..=16))]
+    frames: u32,
+    /// Probability of an idle clock before each testbench pixel.
+    #[arg(long, default_value_t = 0.0)]
+    gaps: f64,
+    /// Replace files in the output folder that an export did not write.
+    #[arg(long)]
+    force: bool,
+}
+
+/// The bundled natural image.
+const CAMERA_PNG: &[u8] = include_bytes!("../fixtures/camera-160x120.png");
+
+fn export(args: &ExportArgs) -> Result<()> {
+    harris_hdl::params::check_frame_size(args.width, args.height).map_err(anyhow::Error::msg)?;
+    if !(0.0..1.0).contains(&args.gaps) {
+        bail!("--gaps {} is not a probability below 1", args.gaps);
+    }
+    let source = match &args.image {
+        Some(path) => {
+            let img = io::load_gray(path)?;
+            image::GrayImage::from_raw(img.width as u32, img.height as u32, img.pixels)
+                .expect("size")
+        }
+        None => image::load_from_memory(CAMERA_PNG)?.to_luma8(),
+    };
+    let resized = image::imageops::resize(
+        &source,
+        args.width as u32,
+        args.height as u32,
+        image::imageops::FilterType::Triangle,
+    );
+    let img = model::Image::new(args.width, args.height, resized.into_raw())
+        .map_err(anyhow::Error::msg)?;
+    let pins = match &args.pins {
+        Some(p) => (
+            std::fs::read_to_string(p)
+                .map_err(|e| anyhow::anyhow!("cannot read {}: {e}", p.display()))?,
+            p.display().to_string(),
+        ),
+        None => (
+            export::DEFAULT_PINS.to_string(),
+            "synth/pins.toml (built in)".to_string(),
+        ),
+    };
+    let out = args
+        .out
+        .clone()
+        .unwrap_or_else(|| export::default_out(args.arch, args.width, args.height));
+    let files = export::export(&export::ExportOptions {
+        arch: args.arch,
+        width: args.width,
+        height: args.height,
+        clock_mhz: args.clock_mhz,
+        pins,
+        evaluation: args.evaluation || args.pins.is_none(),
+        out: out.clone(),
+        image: img,
+        threshold: args.threshold,
+        frames: args.frames as usize,
+        gaps: args.gaps,
+        force: args.force,
+    })?;
+    println!(
+        "{} {} x {} exported to {}:",
+        args.arch.name(),
+        args.width,
+        args.height,
+        out.display()
+    );
+    for f in files {
+        println!("  {}", f.display());
+    }
+    println!(
+        "run the testbench: cd {} && iverilog -o tb.vvp tb_{top}.v {top}.v && vvp tb.vvp",
+        out.display(),
+        top = export::top_name(args.arch)
+    );
+    Ok(())
 }
 
 #[derive(clap::Args)]
@@ -180,6 +295,7 @@ fn main() -> ExitCode {
     };
     let result = match &cli.command {
         Command::Detect(args) => detect(args),
+        Command::Export(args) => export(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

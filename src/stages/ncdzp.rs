@@ -63,6 +63,8 @@ pub struct Ncdzp {
     // |Ix|, |Iy| of the arriving column and their column sums.
     abs_ix: [Signal<Local, Bits<8>>; 3],
     abs_iy: [Signal<Local, Bits<8>>; 3],
+    neg_ix: [Signal<Local, Grad>; 3],
+    neg_iy: [Signal<Local, Grad>; 3],
     sum_x: Signal<Local, Bits<10>>,
     sum_y: Signal<Local, Bits<10>>,
     /// Column sums of the previous two arrivals.
@@ -75,7 +77,7 @@ pub struct Ncdzp {
     t: Signal<Local, PruneT>,
     /// This clock moves the column buffer: an arrival at x >= 2 or a flush.
     step: Signal<Local, bool>,
-    real: Signal<Local, bool>,
+    arrival: Signal<Local, bool>,
     centre: Signal<Local, bool>,
     nc_cur: Signal<Local, bool>,
     emit: Signal<Local, bool>,
@@ -109,8 +111,6 @@ pub struct Ncdzp {
     shift: Constant<Bits<5>>,
     last_x: Constant<Coord>,
     last: Constant<Tag>,
-    c0: Constant<Coord>,
-    c1x: Constant<Coord>,
     c2: Constant<Coord>,
     c3: Constant<Coord>,
     c4: Constant<Coord>,
@@ -144,6 +144,8 @@ impl Ncdzp {
             stat_prune_threshold: Default::default(),
             abs_ix: Default::default(),
             abs_iy: Default::default(),
+            neg_ix: Default::default(),
+            neg_iy: Default::default(),
             sum_x: Default::default(),
             sum_y: Default::default(),
             sum_x_w: Default::default(),
@@ -154,7 +156,7 @@ impl Ncdzp {
             mul_t: Default::default(),
             t: Default::default(),
             step: Default::default(),
-            real: Default::default(),
+            arrival: Default::default(),
             centre: Default::default(),
             nc_cur: Default::default(),
             emit: Default::default(),
@@ -186,8 +188,6 @@ impl Ncdzp {
             shift: Constant::new(u64::from(fraction.shift).into()),
             last_x: Constant::new((width as u64 - 1).into()),
             last: Constant::new(super::tag::tag(true, width - 1, height - 1)),
-            c0: Constant::new(0.into()),
-            c1x: Constant::new(1.into()),
             c2: Constant::new(2.into()),
             c3: Constant::new(3.into()),
             c4: Constant::new(4.into()),
@@ -248,13 +248,15 @@ impl Logic for Ncdzp {
             self.out_ix[k].d.next = self.out_ix[k].q.val();
             self.out_iy[k].d.next = self.out_iy[k].q.val();
             // |Ix|, |Iy| (the range is -255 ..= 255, so 8 bits hold them).
+            self.neg_ix[k].next = self.zero_grad.val() - self.ix[k].val();
+            self.neg_iy[k].next = self.zero_grad.val() - self.iy[k].val();
             self.abs_ix[k].next = self.ix[k].val().get_bits::<8>(0);
             if self.ix[k].val().get_bit(8) {
-                self.abs_ix[k].next = (self.zero_grad.val() - self.ix[k].val()).get_bits::<8>(0);
+                self.abs_ix[k].next = self.neg_ix[k].val().get_bits::<8>(0);
             }
             self.abs_iy[k].next = self.iy[k].val().get_bits::<8>(0);
             if self.iy[k].val().get_bit(8) {
-                self.abs_iy[k].next = (self.zero_grad.val() - self.iy[k].val()).get_bits::<8>(0);
+                self.abs_iy[k].next = self.neg_iy[k].val().get_bits::<8>(0);
             }
         }
         // q of the centre (x-2, y-2) of this arrival, and t.
@@ -279,18 +281,18 @@ impl Logic for Ncdzp {
             & (self.tag_in.val().get_bits::<10>(11) >= self.c4.val());
         self.nc_cur.next =
             !self.centre.val() | (bit_cast::<32, 23>(self.mul_q.p.val()) <= self.t.val());
-        // A real step: an arrival that starts a column of some centre (x >= 2).
-        self.real.next = self.tag_in.val().get_bit(0)
+        // An arrival step: a pixel that starts a column of some centre (x >= 2).
+        self.arrival.next = self.tag_in.val().get_bit(0)
             & (self.tag_in.val().get_bits::<10>(1) >= self.c2.val())
             & (self.flush.q.val() == self.zero2.val());
-        self.step.next = self.real.val() | (self.flush.q.val() != self.zero2.val());
-        if !self.real.val() {
+        self.step.next = self.arrival.val() | (self.flush.q.val() != self.zero2.val());
+        if !self.arrival.val() {
             // Flush steps: the centre beyond the row's end is NC.
             self.nc_cur.next = true;
         }
         // Emit the oldest held column once its right neighbours are known.
-        self.emit.next = self.step.val() & !self.real.val();
-        if self.real.val() {
+        self.emit.next = self.step.val() & !self.arrival.val();
+        if self.arrival.val() {
             if self.exact.val() {
                 self.emit.next = self.tag_in.val().get_bits::<10>(1) >= self.c4.val();
             } else {
@@ -347,12 +349,12 @@ impl Logic for Ncdzp {
             self.buf_iy1[0].d.next = self.iy[1].val();
             self.buf_iy2[0].d.next = self.iy[2].val();
             self.buf_tag[0].d.next = self.tag_in.val();
-            if !self.real.val() {
+            if !self.arrival.val() {
                 self.buf_tag[0].d.next = self.none.val();
             }
             self.buf_nc[0].d.next = self.nc_cur.val();
         }
-        if self.real.val() {
+        if self.arrival.val() {
             self.sum_x_w[1].d.next = self.sum_x_w[0].q.val();
             self.sum_y_w[1].d.next = self.sum_y_w[0].q.val();
             self.sum_x_w[0].d.next = self.sum_x.val();
@@ -362,7 +364,7 @@ impl Logic for Ncdzp {
         if self.flush.q.val() != self.zero2.val() {
             self.flush.d.next = self.flush.q.val() - self.one2.val();
         }
-        if self.real.val() & (self.tag_in.val().get_bits::<10>(1) == self.last_x.val()) {
+        if self.arrival.val() & (self.tag_in.val().get_bits::<10>(1) == self.last_x.val()) {
             self.flush.d.next = self.flush_len.val();
         }
         // Frame statistics: maximum q and pruned count over the centres.
@@ -382,7 +384,7 @@ impl Logic for Ncdzp {
                 self.count_next.next = self.one_count.val();
             }
         }
-        if self.real.val() & self.centre.val() {
+        if self.arrival.val() & self.centre.val() {
             self.m_cur.d.next = self.m_next.val();
             self.count.d.next = self.count_next.val();
             if self.tag_in.val() == self.last.val() {
