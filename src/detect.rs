@@ -43,6 +43,8 @@ pub enum Engine {
     Model,
     /// Native simulation of the rust-hdl top level.
     Rtl,
+    /// The exported Verilog, compiled with Verilator.
+    Verilator,
 }
 
 impl Engine {
@@ -50,6 +52,7 @@ impl Engine {
         match self {
             Engine::Model => "model",
             Engine::Rtl => "rtl",
+            Engine::Verilator => "verilator",
         }
     }
 }
@@ -92,6 +95,19 @@ pub fn detect(
                 pruning: Some(f.pruning),
             })
             .collect(),
+        (Engine::Verilator, mode) => {
+            let binary = crate::verilator::build(arch, img.width, img.height)?;
+            let inputs = sim::frame_inputs(&frames, t, || false);
+            let (results, _) = crate::verilator::run(&binary, &inputs, t, sim::DRAIN_CLOCKS, mode.is_some())?;
+            let centres = ((img.width - 4) * (img.height - 4)) as u64;
+            results
+                .into_iter()
+                .map(|f| Detection {
+                    corners: f.corners,
+                    pruning: f.pruning.map(|p| Pruning { centres, ..p }),
+                })
+                .collect()
+        }
         (Engine::Rtl, mode) => {
             let results = match mode {
                 None => sim::run_frames(
@@ -117,5 +133,8 @@ pub fn detect(
                 .collect()
         }
     };
+    if results.len() != n {
+        anyhow::bail!("{} of {n} frames finished", results.len());
+    }
     Ok(results.pop().expect("one frame at least"))
 }

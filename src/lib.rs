@@ -14,3 +14,4 @@ pub mod params;
 pub mod sim;
 pub mod stages;
 pub mod top;
+pub mod verilator;

@@ -207,7 +207,7 @@ fn detect(args: &DetectArgs) -> Result<()> {
             )
             .expect("template"),
         ),
-        Engine::Model => ProgressBar::hidden(),
+        Engine::Model | Engine::Verilator => ProgressBar::hidden(),
     };
     let result = det::detect(
         &img,

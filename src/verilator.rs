@@ -1,0 +1,113 @@
+//! The Verilator engine: the exported Verilog compiled with Verilator and
+//! driven by `synth/harness.cpp`, cached per design.
+
+use crate::detect::Arch;
+use crate::export::{self, stimulus_hex};
+use crate::model::Corner;
+use crate::model::proposed::Pruning;
+use crate::sim::FrameResult;
+use crate::top::StreamIn;
+use anyhow::{Context, Result, bail};
+use std::hash::{Hash, Hasher};
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+const HARNESS: &str = include_str!("../synth/harness.cpp");
+
+fn cache_root() -> PathBuf {
+    std::env::var_os("HARRIS_HDL_CACHE")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| std::env::temp_dir().join("harris-hdl-verilator"))
+}
+
+/// Builds (or finds in the cache) the Verilator model of a top level;
+/// returns the simulator binary.
+pub fn build(arch: Arch, width: usize, height: usize) -> Result<PathBuf> {
+    let version = Command::new("verilator").arg("--version").output().map_err(|_| {
+        anyhow::anyhow!("verilator is not installed (Debian: apt-get install verilator)")
+    })?;
+    let top = export::top_name(arch);
+    let verilog = export::verilog(arch, width, height)?;
+    let mut h = std::collections::hash_map::DefaultHasher::new();
+    (&verilog, HARNESS, &version.stdout).hash(&mut h);
+    let dir = cache_root().join(format!("{top}-{width}x{height}-{:016x}", h.finish()));
+    let binary = dir.join("obj").join("sim");
+    if binary.exists() {
+        return Ok(binary);
+    }
+    std::fs::create_dir_all(&dir).with_context(|| format!("cannot create {}", dir.display()))?;
+    std::fs::write(dir.join(format!("{top}.v")), &verilog)?;
+    std::fs::write(dir.join("harness.cpp"), HARNESS)?;
+    let stats = if arch.mode().is_some() { " -DHAS_STATS" } else { "" };
+    let out = Command::new("verilator")
+        .current_dir(&dir)
+        .args(["--cc", "--exe", "--build", "-O3", "-j", "2", "--top-module", top])
+        .args(["-Wno-fatal", "-Wno-lint", "-Wno-style", "-Wno-UNOPTFLAT", "--Mdir", "obj", "-o", "sim"])
+        .arg("-CFLAGS")
+        .arg(format!("-O2 -DTOP_HEADER='\"V{top}.h\"' -DTOP_CLASS=V{top}{stats}"))
+        .arg(format!("{top}.v"))
+        .arg("harness.cpp")
+        .output()
+        .context("cannot run verilator")?;
+    if !out.status.success() || !binary.exists() {
+        let log = String::from_utf8_lossy(&out.stderr);
+        let first = log.lines().find(|l| l.contains("Error") || l.contains("error")).unwrap_or("no message");
+        bail!("verilator could not build {top}: {first}");
+    }
+    Ok(binary)
+}
+
+/// Runs `inputs` (one per clock, constant threshold `t`) through the
+/// Verilator model and returns the finished frames.
+pub fn run(binary: &Path, inputs: &[StreamIn], t: u32, drain: usize, stats: bool) -> Result<(Vec<FrameResult>, u64)> {
+    let dir = tempfile_dir()?;
+    let stim = dir.join("stimulus.hex");
+    std::fs::write(&stim, stimulus_hex(inputs))?;
+    let out = Command::new(binary)
+        .arg(&stim)
+        .arg(t.to_string())
+        .arg(drain.to_string())
+        .output()
+        .with_context(|| format!("cannot run {}", binary.display()))?;
+    let _ = std::fs::remove_dir_all(&dir);
+    if !out.status.success() {
+        bail!("the Verilator model failed: {}", String::from_utf8_lossy(&out.stderr).trim());
+    }
+    parse_events(&String::from_utf8_lossy(&out.stdout), stats)
+}
+
+fn tempfile_dir() -> Result<PathBuf> {
+    let dir = std::env::temp_dir().join(format!(
+        "harris-hdl-run-{}-{:?}",
+        std::process::id(),
+        std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).unwrap_or_default().as_nanos()
+    ));
+    std::fs::create_dir_all(&dir).with_context(|| format!("cannot create {}", dir.display()))?;
+    Ok(dir)
+}
+
+fn parse_events(text: &str, stats: bool) -> Result<(Vec<FrameResult>, u64)> {
+    let mut frames = Vec::new();
+    let mut corners = Vec::new();
+    let mut clocks = 0;
+    for line in text.lines() {
+        let f: Vec<&str> = line.split_whitespace().collect();
+        let n = |i: usize| -> Result<u64> {
+            f.get(i).and_then(|s| s.parse().ok()).with_context(|| format!("bad harness line {line:?}"))
+        };
+        match f.first() {
+            Some(&"C") => corners.push(Corner { x: n(1)? as usize, y: n(2)? as usize, score: n(3)? as u32 }),
+            Some(&"F") => frames.push(FrameResult {
+                corners: std::mem::take(&mut corners),
+                pruning: if stats {
+                    Some(Pruning { centres: 0, pruned: n(1)?, frame_max: n(2)? as u32, prune_threshold: n(3)? as u32 })
+                } else {
+                    None
+                },
+            }),
+            Some(&"clocks") => clocks = n(1)?,
+            _ => bail!("bad harness line {line:?}"),
+        }
+    }
+    Ok((frames, clocks))
+}

@@ -1,0 +1,68 @@
+// Verilator harness of harris-hdl: drives a top level from a stimulus file
+// and prints its events. Built by `harris-hdl` (src/verilator.rs), with
+// -DTOP_HEADER, -DTOP_CLASS and, for the proposed tops, -DHAS_STATS.
+//
+// usage: sim STIMULUS.hex THRESHOLD DRAIN
+//   STIMULUS.hex: one line per clock, {reset, sof, pixel_valid, pixel} in
+//   hex (`//` lines ignored), as `harris-hdl export` writes it.
+// output, one line per event:  C x y score  |  F pruned frame_max t
+#include TOP_HEADER
+#include "verilated.h"
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <vector>
+
+int main(int argc, char** argv) {
+    if (argc != 4) {
+        std::fprintf(stderr, "usage: %s STIMULUS.hex THRESHOLD DRAIN\n", argv[0]);
+        return 2;
+    }
+    std::FILE* f = std::fopen(argv[1], "r");
+    if (!f) {
+        std::perror(argv[1]);
+        return 2;
+    }
+    std::vector<unsigned> stim;
+    char line[256];
+    while (std::fgets(line, sizeof line, f)) {
+        if (line[0] == '/' || line[0] == '\n') continue;
+        stim.push_back(static_cast<unsigned>(std::strtoul(line, nullptr, 16)));
+    }
+    std::fclose(f);
+    const unsigned threshold = static_cast<unsigned>(std::strtoul(argv[2], nullptr, 10));
+    const size_t drain = static_cast<size_t>(std::strtoul(argv[3], nullptr, 10));
+
+    VerilatedContext ctx;
+    TOP_CLASS top(&ctx);
+    top.threshold = threshold;
+    top.clock = 0;
+    top.eval();
+    static char out[1 << 16];
+    std::setvbuf(stdout, out, _IOFBF, sizeof out);
+    for (size_t i = 0; i < stim.size() + drain; ++i) {
+        const unsigned w = i < stim.size() ? stim[i] : 0;
+        top.clock = 0;
+        top.reset = (w >> 10) & 1;
+        top.sof = (w >> 9) & 1;
+        top.pixel_valid = (w >> 8) & 1;
+        top.pixel = w & 0xff;
+        top.eval();
+        top.clock = 1;
+        top.eval();
+        if (top.corner_valid) {
+            std::printf("C %u %u %u\n", (unsigned)top.corner_x, (unsigned)top.corner_y, (unsigned)top.corner_score);
+        }
+        if (top.frame_done) {
+#ifdef HAS_STATS
+            std::printf("F %u %u %u\n", (unsigned)top.stat_pruned, (unsigned)top.stat_frame_max,
+                        (unsigned)top.stat_prune_threshold);
+#else
+            std::printf("F\n");
+#endif
+        }
+    }
+    std::printf("clocks %zu\n", stim.size() + drain);
+    top.final();
+    return 0;
+}
