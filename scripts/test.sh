@@ -1,13 +1,27 @@
 #!/usr/bin/env bash
 # The project's test command: installs what the tests need when it is
-# missing, then runs the whole test suite (optimised: rust-hdl's native
-# simulation is slow in debug builds).
+# missing (Icarus Verilog, Verilator, Yosys and tclsh from Debian's
+# packages), then runs the whole test suite, optimised: rust-hdl's native
+# simulation is slow in debug builds.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 if ! command -v cargo >/dev/null 2>&1; then
     echo "scripts/test.sh: cargo is not installed; install Rust (rustup) first" >&2
     exit 1
+fi
+
+missing=()
+command -v iverilog >/dev/null 2>&1 || missing+=(iverilog)
+command -v verilator >/dev/null 2>&1 || missing+=(verilator)
+command -v yosys >/dev/null 2>&1 || missing+=(yosys)
+command -v tclsh >/dev/null 2>&1 || missing+=(tcl)
+if [ ${#missing[@]} -gt 0 ]; then
+    echo "scripts/test.sh: installing ${missing[*]}" >&2
+    sudo=""
+    [ "$(id -u)" -eq 0 ] || sudo="sudo"
+    $sudo apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq "${missing[@]}" >/dev/null
 fi
 
 cargo test --release "$@"

@@ -236,12 +236,19 @@ pub fn qsf(top: &str, ports: &[Port], pins: &PinMap, evaluation: bool) -> String
     );
     for p in ports {
         for bit in p.bits() {
+            // Braces keep Tcl from reading `[0]` as a command.
+            let bit = if bit.contains('[') {
+                format!("{{{bit}}}")
+            } else {
+                bit
+            };
             if evaluation && p.name != "clock" {
                 let _ = writeln!(s, "set_instance_assignment -name VIRTUAL_PIN ON -to {bit}");
                 continue;
             }
-            let loc = &pins.pins[&bit];
-            let std = pins.io_standards.get(&bit).unwrap_or(&pins.io_standard);
+            let key = bit.trim_matches(|c| c == '{' || c == '}');
+            let loc = &pins.pins[key];
+            let std = pins.io_standards.get(key).unwrap_or(&pins.io_standard);
             let _ = writeln!(s, "set_location_assignment {loc} -to {bit}");
             let _ = writeln!(
                 s,

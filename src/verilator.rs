@@ -23,9 +23,12 @@ fn cache_root() -> PathBuf {
 /// Builds (or finds in the cache) the Verilator model of a top level;
 /// returns the simulator binary.
 pub fn build(arch: Arch, width: usize, height: usize) -> Result<PathBuf> {
-    let version = Command::new("verilator").arg("--version").output().map_err(|_| {
-        anyhow::anyhow!("verilator is not installed (Debian: apt-get install verilator)")
-    })?;
+    let version = Command::new("verilator")
+        .arg("--version")
+        .output()
+        .map_err(|_| {
+            anyhow::anyhow!("verilator is not installed (Debian: apt-get install verilator)")
+        })?;
     let top = export::top_name(arch);
     let verilog = export::verilog(arch, width, height)?;
     let mut h = std::collections::hash_map::DefaultHasher::new();
@@ -38,20 +41,47 @@ pub fn build(arch: Arch, width: usize, height: usize) -> Result<PathBuf> {
     std::fs::create_dir_all(&dir).with_context(|| format!("cannot create {}", dir.display()))?;
     std::fs::write(dir.join(format!("{top}.v")), &verilog)?;
     std::fs::write(dir.join("harness.cpp"), HARNESS)?;
-    let stats = if arch.mode().is_some() { " -DHAS_STATS" } else { "" };
+    let stats = if arch.mode().is_some() {
+        " -DHAS_STATS"
+    } else {
+        ""
+    };
     let out = Command::new("verilator")
         .current_dir(&dir)
-        .args(["--cc", "--exe", "--build", "-O3", "-j", "2", "--top-module", top])
-        .args(["-Wno-fatal", "-Wno-lint", "-Wno-style", "-Wno-UNOPTFLAT", "--Mdir", "obj", "-o", "sim"])
+        .args([
+            "--cc",
+            "--exe",
+            "--build",
+            "-O3",
+            "-j",
+            "2",
+            "--top-module",
+            top,
+        ])
+        .args([
+            "-Wno-fatal",
+            "-Wno-lint",
+            "-Wno-style",
+            "-Wno-UNOPTFLAT",
+            "--Mdir",
+            "obj",
+            "-o",
+            "sim",
+        ])
         .arg("-CFLAGS")
-        .arg(format!("-O2 -DTOP_HEADER='\"V{top}.h\"' -DTOP_CLASS=V{top}{stats}"))
+        .arg(format!(
+            "-O2 -DTOP_HEADER='\"V{top}.h\"' -DTOP_CLASS=V{top}{stats}"
+        ))
         .arg(format!("{top}.v"))
         .arg("harness.cpp")
         .output()
         .context("cannot run verilator")?;
     if !out.status.success() || !binary.exists() {
         let log = String::from_utf8_lossy(&out.stderr);
-        let first = log.lines().find(|l| l.contains("Error") || l.contains("error")).unwrap_or("no message");
+        let first = log
+            .lines()
+            .find(|l| l.contains("Error") || l.contains("error"))
+            .unwrap_or("no message");
         bail!("verilator could not build {top}: {first}");
     }
     Ok(binary)
@@ -59,7 +89,13 @@ pub fn build(arch: Arch, width: usize, height: usize) -> Result<PathBuf> {
 
 /// Runs `inputs` (one per clock, constant threshold `t`) through the
 /// Verilator model and returns the finished frames.
-pub fn run(binary: &Path, inputs: &[StreamIn], t: u32, drain: usize, stats: bool) -> Result<(Vec<FrameResult>, u64)> {
+pub fn run(
+    binary: &Path,
+    inputs: &[StreamIn],
+    t: u32,
+    drain: usize,
+    stats: bool,
+) -> Result<(Vec<FrameResult>, u64)> {
     let dir = tempfile_dir()?;
     let stim = dir.join("stimulus.hex");
     std::fs::write(&stim, stimulus_hex(inputs))?;
@@ -71,7 +107,10 @@ pub fn run(binary: &Path, inputs: &[StreamIn], t: u32, drain: usize, stats: bool
         .with_context(|| format!("cannot run {}", binary.display()))?;
     let _ = std::fs::remove_dir_all(&dir);
     if !out.status.success() {
-        bail!("the Verilator model failed: {}", String::from_utf8_lossy(&out.stderr).trim());
+        bail!(
+            "the Verilator model failed: {}",
+            String::from_utf8_lossy(&out.stderr).trim()
+        );
     }
     parse_events(&String::from_utf8_lossy(&out.stdout), stats)
 }
@@ -80,7 +119,10 @@ fn tempfile_dir() -> Result<PathBuf> {
     let dir = std::env::temp_dir().join(format!(
         "harris-hdl-run-{}-{:?}",
         std::process::id(),
-        std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).unwrap_or_default().as_nanos()
+        std::time::SystemTime::now()
+            .duration_since(std::time::UNIX_EPOCH)
+            .unwrap_or_default()
+            .as_nanos()
     ));
     std::fs::create_dir_all(&dir).with_context(|| format!("cannot create {}", dir.display()))?;
     Ok(dir)
@@ -93,14 +135,25 @@ fn parse_events(text: &str, stats: bool) -> Result<(Vec<FrameResult>, u64)> {
     for line in text.lines() {
         let f: Vec<&str> = line.split_whitespace().collect();
         let n = |i: usize| -> Result<u64> {
-            f.get(i).and_then(|s| s.parse().ok()).with_context(|| format!("bad harness line {line:?}"))
+            f.get(i)
+                .and_then(|s| s.parse().ok())
+                .with_context(|| format!("bad harness line {line:?}"))
         };
         match f.first() {
-            Some(&"C") => corners.push(Corner { x: n(1)? as usize, y: n(2)? as usize, score: n(3)? as u32 }),
+            Some(&"C") => corners.push(Corner {
+                x: n(1)? as usize,
+                y: n(2)? as usize,
+                score: n(3)? as u32,
+            }),
             Some(&"F") => frames.push(FrameResult {
                 corners: std::mem::take(&mut corners),
                 pruning: if stats {
-                    Some(Pruning { centres: 0, pruned: n(1)?, frame_max: n(2)? as u32, prune_threshold: n(3)? as u32 })
+                    Some(Pruning {
+                        centres: 0,
+                        pruned: n(1)?,
+                        frame_max: n(2)? as u32,
+                        prune_threshold: n(3)? as u32,
+                    })
                 } else {
                     None
                 },

@@ -45,7 +45,7 @@ fn json(out: &Output) -> serde_json::Value {
 }
 
 #[test]
-fn model_and_rtl_engines_give_the_same_json_for_every_architecture() {
+fn every_engine_gives_the_same_json_for_every_architecture() {
     let img = fixture("camera-160x120.png");
     for arch in ["conventional", "proposed", "proposed-exact"] {
         let model = json(&harris(&["detect", &img, "--json", "--arch", arch]));

@@ -1,0 +1,402 @@
+//! The exported Verilog in other tools: Icarus runs the self-checking
+//! testbench, Verilator lints it and runs it against the model, tclsh
+//! evaluates the Quartus files, and bad export options are refused.
+//! `scripts/test.sh` installs iverilog, verilator and tclsh when missing.
+
+mod common;
+
+use harris_hdl::detect::Arch;
+use harris_hdl::export::{self, Expected};
+use harris_hdl::model::Image;
+use harris_hdl::sim;
+use std::path::Path;
+use std::process::{Command, Output};
+
+fn harris(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_harris-hdl"))
+        .args(args)
+        .output()
+        .expect("run harris-hdl")
+}
+
+fn tool(name: &str) -> Command {
+    assert!(
+        Command::new(name).arg("--version").output().is_ok()
+            || Command::new(name).arg("-V").output().is_ok(),
+        "{name} is missing: run the tests through scripts/test.sh, which installs it"
+    );
+    Command::new(name)
+}
+
+fn fixture(name: &str) -> String {
+    common::fixtures_dir().join(name).display().to_string()
+}
+
+fn run_ok(cmd: &mut Command) -> String {
+    let out = cmd.output().expect("run");
+    let text = format!(
+        "{}{}",
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(out.status.success(), "{cmd:?} failed:\n{text}");
+    text
+}
+
+/// Exports `arch` for the noise fixture into `dir`.
+fn export_noise(arch: Arch, dir: &Path, gaps: &str) {
+    let out = harris(&[
+        "export",
+        "--arch",
+        arch.name(),
+        "--width",
+        "37",
+        "--height",
+        "23",
+        "--image",
+        &fixture("noise.png"),
+        "--gaps",
+        gaps,
+        "--out",
+        &dir.display().to_string(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
+#[test]
+fn icarus_runs_every_exported_testbench_to_pass() {
+    for arch in Arch::ALL {
+        let dir = tempfile::tempdir().unwrap();
+        export_noise(arch, dir.path(), "0.3");
+        let top = export::top_name(arch);
+        let log = run_ok(
+            tool("iverilog")
+                .current_dir(dir.path())
+                .args(["-Wall", "-o", "tb.vvp"])
+                .arg(format!("tb_{top}.v"))
+                .arg(format!("{top}.v")),
+        );
+        assert!(!log.contains("warning"), "{arch:?}: iverilog -Wall: {log}");
+        let out = run_ok(tool("vvp").current_dir(dir.path()).args(["-n", "tb.vvp"]));
+        assert!(out.contains("PASS: "), "{arch:?}: {out}");
+        // The testbench can fail: one wrong expected score is caught.
+        let expected = dir.path().join("expected.hex");
+        let text = std::fs::read_to_string(&expected).unwrap();
+        let mut lines: Vec<String> = text.lines().map(String::from).collect();
+        let corner = lines
+            .iter_mut()
+            .find(|l| l.starts_with("01"))
+            .expect("a corner event");
+        let flipped = if corner.ends_with('0') { '1' } else { '0' };
+        corner.pop();
+        corner.push(flipped);
+        std::fs::write(&expected, lines.join("\n") + "\n").unwrap();
+        let out = run_ok(tool("vvp").current_dir(dir.path()).args(["-n", "tb.vvp"]));
+        assert!(
+            out.contains("FAIL") && !out.contains("PASS"),
+            "{arch:?}: {out}"
+        );
+    }
+}
+
+#[test]
+fn verilator_lints_every_top_with_only_the_stated_waivers() {
+    let waivers = Path::new(env!("CARGO_MANIFEST_DIR")).join("synth/verilator.vlt");
+    for arch in Arch::ALL {
+        let dir = tempfile::tempdir().unwrap();
+        let top = export::top_name(arch);
+        let v = dir.path().join(format!("{top}.v"));
+        std::fs::write(&v, export::verilog(arch, 64, 48).unwrap()).unwrap();
+        let log = run_ok(
+            tool("verilator")
+                .args(["--lint-only", "-Wall", "--top-module", top])
+                .arg(&waivers)
+                .arg(&v),
+        );
+        assert!(!log.contains("%Warning"), "{arch:?}:\n{log}");
+    }
+}
+
+#[test]
+fn verilator_matches_the_model_with_gaps_and_two_frames() {
+    let noise = common::fixture("noise.png");
+    let camera = common::fixture("camera-160x120.png");
+    for img in [&noise, &camera] {
+        for arch in Arch::ALL {
+            let binary = harris_hdl::verilator::build(arch, img.width, img.height).unwrap();
+            let frames: Vec<&Image> = vec![img, img];
+            let inputs = export::stream_inputs(&frames, 1_000_000, 0.25, 7);
+            let (got, clocks) = harris_hdl::verilator::run(
+                &binary,
+                &inputs,
+                1_000_000,
+                sim::DRAIN_CLOCKS,
+                arch.mode().is_some(),
+            )
+            .unwrap();
+            assert!(clocks as usize >= inputs.len());
+            let mut events = Vec::new();
+            for f in got {
+                events.extend(f.corners.into_iter().map(Expected::Corner));
+                events.push(Expected::FrameDone(f.pruning.map(|p| {
+                    harris_hdl::model::proposed::Pruning {
+                        centres: ((img.width - 4) * (img.height - 4)) as u64,
+                        ..p
+                    }
+                })));
+            }
+            assert_eq!(
+                events,
+                export::model_events(arch, &frames, 1_000_000),
+                "{arch:?} {} x {}",
+                img.width,
+                img.height
+            );
+        }
+    }
+}
+
+#[test]
+fn quartus_files_evaluate_in_tclsh() {
+    let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/tcl/check_project.tcl");
+    for arch in Arch::ALL {
+        let dir = tempfile::tempdir().unwrap();
+        let d = dir.path().display().to_string();
+        let out = harris(&[
+            "export",
+            "--arch",
+            arch.name(),
+            "--width",
+            "37",
+            "--height",
+            "23",
+            "--clock-mhz",
+            "80",
+            "--out",
+            &d,
+        ]);
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let top = export::top_name(arch);
+        let v = std::fs::read_to_string(dir.path().join(format!("{top}.v"))).unwrap();
+        let ports = export::ports(&v, top);
+        let names: Vec<&str> = ports.iter().map(|p| p.name.as_str()).collect();
+        assert!(
+            names.starts_with(&[
+                "clock",
+                "reset",
+                "pixel",
+                "pixel_valid",
+                "sof",
+                "threshold",
+                "corner_valid"
+            ]),
+            "{names:?}"
+        );
+        assert_eq!(names.contains(&"stat_pruned"), arch != Arch::Conventional);
+        let bits: Vec<String> = ports.iter().flat_map(|p| p.bits()).collect();
+        let mut cmd = tool("tclsh");
+        cmd.arg(&script)
+            .arg(dir.path().join(format!("{top}.qsf")))
+            .arg(dir.path().join(format!("{top}.sdc")))
+            .arg(top)
+            .arg("12.5")
+            .args(&bits);
+        let log = run_ok(&mut cmd);
+        assert!(log.contains("OK: "), "{log}");
+        // Board mode: a complete pin map gives locations to every bit.
+        let pins = dir.path().join("board.toml");
+        let mut map = String::from("io_standard = \"3.3-V LVTTL\"\n[pins]\n");
+        for (i, b) in bits.iter().enumerate() {
+            map.push_str(&format!(
+                "\"{b}\" = \"PIN_{}{}\"\n",
+                ["A", "B", "C", "D"][i % 4],
+                i + 1
+            ));
+        }
+        std::fs::write(&pins, map).unwrap();
+        let board = dir.path().join("board");
+        let out = harris(&[
+            "export",
+            "--arch",
+            arch.name(),
+            "--width",
+            "37",
+            "--height",
+            "23",
+            "--pins",
+            &pins.display().to_string(),
+            "--out",
+            &board.display().to_string(),
+        ]);
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let qsf = std::fs::read_to_string(board.join(format!("{top}.qsf"))).unwrap();
+        assert!(
+            !qsf.contains("VIRTUAL_PIN")
+                && qsf.contains("set_location_assignment PIN_A1 -to clock")
+        );
+        let mut cmd = tool("tclsh");
+        cmd.arg(&script)
+            .arg(board.join(format!("{top}.qsf")))
+            .arg(board.join(format!("{top}.sdc")))
+            .arg(top)
+            .arg("15.385")
+            .args(&bits);
+        run_ok(&mut cmd);
+    }
+}
+
+fn assert_clean_failure(out: &Output, needle: &str) {
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success(), "should fail: {err}");
+    assert_eq!(err.lines().count(), 1, "one line: {err:?}");
+    assert!(err.contains(needle), "{err:?} should mention {needle:?}");
+    assert!(!err.contains("panicked"));
+}
+
+#[test]
+fn bad_export_options_get_one_line() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = |n: &str| dir.path().join(n).display().to_string();
+    assert_clean_failure(&harris(&["export", "--arch", "fancy"]), "possible values");
+    assert_clean_failure(
+        &harris(&["export", "--width", "2000", "--out", &d("a")]),
+        "at most 1024",
+    );
+    assert_clean_failure(
+        &harris(&["export", "--height", "5", "--out", &d("a")]),
+        "at least 7 x 7",
+    );
+    std::fs::write(d("missing.toml"), "[pins]\nclock = \"PIN_M9\"\n").unwrap();
+    assert_clean_failure(
+        &harris(&[
+            "export",
+            "--width",
+            "37",
+            "--height",
+            "23",
+            "--pins",
+            &d("missing.toml"),
+            "--out",
+            &d("b"),
+        ]),
+        "no location for reset",
+    );
+    std::fs::write(
+        d("unknown.toml"),
+        "[pins]\nclock = \"PIN_M9\"\nled = \"PIN_A1\"\n",
+    )
+    .unwrap();
+    assert_clean_failure(
+        &harris(&[
+            "export",
+            "--width",
+            "37",
+            "--height",
+            "23",
+            "--pins",
+            &d("unknown.toml"),
+            "--out",
+            &d("c"),
+        ]),
+        "'led' is not a port",
+    );
+    std::fs::write(d("broken.toml"), "[pins\n").unwrap();
+    assert_clean_failure(
+        &harris(&[
+            "export",
+            "--width",
+            "37",
+            "--height",
+            "23",
+            "--pins",
+            &d("broken.toml"),
+            "--out",
+            &d("c"),
+        ]),
+        "not a pin map",
+    );
+    std::fs::write(d("file"), "x").unwrap();
+    assert_clean_failure(
+        &harris(&[
+            "export",
+            "--width",
+            "37",
+            "--height",
+            "23",
+            "--out",
+            &d("file/sub"),
+        ]),
+        "cannot",
+    );
+    assert_clean_failure(
+        &harris(&[
+            "export",
+            "--clock-mhz=-3",
+            "--width",
+            "37",
+            "--height",
+            "23",
+            "--out",
+            &d("e"),
+        ]),
+        "clock",
+    );
+    // A file of the user's in the output folder is not replaced.
+    std::fs::create_dir_all(d("mine")).unwrap();
+    std::fs::write(d("mine/harris_conventional.v"), "my own work\n").unwrap();
+    assert_clean_failure(
+        &harris(&[
+            "export",
+            "--width",
+            "37",
+            "--height",
+            "23",
+            "--out",
+            &d("mine"),
+        ]),
+        "--force",
+    );
+    assert_eq!(
+        std::fs::read_to_string(d("mine/harris_conventional.v")).unwrap(),
+        "my own work\n"
+    );
+    // An earlier export is replaced.
+    assert!(
+        harris(&[
+            "export",
+            "--width",
+            "37",
+            "--height",
+            "23",
+            "--out",
+            &d("again")
+        ])
+        .status
+        .success()
+    );
+    assert!(
+        harris(&[
+            "export",
+            "--width",
+            "37",
+            "--height",
+            "23",
+            "--out",
+            &d("again")
+        ])
+        .status
+        .success()
+    );
+}
