@@ -5,6 +5,7 @@
 //! - [`top`]: the top levels composed from the stages.
 //! - [`sim`]: native simulation of a top level on whole frames.
 
+pub mod area;
 pub mod detect;
 pub mod export;
 pub mod fixtures;

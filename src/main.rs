@@ -28,6 +28,67 @@ enum Command {
     Detect(DetectArgs),
     /// Write the Verilog of a top level, its Quartus project and a testbench.
     Export(ExportArgs),
+    /// Synthesise with yosys for Cyclone V and report the area (Table III).
+    Area(AreaArgs),
+}
+
+#[derive(clap::Args)]
+struct AreaArgs {
+    /// Architecture.
+    #[arg(long, value_enum, default_value_t = Arch::Conventional, conflicts_with = "all")]
+    arch: Arch,
+    /// All three architectures.
+    #[arg(long)]
+    all: bool,
+    /// Frame width the hardware is built for.
+    #[arg(long, default_value_t = 640)]
+    width: usize,
+    /// Frame height the hardware is built for.
+    #[arg(long, default_value_t = 480)]
+    height: usize,
+    /// Print exactly one JSON object on stdout.
+    #[arg(long)]
+    json: bool,
+}
+
+fn area(args: &AreaArgs) -> Result<()> {
+    harris_hdl::params::check_frame_size(args.width, args.height).map_err(anyhow::Error::msg)?;
+    let archs: Vec<Arch> = if args.all {
+        Arch::ALL.to_vec()
+    } else {
+        vec![args.arch]
+    };
+    let bar = ProgressBar::new(archs.len() as u64).with_style(
+        ProgressStyle::with_template("yosys {bar:20} {pos}/{len} {msg}").expect("template"),
+    );
+    let mut results = Vec::new();
+    for a in archs {
+        bar.set_message(a.name());
+        results.push(harris_hdl::area::synthesise(a, args.width, args.height)?);
+        bar.inc(1);
+    }
+    bar.finish_and_clear();
+    if args.json {
+        println!("{}", serde_json::json!({ "results": results }));
+        return Ok(());
+    }
+    println!(
+        "yosys synth_intel_alm -family cyclonev, {} x {} frames:",
+        args.width, args.height
+    );
+    println!("| architecture | ALMs (estimate) | LUT cells | FFs | M10K | DSP blocks |");
+    println!("|---|---|---|---|---|---|");
+    for r in &results {
+        println!(
+            "| {} | {} | {} | {} | {} | {} |",
+            r.arch, r.alm_estimate, r.luts, r.ffs, r.m10k, r.dsp
+        );
+    }
+    println!(
+        "ALMs ~= max(ALUT6 + ceil((ALUT2..5 + ALUT_ARITH) / 2), ceil(FF / 4)), a lower bound:\n\
+         Quartus packs differently and is the authority."
+    );
+    Ok(())
 }
 
 #[derive(clap::Args)]
@@ -296,6 +357,7 @@ fn main() -> ExitCode {
     let result = match &cli.command {
         Command::Detect(args) => detect(args),
         Command::Export(args) => export(args),
+        Command::Area(args) => area(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -1,0 +1,59 @@
+//! `harris-hdl area`: yosys synthesis of every architecture for Cyclone V.
+
+use harris_hdl::area::parse_stat;
+use std::process::Command;
+
+#[test]
+fn alm_estimate_follows_the_packing_rule() {
+    let stat = "\
+   Number of cells:               3184
+     MISTRAL_ALUT2                 112
+     MISTRAL_ALUT3                 414
+     MISTRAL_ALUT4                 150
+     MISTRAL_ALUT5                 244
+     MISTRAL_ALUT6                  90
+     MISTRAL_ALUT_ARITH            495
+     MISTRAL_FF                   1554
+     MISTRAL_M10K                   12
+     MISTRAL_MUL18X18                3
+     MISTRAL_MUL9X9                  9
+";
+    let a = parse_stat("conventional", stat);
+    // 90 + ceil((112 + 414 + 150 + 244 + 495) / 2) = 798 > ceil(1554 / 4) = 389.
+    assert_eq!(a.alm_estimate, 798);
+    assert_eq!((a.luts, a.ffs, a.m10k), (1505, 1554, 12));
+    // Three 9x9 per DSP block, two 18x18: 3 + 2.
+    assert_eq!(a.dsp, 5);
+    let ff_bound = parse_stat("x", "     MISTRAL_ALUT6 1\n     MISTRAL_FF 9\n");
+    assert_eq!(ff_bound.alm_estimate, 3);
+}
+
+#[test]
+fn area_of_every_architecture_as_json() {
+    let out = Command::new(env!("CARGO_BIN_EXE_harris-hdl"))
+        .args(["area", "--all", "--json", "--width", "37", "--height", "23"])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert_eq!(text.trim_end().lines().count(), 1);
+    let v: serde_json::Value = serde_json::from_str(&text).unwrap();
+    let r = v["results"].as_array().unwrap();
+    let archs: Vec<&str> = r.iter().map(|x| x["arch"].as_str().unwrap()).collect();
+    assert_eq!(archs, ["conventional", "proposed", "proposed-exact"]);
+    for x in r {
+        // Row buffers became block RAM: 4 pixel rows and 2 score rows of 32 bits (4 M10K each).
+        assert_eq!(x["m10k"], 12, "{x}");
+        assert!(x["dsp"].as_u64().unwrap() >= 5, "{x}");
+        assert!(x["alm_estimate"].as_u64().unwrap() > 300, "{x}");
+        for key in ["luts", "ffs", "cells"] {
+            assert!(x.get(key).is_some());
+        }
+    }
+    // NCDZP and RPG cost logic.
+    assert!(r[1]["luts"].as_u64() > r[0]["luts"].as_u64());
+}
