@@ -90,7 +90,8 @@ fn check_ncdzp(frames: &[&Image], mode: Mode, reset_before: usize, gaps: f64, se
                 check_out(&uut, &mut expected, &mut checked);
             }
         }
-        for _ in 0..3 {
+        // Three register stages plus the row-end flush.
+        for _ in 0..5 {
             tick(&mut uut, tag(false, 0, 0), [(0, 0); 3], false);
             check_out(&uut, &mut expected, &mut checked);
         }

@@ -25,9 +25,11 @@
 //!   Gradient Computation) and `nc_out`, the NC flag of that slot's centre
 //!   (used by RPG); frame statistics `stat_*`, updated at each frame's last
 //!   centre and held.
-//! - Latency: 1 clock after the arrival that completes the decision: the
-//!   column of trigger `x` leaves with the arrival of `x+1` (paper) or `x+2`
-//!   (exact), or in the flush after the row's last pixel.
+//! - Latency: three register stages (column sums; `a'`, `c'` and `q`;
+//!   decision and output), so a column leaves 3 clocks after the arrival
+//!   that completes its decision: the column of trigger `x` leaves with the
+//!   arrival of `x+1` (paper) or `x+2` (exact), or in the flush after the
+//!   row's last pixel.
 
 use super::arith::Mul;
 use super::gradient::Grad;
@@ -67,6 +69,17 @@ pub struct Ncdzp {
     neg_iy: [Signal<Local, Grad>; 3],
     sum_x: Signal<Local, Bits<10>>,
     sum_y: Signal<Local, Bits<10>>,
+    /// Clock 1: the arriving column, its tag and its sums.
+    s1_ix: [DFF<Grad>; 3],
+    s1_iy: [DFF<Grad>; 3],
+    s1_tag: DFF<Tag>,
+    s1_sx: DFF<Bits<10>>,
+    s1_sy: DFF<Bits<10>>,
+    /// Clock 2: the column, its tag and its centre's q.
+    s2_ix: [DFF<Grad>; 3],
+    s2_iy: [DFF<Grad>; 3],
+    s2_tag: DFF<Tag>,
+    q2: DFF<Q>,
     /// Column sums of the previous two arrivals.
     sum_x_w: [DFF<Bits<10>>; 2],
     sum_y_w: [DFF<Bits<10>>; 2],
@@ -148,6 +161,15 @@ impl Ncdzp {
             neg_iy: Default::default(),
             sum_x: Default::default(),
             sum_y: Default::default(),
+            s1_ix: Default::default(),
+            s1_iy: Default::default(),
+            s1_tag: Default::default(),
+            s1_sx: Default::default(),
+            s1_sy: Default::default(),
+            s2_ix: Default::default(),
+            s2_iy: Default::default(),
+            s2_tag: Default::default(),
+            q2: Default::default(),
             sum_x_w: Default::default(),
             sum_y_w: Default::default(),
             a1: Default::default(),
@@ -210,6 +232,11 @@ impl Logic for Ncdzp {
         dff_setup!(
             self,
             clock,
+            s1_tag,
+            s1_sx,
+            s1_sy,
+            q2,
+            s2_tag,
             flush,
             out_tag,
             out_nc,
@@ -243,6 +270,10 @@ impl Logic for Ncdzp {
             self.buf_nc[i].d.next = self.buf_nc[i].q.val();
         }
         for k in 0..3 {
+            self.s1_ix[k].clock.next = self.clock.val();
+            self.s1_iy[k].clock.next = self.clock.val();
+            self.s2_ix[k].clock.next = self.clock.val();
+            self.s2_iy[k].clock.next = self.clock.val();
             self.out_ix[k].clock.next = self.clock.val();
             self.out_iy[k].clock.next = self.clock.val();
             self.out_ix[k].d.next = self.out_ix[k].q.val();
@@ -266,24 +297,47 @@ impl Logic for Ncdzp {
         self.sum_y.next = bit_cast::<10, 8>(self.abs_iy[0].val())
             + bit_cast::<10, 8>(self.abs_iy[1].val())
             + bit_cast::<10, 8>(self.abs_iy[2].val());
+        // Clock 1 registers the column with its sums.
+        self.s1_tag.d.next = self.tag_in.val();
+        self.s1_sx.d.next = self.sum_x.val();
+        self.s1_sy.d.next = self.sum_y.val();
+        for k in 0..3 {
+            self.s1_ix[k].d.next = self.ix[k].val();
+            self.s1_iy[k].d.next = self.iy[k].val();
+        }
+        // Clock 2: a', c' over the last three columns of the row, and q.
         self.a1.next = bit_cast::<12, 10>(self.sum_x_w[1].q.val())
             + bit_cast::<12, 10>(self.sum_x_w[0].q.val())
-            + bit_cast::<12, 10>(self.sum_x.val());
+            + bit_cast::<12, 10>(self.s1_sx.q.val());
         self.c1.next = bit_cast::<12, 10>(self.sum_y_w[1].q.val())
             + bit_cast::<12, 10>(self.sum_y_w[0].q.val())
-            + bit_cast::<12, 10>(self.sum_y.val());
+            + bit_cast::<12, 10>(self.s1_sy.q.val());
         self.mul_q.a.next = bit_cast::<13, 12>(self.a1.val());
         self.mul_q.b.next = bit_cast::<13, 12>(self.c1.val());
+        if self.s1_tag.q.val().get_bit(0) & (self.s1_tag.q.val().get_bits::<10>(1) >= self.c2.val())
+        {
+            self.sum_x_w[1].d.next = self.sum_x_w[0].q.val();
+            self.sum_y_w[1].d.next = self.sum_y_w[0].q.val();
+            self.sum_x_w[0].d.next = self.s1_sx.q.val();
+            self.sum_y_w[0].d.next = self.s1_sy.q.val();
+        }
+        self.q2.d.next = self.mul_q.p.val();
+        self.s2_tag.d.next = self.s1_tag.q.val();
+        for k in 0..3 {
+            self.s2_ix[k].d.next = self.s1_ix[k].q.val();
+            self.s2_iy[k].d.next = self.s1_iy[k].q.val();
+        }
+        // Clock 3: NC, zero propagation, the held columns, statistics.
         self.mul_t.a.next = bit_cast::<24, 23>(self.m_prev.q.val());
         self.mul_t.b.next = self.num.val();
         self.t.next = self.mul_t.p.val() >> self.shift.val();
-        self.centre.next = (self.tag_in.val().get_bits::<10>(1) >= self.c4.val())
-            & (self.tag_in.val().get_bits::<10>(11) >= self.c4.val());
+        self.centre.next = (self.s2_tag.q.val().get_bits::<10>(1) >= self.c4.val())
+            & (self.s2_tag.q.val().get_bits::<10>(11) >= self.c4.val());
         self.nc_cur.next =
-            !self.centre.val() | (bit_cast::<32, 23>(self.mul_q.p.val()) <= self.t.val());
+            !self.centre.val() | (bit_cast::<32, 23>(self.q2.q.val()) <= self.t.val());
         // An arrival step: a pixel that starts a column of some centre (x >= 2).
-        self.arrival.next = self.tag_in.val().get_bit(0)
-            & (self.tag_in.val().get_bits::<10>(1) >= self.c2.val())
+        self.arrival.next = self.s2_tag.q.val().get_bit(0)
+            & (self.s2_tag.q.val().get_bits::<10>(1) >= self.c2.val())
             & (self.flush.q.val() == self.zero2.val());
         self.step.next = self.arrival.val() | (self.flush.q.val() != self.zero2.val());
         if !self.arrival.val() {
@@ -294,9 +348,9 @@ impl Logic for Ncdzp {
         self.emit.next = self.step.val() & !self.arrival.val();
         if self.arrival.val() {
             if self.exact.val() {
-                self.emit.next = self.tag_in.val().get_bits::<10>(1) >= self.c4.val();
+                self.emit.next = self.s2_tag.q.val().get_bits::<10>(1) >= self.c4.val();
             } else {
-                self.emit.next = self.tag_in.val().get_bits::<10>(1) >= self.c3.val();
+                self.emit.next = self.s2_tag.q.val().get_bits::<10>(1) >= self.c3.val();
             }
         }
         self.out_tag.d.next = self.none.val();
@@ -342,43 +396,37 @@ impl Logic for Ncdzp {
             self.buf_iy2[1].d.next = self.buf_iy2[0].q.val();
             self.buf_tag[1].d.next = self.buf_tag[0].q.val();
             self.buf_nc[1].d.next = self.buf_nc[0].q.val();
-            self.buf_ix0[0].d.next = self.ix[0].val();
-            self.buf_ix1[0].d.next = self.ix[1].val();
-            self.buf_ix2[0].d.next = self.ix[2].val();
-            self.buf_iy0[0].d.next = self.iy[0].val();
-            self.buf_iy1[0].d.next = self.iy[1].val();
-            self.buf_iy2[0].d.next = self.iy[2].val();
-            self.buf_tag[0].d.next = self.tag_in.val();
+            self.buf_ix0[0].d.next = self.s2_ix[0].q.val();
+            self.buf_ix1[0].d.next = self.s2_ix[1].q.val();
+            self.buf_ix2[0].d.next = self.s2_ix[2].q.val();
+            self.buf_iy0[0].d.next = self.s2_iy[0].q.val();
+            self.buf_iy1[0].d.next = self.s2_iy[1].q.val();
+            self.buf_iy2[0].d.next = self.s2_iy[2].q.val();
+            self.buf_tag[0].d.next = self.s2_tag.q.val();
             if !self.arrival.val() {
                 self.buf_tag[0].d.next = self.none.val();
             }
             self.buf_nc[0].d.next = self.nc_cur.val();
         }
-        if self.arrival.val() {
-            self.sum_x_w[1].d.next = self.sum_x_w[0].q.val();
-            self.sum_y_w[1].d.next = self.sum_y_w[0].q.val();
-            self.sum_x_w[0].d.next = self.sum_x.val();
-            self.sum_y_w[0].d.next = self.sum_y.val();
-        }
         // The row's last pixel starts the flush.
         if self.flush.q.val() != self.zero2.val() {
             self.flush.d.next = self.flush.q.val() - self.one2.val();
         }
-        if self.arrival.val() & (self.tag_in.val().get_bits::<10>(1) == self.last_x.val()) {
+        if self.arrival.val() & (self.s2_tag.q.val().get_bits::<10>(1) == self.last_x.val()) {
             self.flush.d.next = self.flush_len.val();
         }
         // Frame statistics: maximum q and pruned count over the centres.
         self.m_next.next = self.m_cur.q.val();
-        if self.mul_q.p.val() > self.m_cur.q.val() {
-            self.m_next.next = self.mul_q.p.val();
+        if self.q2.q.val() > self.m_cur.q.val() {
+            self.m_next.next = self.q2.q.val();
         }
         self.count_next.next = self.count.q.val();
         if self.nc_cur.val() {
             self.count_next.next = self.count.q.val() + self.one_count.val();
         }
-        if self.tag_in.val() == self.first.val() {
+        if self.s2_tag.q.val() == self.first.val() {
             // The frame's first centre restarts both.
-            self.m_next.next = self.mul_q.p.val();
+            self.m_next.next = self.q2.q.val();
             self.count_next.next = self.zero_count.val();
             if self.nc_cur.val() {
                 self.count_next.next = self.one_count.val();
@@ -387,7 +435,7 @@ impl Logic for Ncdzp {
         if self.arrival.val() & self.centre.val() {
             self.m_cur.d.next = self.m_next.val();
             self.count.d.next = self.count_next.val();
-            if self.tag_in.val() == self.last.val() {
+            if self.s2_tag.q.val() == self.last.val() {
                 self.m_prev.d.next = self.m_next.val();
                 self.stat_max_r.d.next = self.m_next.val();
                 self.stat_pruned_r.d.next = self.count_next.val();
@@ -406,6 +454,8 @@ impl Logic for Ncdzp {
             for i in 0..2 {
                 self.buf_tag[i].d.next = self.none.val();
             }
+            self.s1_tag.d.next = self.none.val();
+            self.s2_tag.d.next = self.none.val();
         }
         for k in 0..3 {
             self.ix_out[k].next = self.out_ix[k].q.val();
