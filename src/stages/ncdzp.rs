@@ -88,6 +88,7 @@ pub struct Ncdzp {
     mul_q: Mul<{ ABSSUM_BITS + 1 }, { ABSSUM_BITS + 1 }, Q_BITS, 0>,
     mul_t: Mul<{ Q_BITS + 1 }, { FRAC_NUM_BITS + 1 }, PRUNE_T_BITS, 0>,
     t: Signal<Local, PruneT>,
+    t_r: DFF<PruneT>,
     /// This clock moves the column buffer: an arrival at x >= 2 or a flush.
     step: Signal<Local, bool>,
     arrival: Signal<Local, bool>,
@@ -177,6 +178,7 @@ impl Ncdzp {
             mul_q: Default::default(),
             mul_t: Default::default(),
             t: Default::default(),
+            t_r: Default::default(),
             step: Default::default(),
             arrival: Default::default(),
             centre: Default::default(),
@@ -237,6 +239,7 @@ impl Logic for Ncdzp {
             s1_sy,
             q2,
             s2_tag,
+            t_r,
             flush,
             out_tag,
             out_nc,
@@ -330,7 +333,10 @@ impl Logic for Ncdzp {
         // Clock 3: NC, zero propagation, the held columns, statistics.
         self.mul_t.a.next = bit_cast::<24, 23>(self.m_prev.q.val());
         self.mul_t.b.next = self.num.val();
-        self.t.next = self.mul_t.p.val() >> self.shift.val();
+        // t changes only when a frame ends; registered, it is ready long
+        // before the next frame's first centre.
+        self.t_r.d.next = self.mul_t.p.val() >> self.shift.val();
+        self.t.next = self.t_r.q.val();
         self.centre.next = (self.s2_tag.q.val().get_bits::<10>(1) >= self.c4.val())
             & (self.s2_tag.q.val().get_bits::<10>(11) >= self.c4.val());
         self.nc_cur.next =
@@ -451,6 +457,7 @@ impl Logic for Ncdzp {
             self.stat_pruned_r.d.next = self.zero_count.val();
             self.stat_max_r.d.next = self.zero_q.val();
             self.stat_t_r.d.next = self.zero_t.val();
+            self.t_r.d.next = self.zero_t.val();
             for i in 0..2 {
                 self.buf_tag[i].d.next = self.none.val();
             }
