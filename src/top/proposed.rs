@@ -14,7 +14,7 @@
 //! frame finishes: `stat_pruned` (20 bits, NC centres), `stat_frame_max`
 //! (23 bits, maximum `q`), `stat_prune_threshold` (32 bits, the `t` used).
 //!
-//! Latency: NCDZP passes a column on one clock after the arrival of the
+//! Latency: NCDZP passes a column on three clocks after the arrival of the
 //! column one (paper) or two (exact) pixels later, or in the flush after the
 //! row's last pixel; from there on the conventional latencies apply. Every
 //! decision still comes out without any pixel of the next row or frame.
