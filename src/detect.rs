@@ -1,7 +1,7 @@
 //! One image through one architecture on one engine: what `detect` runs.
 
-use crate::model::proposed::{self, Fraction, Mode, Pruning};
-use crate::model::{self, Corner, Image};
+use crate::model::proposed::{Fraction, Mode, Pruning};
+use crate::model::{Corner, Image, fast};
 use crate::sim;
 use crate::top::{HarrisConventional, HarrisProposed};
 use anyhow::Result;
@@ -84,15 +84,16 @@ pub fn detect(
     let frames = vec![img; n];
     let fraction = Fraction::default();
     let mut results = match (engine, arch.mode()) {
+        // The fast model, proven equal to the reference model in tests.
         (Engine::Model, None) => vec![Detection {
-            corners: model::detect(img, t),
+            corners: fast::detect(img, t),
             pruning: None,
         }],
-        (Engine::Model, Some(mode)) => proposed::detect_stream(&frames, t, mode, fraction)
+        (Engine::Model, Some(mode)) => fast::detect_stream(&frames, t, mode, fraction)
             .into_iter()
             .map(|f| Detection {
                 corners: f.corners,
-                pruning: Some(f.pruning),
+                pruning: f.pruning,
             })
             .collect(),
         (Engine::Verilator, mode) => {

@@ -11,6 +11,7 @@
 //! suppression at `3 <= x <= W-4, 3 <= y <= H-4`. Frame-level arrays hold 0
 //! outside their domain.
 
+pub mod fast;
 pub mod proposed;
 
 use crate::params::{GAUSS, GAUSS_SHIFT, K_SHIFT, check_frame_size};
