@@ -99,7 +99,7 @@ pub fn detect(
         (Engine::Verilator, mode) => {
             let binary = crate::verilator::build(arch, img.width, img.height)?;
             let inputs = sim::frame_inputs(&frames, t, || false);
-            let (results, _) =
+            let (results, _, _) =
                 crate::verilator::run(&binary, &inputs, t, sim::DRAIN_CLOCKS, mode.is_some())?;
             let centres = ((img.width - 4) * (img.height - 4)) as u64;
             results

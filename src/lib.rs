@@ -6,6 +6,7 @@
 //! - [`sim`]: native simulation of a top level on whole frames.
 
 pub mod area;
+pub mod bench;
 pub mod detect;
 pub mod export;
 pub mod fixtures;

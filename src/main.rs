@@ -30,6 +30,89 @@ enum Command {
     Export(ExportArgs),
     /// Synthesise with yosys for Cyclone V and report the area (Table III).
     Area(AreaArgs),
+    /// Measure the speed of an engine.
+    Bench(BenchArgs),
+}
+
+#[derive(clap::Args)]
+struct BenchArgs {
+    /// Engine to measure.
+    #[arg(long, value_enum, default_value_t = Engine::Model)]
+    engine: Engine,
+    /// Architecture.
+    #[arg(long, value_enum, default_value_t = Arch::Conventional, conflicts_with = "all")]
+    arch: Arch,
+    /// All three architectures.
+    #[arg(long)]
+    all: bool,
+    /// Frame size, WIDTHxHEIGHT.
+    #[arg(long, default_value = "640x480", value_parser = parse_size)]
+    size: (usize, usize),
+    /// Frames per run [default: 50 model, 1 rtl, 10 verilator].
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=100000))]
+    frames: Option<u32>,
+    /// Threshold T.
+    #[arg(long, default_value_t = 1_000_000)]
+    threshold: u32,
+    /// Print one JSON object per run.
+    #[arg(long)]
+    json: bool,
+    /// Also write the benchmark image (the bundled camera, resized) as PNG.
+    #[arg(long, value_name = "OUT.png")]
+    save_image: Option<PathBuf>,
+}
+
+fn parse_size(s: &str) -> Result<(usize, usize), String> {
+    let (w, h) = s.split_once('x').ok_or_else(|| format!("'{s}' is not WIDTHxHEIGHT"))?;
+    let w: usize = w.parse().map_err(|_| format!("'{s}' is not WIDTHxHEIGHT"))?;
+    let h: usize = h.parse().map_err(|_| format!("'{s}' is not WIDTHxHEIGHT"))?;
+    harris_hdl::params::check_frame_size(w, h)?;
+    Ok((w, h))
+}
+
+fn bench(args: &BenchArgs) -> Result<()> {
+    let (w, h) = args.size;
+    let img = harris_hdl::bench::bench_image(w, h)?;
+    if let Some(out) = &args.save_image {
+        let png = image::GrayImage::from_raw(w as u32, h as u32, img.pixels.clone()).expect("size");
+        let mut bytes = Vec::new();
+        png.write_to(&mut std::io::Cursor::new(&mut bytes), image::ImageFormat::Png)?;
+        io::write_new(out, &bytes, true)?;
+    }
+    let frames = args.frames.map_or(harris_hdl::bench::default_frames(args.engine), |f| f as usize);
+    let archs: Vec<Arch> = if args.all { Arch::ALL.to_vec() } else { vec![args.arch] };
+    for arch in archs {
+        let clocks = (w * h * frames) as u64;
+        let bar = if args.engine == Engine::Rtl {
+            ProgressBar::new(clocks).with_style(
+                ProgressStyle::with_template("rtl {bar:40} {pos}/{len} clocks, {per_sec}").expect("template"),
+            )
+        } else {
+            ProgressBar::hidden()
+        };
+        let r = harris_hdl::bench::bench(args.engine, arch, &img, frames, args.threshold, &mut |c| {
+            bar.set_position(c.min(clocks))
+        })?;
+        bar.finish_and_clear();
+        if args.json {
+            println!("{}", serde_json::to_string(&r)?);
+        } else {
+            let clocks = r.clocks_per_s.map_or(String::new(), |c| format!(", {:.0} clocks/s", c));
+            println!(
+                "{} {} {}x{}: {} frames in {:.3} s: {:.1} frames/s, {:.1} Mpixel/s{}",
+                r.engine,
+                r.arch,
+                r.width,
+                r.height,
+                r.frames,
+                r.seconds,
+                r.frames as f64 / r.seconds,
+                r.mpix_per_s,
+                clocks
+            );
+        }
+    }
+    Ok(())
 }
 
 #[derive(clap::Args)]
@@ -358,6 +441,7 @@ fn main() -> ExitCode {
         Command::Detect(args) => detect(args),
         Command::Export(args) => export(args),
         Command::Area(args) => area(args),
+        Command::Bench(args) => bench(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

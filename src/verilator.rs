@@ -88,14 +88,15 @@ pub fn build(arch: Arch, width: usize, height: usize) -> Result<PathBuf> {
 }
 
 /// Runs `inputs` (one per clock, constant threshold `t`) through the
-/// Verilator model and returns the finished frames.
+/// Verilator model and returns the finished frames, the clocks run and the
+/// seconds the clock loop took.
 pub fn run(
     binary: &Path,
     inputs: &[StreamIn],
     t: u32,
     drain: usize,
     stats: bool,
-) -> Result<(Vec<FrameResult>, u64)> {
+) -> Result<(Vec<FrameResult>, u64, f64)> {
     let dir = tempfile_dir()?;
     let stim = dir.join("stimulus.hex");
     std::fs::write(&stim, stimulus_hex(inputs))?;
@@ -128,10 +129,10 @@ fn tempfile_dir() -> Result<PathBuf> {
     Ok(dir)
 }
 
-fn parse_events(text: &str, stats: bool) -> Result<(Vec<FrameResult>, u64)> {
+fn parse_events(text: &str, stats: bool) -> Result<(Vec<FrameResult>, u64, f64)> {
     let mut frames = Vec::new();
     let mut corners = Vec::new();
-    let mut clocks = 0;
+    let (mut clocks, mut seconds) = (0, 0.0);
     for line in text.lines() {
         let f: Vec<&str> = line.split_whitespace().collect();
         let n = |i: usize| -> Result<u64> {
@@ -159,8 +160,11 @@ fn parse_events(text: &str, stats: bool) -> Result<(Vec<FrameResult>, u64)> {
                 },
             }),
             Some(&"clocks") => clocks = n(1)?,
+            Some(&"seconds") => {
+                seconds = f.get(1).and_then(|s| s.parse().ok()).with_context(|| format!("bad harness line {line:?}"))?
+            }
             _ => bail!("bad harness line {line:?}"),
         }
     }
-    Ok((frames, clocks))
+    Ok((frames, clocks, seconds))
 }

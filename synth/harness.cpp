@@ -5,9 +5,11 @@
 // usage: sim STIMULUS.hex THRESHOLD DRAIN
 //   STIMULUS.hex: one line per clock, {reset, sof, pixel_valid, pixel} in
 //   hex (`//` lines ignored), as `harris-hdl export` writes it.
-// output, one line per event:  C x y score  |  F pruned frame_max t
+// output, one line per event:  C x y score  |  F pruned frame_max t,
+// then `clocks N` and `seconds S` (the clock loop alone).
 #include TOP_HEADER
 #include "verilated.h"
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -40,6 +42,7 @@ int main(int argc, char** argv) {
     top.eval();
     static char out[1 << 16];
     std::setvbuf(stdout, out, _IOFBF, sizeof out);
+    const auto start = std::chrono::steady_clock::now();
     for (size_t i = 0; i < stim.size() + drain; ++i) {
         const unsigned w = i < stim.size() ? stim[i] : 0;
         top.clock = 0;
@@ -62,7 +65,9 @@ int main(int argc, char** argv) {
 #endif
         }
     }
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::printf("clocks %zu\n", stim.size() + drain);
+    std::printf("seconds %.6f\n", seconds);
     top.final();
     return 0;
 }

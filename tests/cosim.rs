@@ -130,7 +130,7 @@ fn verilator_matches_the_model_with_gaps_and_two_frames() {
             let binary = harris_hdl::verilator::build(arch, img.width, img.height).unwrap();
             let frames: Vec<&Image> = vec![img, img];
             let inputs = export::stream_inputs(&frames, 1_000_000, 0.25, 7);
-            let (got, clocks) = harris_hdl::verilator::run(
+            let (got, clocks, _) = harris_hdl::verilator::run(
                 &binary,
                 &inputs,
                 1_000_000,
