@@ -27,7 +27,12 @@ pub struct BenchResult {
 /// The bundled camera image resized to `width x height` (triangle filter).
 pub fn bench_image(width: usize, height: usize) -> Result<Image> {
     let src = image::load_from_memory(include_bytes!("../fixtures/camera-160x120.png"))?.to_luma8();
-    let img = image::imageops::resize(&src, width as u32, height as u32, image::imageops::FilterType::Triangle);
+    let img = image::imageops::resize(
+        &src,
+        width as u32,
+        height as u32,
+        image::imageops::FilterType::Triangle,
+    );
     Image::new(width, height, img.into_raw()).map_err(anyhow::Error::msg)
 }
 
@@ -40,7 +45,12 @@ pub fn default_frames(engine: Engine) -> usize {
     }
 }
 
-fn run_rtl<T: StreamTop>(uut: T, frames: &[&Image], t: u32, progress: &mut dyn FnMut(u64)) -> (f64, u64) {
+fn run_rtl<T: StreamTop>(
+    uut: T,
+    frames: &[&Image],
+    t: u32,
+    progress: &mut dyn FnMut(u64),
+) -> (f64, u64) {
     let inputs = sim::frame_inputs(frames, t, || false);
     let mut driver = Driver::new(uut);
     let start = Instant::now();
@@ -70,7 +80,11 @@ pub fn bench(
             let mut m_prev = 0;
             let start = Instant::now();
             for _ in 0..frames {
-                let prune = arch.mode().map(|mode| fast::Prune { mode, fraction: Fraction::default(), m_prev });
+                let prune = arch.mode().map(|mode| fast::Prune {
+                    mode,
+                    fraction: Fraction::default(),
+                    m_prev,
+                });
                 let f = std::hint::black_box(fast::detect_frame(img, t, prune, &mut ws));
                 m_prev = f.pruning.map_or(0, |p| p.frame_max);
             }
@@ -78,9 +92,15 @@ pub fn bench(
         }
         Engine::Rtl => {
             let (s, c) = match arch.mode() {
-                None => run_rtl(HarrisConventional::new(w, h).map_err(anyhow::Error::msg)?, &list, t, progress),
+                None => run_rtl(
+                    HarrisConventional::new(w, h).map_err(anyhow::Error::msg)?,
+                    &list,
+                    t,
+                    progress,
+                ),
                 Some(mode) => run_rtl(
-                    HarrisProposed::new(w, h, mode, Fraction::default()).map_err(anyhow::Error::msg)?,
+                    HarrisProposed::new(w, h, mode, Fraction::default())
+                        .map_err(anyhow::Error::msg)?,
                     &list,
                     t,
                     progress,
@@ -91,7 +111,13 @@ pub fn bench(
         Engine::Verilator => {
             let binary = crate::verilator::build(arch, w, h)?;
             let inputs = sim::frame_inputs(&list, t, || false);
-            let (_, c, s) = crate::verilator::run(&binary, &inputs, t, sim::DRAIN_CLOCKS, arch.mode().is_some())?;
+            let (_, c, s) = crate::verilator::run(
+                &binary,
+                &inputs,
+                t,
+                sim::DRAIN_CLOCKS,
+                arch.mode().is_some(),
+            )?;
             (s, Some(c))
         }
     };

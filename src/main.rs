@@ -63,9 +63,15 @@ struct BenchArgs {
 }
 
 fn parse_size(s: &str) -> Result<(usize, usize), String> {
-    let (w, h) = s.split_once('x').ok_or_else(|| format!("'{s}' is not WIDTHxHEIGHT"))?;
-    let w: usize = w.parse().map_err(|_| format!("'{s}' is not WIDTHxHEIGHT"))?;
-    let h: usize = h.parse().map_err(|_| format!("'{s}' is not WIDTHxHEIGHT"))?;
+    let (w, h) = s
+        .split_once('x')
+        .ok_or_else(|| format!("'{s}' is not WIDTHxHEIGHT"))?;
+    let w: usize = w
+        .parse()
+        .map_err(|_| format!("'{s}' is not WIDTHxHEIGHT"))?;
+    let h: usize = h
+        .parse()
+        .map_err(|_| format!("'{s}' is not WIDTHxHEIGHT"))?;
     harris_hdl::params::check_frame_size(w, h)?;
     Ok((w, h))
 }
@@ -76,28 +82,43 @@ fn bench(args: &BenchArgs) -> Result<()> {
     if let Some(out) = &args.save_image {
         let png = image::GrayImage::from_raw(w as u32, h as u32, img.pixels.clone()).expect("size");
         let mut bytes = Vec::new();
-        png.write_to(&mut std::io::Cursor::new(&mut bytes), image::ImageFormat::Png)?;
+        png.write_to(
+            &mut std::io::Cursor::new(&mut bytes),
+            image::ImageFormat::Png,
+        )?;
         io::write_new(out, &bytes, true)?;
     }
-    let frames = args.frames.map_or(harris_hdl::bench::default_frames(args.engine), |f| f as usize);
-    let archs: Vec<Arch> = if args.all { Arch::ALL.to_vec() } else { vec![args.arch] };
+    let frames = args
+        .frames
+        .map_or(harris_hdl::bench::default_frames(args.engine), |f| {
+            f as usize
+        });
+    let archs: Vec<Arch> = if args.all {
+        Arch::ALL.to_vec()
+    } else {
+        vec![args.arch]
+    };
     for arch in archs {
         let clocks = (w * h * frames) as u64;
         let bar = if args.engine == Engine::Rtl {
             ProgressBar::new(clocks).with_style(
-                ProgressStyle::with_template("rtl {bar:40} {pos}/{len} clocks, {per_sec}").expect("template"),
+                ProgressStyle::with_template("rtl {bar:40} {pos}/{len} clocks, {per_sec}")
+                    .expect("template"),
             )
         } else {
             ProgressBar::hidden()
         };
-        let r = harris_hdl::bench::bench(args.engine, arch, &img, frames, args.threshold, &mut |c| {
-            bar.set_position(c.min(clocks))
-        })?;
+        let r =
+            harris_hdl::bench::bench(args.engine, arch, &img, frames, args.threshold, &mut |c| {
+                bar.set_position(c.min(clocks))
+            })?;
         bar.finish_and_clear();
         if args.json {
             println!("{}", serde_json::to_string(&r)?);
         } else {
-            let clocks = r.clocks_per_s.map_or(String::new(), |c| format!(", {:.0} clocks/s", c));
+            let clocks = r
+                .clocks_per_s
+                .map_or(String::new(), |c| format!(", {:.0} clocks/s", c));
             println!(
                 "{} {} {}x{}: {} frames in {:.3} s: {:.1} frames/s, {:.1} Mpixel/s{}",
                 r.engine,

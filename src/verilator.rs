@@ -161,7 +161,10 @@ fn parse_events(text: &str, stats: bool) -> Result<(Vec<FrameResult>, u64, f64)>
             }),
             Some(&"clocks") => clocks = n(1)?,
             Some(&"seconds") => {
-                seconds = f.get(1).and_then(|s| s.parse().ok()).with_context(|| format!("bad harness line {line:?}"))?
+                seconds = f
+                    .get(1)
+                    .and_then(|s| s.parse().ok())
+                    .with_context(|| format!("bad harness line {line:?}"))?
             }
             _ => bail!("bad harness line {line:?}"),
         }
