@@ -8,6 +8,7 @@
 pub mod area;
 pub mod bench;
 pub mod detect;
+pub mod eval;
 pub mod export;
 pub mod fixtures;
 pub mod io;

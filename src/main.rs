@@ -32,6 +32,115 @@ enum Command {
     Area(AreaArgs),
     /// Measure the speed of an engine.
     Bench(BenchArgs),
+    /// Repeatability and pruning on the Oxford sets (Tables I and II).
+    Eval(EvalArgs),
+}
+
+#[derive(clap::Args)]
+struct EvalArgs {
+    /// Folder with one subfolder per set (img1..img6, H1to2p..H1to6p).
+    #[arg(long, value_name = "DIR")]
+    dataset: PathBuf,
+    /// Sets to evaluate, comma-separated.
+    #[arg(long, default_value = "bikes,leuven,trees,ubc", value_delimiter = ',')]
+    sets: Vec<String>,
+    /// Size the images are resized to (triangle filter), WIDTHxHEIGHT or
+    /// `native`.
+    #[arg(long, default_value = "640x480")]
+    size: String,
+    /// One absolute threshold T for every image.
+    #[arg(long)]
+    threshold: Option<u32>,
+    /// T = F times each image's maximum R. Without either option both
+    /// policies are reported (T = 1000000 and F = 0.01).
+    #[arg(long, value_name = "F")]
+    relative_threshold: Option<f64>,
+    /// Match tolerance in pixels.
+    #[arg(long, default_value_t = 2.5)]
+    epsilon: f64,
+    /// Print exactly one JSON object on stdout.
+    #[arg(long)]
+    json: bool,
+}
+
+fn eval(args: &EvalArgs) -> Result<()> {
+    use harris_hdl::eval::{self as ev, Policy};
+    let size = if args.size == "native" {
+        None
+    } else {
+        Some(parse_size(&args.size).map_err(anyhow::Error::msg)?)
+    };
+    if let Some(f) = args.relative_threshold {
+        if !(0.0..=1.0).contains(&f) {
+            bail!("--relative-threshold {f} is not a fraction in 0 ..= 1");
+        }
+    }
+    if !(args.epsilon > 0.0) {
+        bail!("--epsilon {} is not a positive distance", args.epsilon);
+    }
+    let mut policies = Vec::new();
+    if let Some(t) = args.threshold {
+        policies.push(Policy::Absolute(t));
+    }
+    if let Some(f) = args.relative_threshold {
+        policies.push(Policy::Relative(f));
+    }
+    if policies.is_empty() {
+        policies = vec![Policy::Absolute(1_000_000), Policy::Relative(0.01)];
+    }
+    let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let bar = ProgressBar::new((args.sets.len() * policies.len()) as u64).with_style(
+        ProgressStyle::with_template("eval {bar:30} {pos}/{len} {msg}").expect("template"),
+    );
+    let mut results = Vec::new();
+    for name in &args.sets {
+        bar.set_message(name.clone());
+        let set = ev::load_set(&args.dataset, name, size)
+            .map_err(|e| anyhow::anyhow!("set {name}: {e:#}"))?;
+        for &p in &policies {
+            results.push(ev::evaluate(&set, p, args.epsilon, threads));
+            bar.inc(1);
+        }
+    }
+    bar.finish_and_clear();
+    if args.json {
+        println!(
+            "{}",
+            serde_json::json!({ "epsilon": args.epsilon, "size": args.size, "results": results })
+        );
+        return Ok(());
+    }
+    for &p in &policies {
+        let label = match p {
+            Policy::Absolute(t) => format!("T = {t} for every image"),
+            Policy::Relative(f) => format!("T = {f} x the image's maximum R"),
+        };
+        println!(
+            "Table I, {label}, epsilon = {} px, size {}:",
+            args.epsilon, args.size
+        );
+        println!(
+            "| set | corners img1 conv / prop / exact | proposed |dr| max / min / avg | exact |dr| max / min / avg |"
+        );
+        println!("|---|---|---|---|");
+        for r in results.iter().filter(|r| r.policy == p) {
+            let [c, pr, ex] = r.corners_img1;
+            let [a, b, m] = r.delta_proposed;
+            let [d, e, f] = r.delta_exact;
+            println!(
+                "| {} | {c} / {pr} / {ex} | {a:.5} / {b:.5} / {m:.5} | {d:.5} / {e:.5} / {f:.5} |",
+                r.set
+            );
+        }
+        println!();
+    }
+    println!("Table II, pruned centres of img1 (proposed, steady state):");
+    println!("| set | pruned |");
+    println!("|---|---|");
+    for r in results.iter().filter(|r| r.policy == policies[0]) {
+        println!("| {} | {:.2} % |", r.set, r.pruned_percent);
+    }
+    Ok(())
 }
 
 #[derive(clap::Args)]
@@ -463,6 +572,7 @@ fn main() -> ExitCode {
         Command::Export(args) => export(args),
         Command::Area(args) => area(args),
         Command::Bench(args) => bench(args),
+        Command::Eval(args) => eval(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -1,0 +1,253 @@
+//! Repeatability, homographies and `harris-hdl eval`, against values worked
+//! out by hand.
+
+use harris_hdl::eval::{Homography, repeatability};
+use harris_hdl::model::Corner;
+use std::process::Command;
+
+fn c(x: usize, y: usize) -> Corner {
+    Corner { x, y, score: 1 }
+}
+
+#[test]
+fn repeatability_by_hand() {
+    let size = (64, 48);
+    // A shift of 2 columns: (10,10) -> (12,10) matches (12,10) at 0 px,
+    // (20,20) -> (22,20) matches (20,21) at sqrt(5) = 2.24 px < 2.5,
+    // (30,30) -> (32,30) matches nothing; (50,40) maps back to (48,40).
+    let h = Homography([[1.0, 0.0, 2.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]);
+    let a = [c(10, 10), c(20, 20), c(30, 30)];
+    let b = [c(12, 10), c(20, 21), c(50, 40)];
+    let r = repeatability(&a, size, &b, size, &h, 2.5);
+    assert_eq!((r.n1, r.n_n, r.repeated), (3, 3, 2));
+    assert!((r.r - 2.0 / 3.0).abs() < 1e-12);
+    // One-to-one: two corners near one are one match.
+    let r = repeatability(&[c(10, 10), c(11, 10)], size, &[c(12, 10)], size, &h, 2.5);
+    assert_eq!((r.n1, r.n_n, r.repeated), (2, 1, 1));
+    assert_eq!(r.r, 1.0);
+    // Greedy nearest first: (11,10)->(13,10) takes (13,10) at 0 px; (10,10)->(12,10) is left with nothing.
+    let r = repeatability(&[c(10, 10), c(11, 10)], size, &[c(13, 10)], size, &h, 2.5);
+    assert_eq!(r.repeated, 1);
+    // Corners mapped outside the other image's decision domain are not counted.
+    let r = repeatability(&[c(59, 10)], size, &[], size, &h, 2.5);
+    assert_eq!((r.n1, r.n_n, r.r), (0, 0, 0.0));
+    // Identity: the same corners repeat fully.
+    let same = [c(5, 5), c(30, 20), c(40, 40)];
+    let r = repeatability(&same, size, &same, size, &Homography::identity(), 2.5);
+    assert_eq!((r.repeated, r.r), (3, 1.0));
+}
+
+#[test]
+fn rotation_and_negated_matrices() {
+    // 90 degrees about (20, 20): (x, y) -> (40 - y, x).
+    let h = Homography([[0.0, -1.0, 40.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]]);
+    let (x, y) = h.map(10.0, 15.0).unwrap();
+    assert!((x - 25.0).abs() < 1e-12 && (y - 10.0).abs() < 1e-12);
+    let a = [c(10, 15), c(30, 20)];
+    let b = [c(25, 10), c(20, 30)];
+    let r = repeatability(&a, (48, 48), &b, (48, 48), &h, 2.5);
+    assert_eq!((r.repeated, r.r), (2, 1.0));
+    // A negated matrix (w < 0, as leuven H1to5p) maps the same points.
+    let neg = Homography(h.0.map(|row| row.map(|v| -v)));
+    assert_eq!(neg.map(10.0, 15.0), h.map(10.0, 15.0));
+    let inv = h.inverse().mul(&h);
+    for (i, row) in inv.0.iter().enumerate() {
+        for (j, v) in row.iter().enumerate() {
+            assert!((v - f64::from(u8::from(i == j))).abs() < 1e-12);
+        }
+    }
+}
+
+#[test]
+fn homographies_follow_the_resize() {
+    // Pixel centres: x' = (x + 0.5) * s - 0.5. Halving: 0.5 -> 0, 1.5 -> 0.5.
+    let s = Homography::scaling((100, 80), (50, 40));
+    assert_eq!(s.map(0.5, 1.5), Some((0.0, 0.5)));
+    // A shift by 10 px in the originals is a shift by 5 px after halving both.
+    let h = Homography([[1.0, 0.0, 10.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]);
+    let a = h.adapted((100, 80), (50, 40), (100, 80), (50, 40));
+    let (x, y) = a.map(7.0, 3.0).unwrap();
+    assert!(
+        (x - 12.0).abs() < 1e-12 && (y - 3.0).abs() < 1e-12,
+        "({x}, {y})"
+    );
+}
+
+#[test]
+fn homography_files_in_every_style_of_the_dataset() {
+    let trees = "0.9912089374539974  0.04561277689934186  16.430575146746467  \n-0.047962294548037  0.9957951079956443  17.73539383094122  \n-8.73992330142086E-6  1.1499680166976166E-6  1.0  \n\n";
+    let h = Homography::parse(trees).unwrap();
+    assert_eq!(h.0[2][0], -8.73992330142086e-6);
+    let bikes = "   1.0107879e+00   8.2814684e-03   1.8576800e+01\n  -4.9128885e-03   1.0148779e+00  -2.8851517e+01\n  -1.9166087e-06   8.1537620e-06   1.0000000e+00\n";
+    assert_eq!(Homography::parse(bikes).unwrap().0[0][2], 18.5768);
+    assert_eq!(
+        Homography::parse("1 0 0\n0 1 0\n0 0 1\n").unwrap(),
+        Homography::identity()
+    );
+    assert!(
+        Homography::parse("1 0 0\n0 1 0\n")
+            .unwrap_err()
+            .contains("6 numbers")
+    );
+    assert!(
+        Homography::parse("1 0 0\n0 1 x\n0 0 1")
+            .unwrap_err()
+            .contains("not a number")
+    );
+    assert!(
+        Homography::parse("1 2 3\n2 4 6\n0 0 1")
+            .unwrap_err()
+            .contains("degenerate")
+    );
+}
+
+fn harris(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_harris-hdl"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+fn write_set(dir: &std::path::Path, name: &str) {
+    let d = dir.join(name);
+    std::fs::create_dir_all(&d).unwrap();
+    let img = image::GrayImage::from_fn(40, 30, |x, y| {
+        image::Luma([if (x / 6 + y / 6) % 2 == 0 { 20 } else { 220 }])
+    });
+    for n in 1..=6 {
+        img.save(d.join(format!("img{n}.png"))).unwrap();
+    }
+    for n in 2..=6 {
+        std::fs::write(d.join(format!("H1to{n}p")), "1 0 0\n0 1 0\n0 0 1\n").unwrap();
+    }
+}
+
+#[test]
+fn eval_on_a_small_synthetic_set_and_bad_input() {
+    let dir = tempfile::tempdir().unwrap();
+    write_set(dir.path(), "toy");
+    let root = dir.path().display().to_string();
+    let out = harris(&[
+        "eval",
+        "--dataset",
+        &root,
+        "--sets",
+        "toy",
+        "--size",
+        "native",
+        "--threshold",
+        "1000",
+        "--json",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let r = &v["results"][0];
+    // Six identical images under the identity: every pair repeats fully.
+    for a in 0..3 {
+        for pair in r["repeatability"][a].as_array().unwrap() {
+            assert_eq!(pair["r"], 1.0);
+        }
+    }
+    assert_eq!(r["delta_proposed"][0], 0.0);
+    assert!(r["corners_img1"][0].as_u64().unwrap() > 5);
+    // Bad input: one line, the set named, non-zero exit.
+    let fail = |args: &[&str], needle: &str| {
+        let out = harris(args);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(
+            !out.status.success() && err.lines().count() == 1 && err.contains(needle),
+            "{err}"
+        );
+    };
+    fail(
+        &["eval", "--dataset", &root, "--sets", "nothere"],
+        "set nothere",
+    );
+    std::fs::remove_file(dir.path().join("toy/img4.png")).unwrap();
+    fail(
+        &[
+            "eval",
+            "--dataset",
+            &root,
+            "--sets",
+            "toy",
+            "--size",
+            "native",
+        ],
+        "no img4",
+    );
+    write_set(dir.path(), "toy");
+    std::fs::write(dir.path().join("toy/H1to3p"), "1 0 0\n0 1 0\n0 0 0\n").unwrap();
+    fail(
+        &[
+            "eval",
+            "--dataset",
+            &root,
+            "--sets",
+            "toy",
+            "--size",
+            "native",
+        ],
+        "degenerate",
+    );
+    std::fs::write(dir.path().join("toy/H1to3p"), "garbage").unwrap();
+    fail(
+        &[
+            "eval",
+            "--dataset",
+            &root,
+            "--sets",
+            "toy",
+            "--size",
+            "native",
+        ],
+        "H1to3p",
+    );
+    fail(
+        &[
+            "eval",
+            "--dataset",
+            &root,
+            "--sets",
+            "toy",
+            "--size",
+            "2000x100",
+        ],
+        "at most 1024",
+    );
+}
+
+#[test]
+fn eval_on_the_paper_sets_when_present() {
+    let root =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/data/oxford-affine");
+    if !root.join("ubc/H1to2p").exists() {
+        eprintln!("skipped: {} is not here", root.display());
+        return;
+    }
+    let out = harris(&[
+        "eval",
+        "--dataset",
+        &root.display().to_string(),
+        "--sets",
+        "ubc",
+        "--threshold",
+        "1000000",
+        "--json",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let r = &v["results"][0];
+    // ubc's homographies are the identity; JPEG compression keeps most corners.
+    assert!(r["repeatability"][0][0]["r"].as_f64().unwrap() > 0.5);
+    let pruned = r["pruned_percent"].as_f64().unwrap();
+    assert!(pruned > 50.0 && pruned < 100.0);
+}
