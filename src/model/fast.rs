@@ -105,14 +105,16 @@ pub fn detect_frame(img: &Image, t: u32, prune: Option<Prune>, ws: &mut Workspac
         }
         let (ix0, ix1, ix2) = (&ws.ix[a], &ws.ix[b], &ws.ix[c]);
         let (iy0, iy1, iy2) = (&ws.iy[a], &ws.iy[b], &ws.iy[c]);
-        // Vertical [1,2,1] of the three products.
-        for x in 1..w - 1 {
+        // Vertical [1,2,1] of the three products of column x.
+        let vertical = |x: usize| {
             let (x0, x1, x2) = (ix0[x], ix1[x], ix2[x]);
             let (y0, y1, y2) = (iy0[x], iy1[x], iy2[x]);
-            ws.vxx[x] = x0 * x0 + 2 * x1 * x1 + x2 * x2;
-            ws.vyy[x] = y0 * y0 + 2 * y1 * y1 + y2 * y2;
-            ws.vxy[x] = x0 * y0 + 2 * x1 * y1 + x2 * y2;
-        }
+            (
+                x0 * x0 + 2 * x1 * x1 + x2 * x2,
+                y0 * y0 + 2 * y1 * y1 + y2 * y2,
+                x0 * y0 + 2 * x1 * y1 + x2 * y2,
+            )
+        };
         if let (Some(p), Some(pt)) = (prune, prune_t) {
             // NCDZP: column sums of |Ix|, |Iy|, box sums, q, NC per centre.
             for x in 1..w - 1 {
@@ -133,15 +135,16 @@ pub fn detect_frame(img: &Image, t: u32, prune: Option<Prune>, ws: &mut Workspac
             }
             pruned += u64::from(row_pruned);
             frame_max = frame_max.max(row_max as u32);
-            // Zero propagation (`proposed::zero_column`) as a mask, all ones
-            // where the column is kept: columns 1 ..= W-2 of this row.
+            // Zero propagation (`proposed::zero_column`): a zeroed column's
+            // products are never computed, as the hardware's are zeros.
             let paper = u8::from(p.mode == Mode::Paper);
             for x in 1..w - 1 {
                 let z = ws.nc[x - 1] & ws.nc[x] & (ws.nc[x + 1] | paper);
-                let keep = i32::from(z) - 1;
-                ws.vxx[x] &= keep;
-                ws.vyy[x] &= keep;
-                ws.vxy[x] &= keep;
+                (ws.vxx[x], ws.vyy[x], ws.vxy[x]) = if z == 1 { (0, 0, 0) } else { vertical(x) };
+            }
+        } else {
+            for x in 1..w - 1 {
+                (ws.vxx[x], ws.vyy[x], ws.vxy[x]) = vertical(x);
             }
         }
         // Horizontal [1,2,1], >> 4, response, threshold; RPG: an NC centre
