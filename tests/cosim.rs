@@ -265,6 +265,13 @@ fn assert_clean_failure(out: &Output, needle: &str) {
     assert!(!err.contains("panicked"));
 }
 
+/// `harris-hdl export --width 37 --height 23 ARGS...`
+fn export37(args: &[&str]) -> Output {
+    let mut all = vec!["export", "--width", "37", "--height", "23"];
+    all.extend_from_slice(args);
+    harris(&all)
+}
+
 #[test]
 fn bad_export_options_get_one_line() {
     let dir = tempfile::tempdir().unwrap();
@@ -280,17 +287,7 @@ fn bad_export_options_get_one_line() {
     );
     std::fs::write(d("missing.toml"), "[pins]\nclock = \"PIN_M9\"\n").unwrap();
     assert_clean_failure(
-        &harris(&[
-            "export",
-            "--width",
-            "37",
-            "--height",
-            "23",
-            "--pins",
-            &d("missing.toml"),
-            "--out",
-            &d("b"),
-        ]),
+        &export37(&["--pins", &d("missing.toml"), "--out", &d("b")]),
         "no location for reset",
     );
     std::fs::write(
@@ -299,104 +296,26 @@ fn bad_export_options_get_one_line() {
     )
     .unwrap();
     assert_clean_failure(
-        &harris(&[
-            "export",
-            "--width",
-            "37",
-            "--height",
-            "23",
-            "--pins",
-            &d("unknown.toml"),
-            "--out",
-            &d("c"),
-        ]),
+        &export37(&["--pins", &d("unknown.toml"), "--out", &d("c")]),
         "'led' is not a port",
     );
     std::fs::write(d("broken.toml"), "[pins\n").unwrap();
     assert_clean_failure(
-        &harris(&[
-            "export",
-            "--width",
-            "37",
-            "--height",
-            "23",
-            "--pins",
-            &d("broken.toml"),
-            "--out",
-            &d("c"),
-        ]),
+        &export37(&["--pins", &d("broken.toml"), "--out", &d("c")]),
         "not a pin map",
     );
     std::fs::write(d("file"), "x").unwrap();
-    assert_clean_failure(
-        &harris(&[
-            "export",
-            "--width",
-            "37",
-            "--height",
-            "23",
-            "--out",
-            &d("file/sub"),
-        ]),
-        "cannot",
-    );
-    assert_clean_failure(
-        &harris(&[
-            "export",
-            "--clock-mhz=-3",
-            "--width",
-            "37",
-            "--height",
-            "23",
-            "--out",
-            &d("e"),
-        ]),
-        "clock",
-    );
+    assert_clean_failure(&export37(&["--out", &d("file/sub")]), "cannot");
+    assert_clean_failure(&export37(&["--clock-mhz=-3", "--out", &d("e")]), "clock");
     // A file of the user's in the output folder is not replaced.
     std::fs::create_dir_all(d("mine")).unwrap();
     std::fs::write(d("mine/harris_conventional.v"), "my own work\n").unwrap();
-    assert_clean_failure(
-        &harris(&[
-            "export",
-            "--width",
-            "37",
-            "--height",
-            "23",
-            "--out",
-            &d("mine"),
-        ]),
-        "--force",
-    );
+    assert_clean_failure(&export37(&["--out", &d("mine")]), "--force");
     assert_eq!(
         std::fs::read_to_string(d("mine/harris_conventional.v")).unwrap(),
         "my own work\n"
     );
     // An earlier export is replaced.
-    assert!(
-        harris(&[
-            "export",
-            "--width",
-            "37",
-            "--height",
-            "23",
-            "--out",
-            &d("again")
-        ])
-        .status
-        .success()
-    );
-    assert!(
-        harris(&[
-            "export",
-            "--width",
-            "37",
-            "--height",
-            "23",
-            "--out",
-            &d("again")
-        ])
-        .status
-        .success()
-    );
+    assert!(export37(&["--out", &d("again")]).status.success());
+    assert!(export37(&["--out", &d("again")]).status.success());
 }
