@@ -35,10 +35,10 @@ pub fn parse_stat(arch: &'static str, stat: &str) -> Area {
     let mut cells = BTreeMap::new();
     for line in stat.lines() {
         let mut w = line.split_whitespace();
-        if let (Some(name), Some(n), None) = (w.next(), w.next(), w.next()) {
-            if let (Some(kind), Ok(n)) = (name.strip_prefix("MISTRAL_"), n.parse::<u64>()) {
-                *cells.entry(kind.to_string()).or_insert(0) += n;
-            }
+        if let (Some(name), Some(n), None) = (w.next(), w.next(), w.next())
+            && let (Some(kind), Ok(n)) = (name.strip_prefix("MISTRAL_"), n.parse::<u64>())
+        {
+            *cells.entry(kind.to_string()).or_insert(0) += n;
         }
     }
     let get = |k: &str| cells.get(k).copied().unwrap_or(0);

@@ -70,10 +70,10 @@ fn eval(args: &EvalArgs) -> Result<()> {
     } else {
         Some(parse_size(&args.size).map_err(anyhow::Error::msg)?)
     };
-    if let Some(f) = args.relative_threshold {
-        if !(0.0..=1.0).contains(&f) {
-            bail!("--relative-threshold {f} is not a fraction in 0 ..= 1");
-        }
+    if let Some(f) = args.relative_threshold
+        && !(0.0..=1.0).contains(&f)
+    {
+        bail!("--relative-threshold {f} is not a fraction in 0 ..= 1");
     }
     if !(args.epsilon > 0.0) {
         bail!("--epsilon {} is not a positive distance", args.epsilon);

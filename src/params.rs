@@ -113,7 +113,7 @@ const _: () = {
     assert!(ac_max < 1 << (B_BITS - 1));
     assert!(ac_max * ac_max < 1 << PROD_BITS);
     assert!(2 * ac_max < 1 << TRACE_BITS);
-    let kterm_max = (2 * ac_max) * (2 * ac_max) >> K_SHIFT;
+    let kterm_max = ((2 * ac_max) * (2 * ac_max)) >> K_SHIFT;
     assert!(kterm_max < 1 << KTERM_BITS);
     let r_max = ac_max * ac_max;
     let r_min = -(ac_max * ac_max) - kterm_max;

@@ -104,7 +104,7 @@ pub fn run<T: StreamTop>(
         let out = driver.step(&inp);
         record(out, driver.pruning(), driver.cycle, &mut events, &mut done);
         last = inp;
-        if driver.cycle % 4096 == 0 {
+        if driver.cycle.is_multiple_of(4096) {
             progress(driver.cycle);
         }
     }
