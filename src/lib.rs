@@ -14,6 +14,7 @@ pub mod fixtures;
 pub mod io;
 pub mod model;
 pub mod params;
+pub mod power;
 pub mod sim;
 pub mod stages;
 pub mod top;

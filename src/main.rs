@@ -34,6 +34,135 @@ enum Command {
     Bench(BenchArgs),
     /// Repeatability and pruning on the Oxford sets (Tables I and II).
     Eval(EvalArgs),
+    /// Estimate dynamic power from switching activity (Table IV).
+    Power(PowerArgs),
+}
+
+#[derive(Clone, Copy, clap::ValueEnum)]
+enum PowerEngine {
+    /// Verilator with toggle coverage on the exported Verilog.
+    Verilator,
+}
+
+#[derive(clap::Args)]
+struct PowerArgs {
+    /// Image to stream as two identical frames (the second is measured).
+    image: PathBuf,
+    /// Architecture.
+    #[arg(long, value_enum, default_value_t = Arch::Conventional, conflicts_with = "all")]
+    arch: Arch,
+    /// All three architectures, with the reduction against the conventional one.
+    #[arg(long)]
+    all: bool,
+    /// Engine that measures the activity.
+    #[arg(long, value_enum, default_value_t = PowerEngine::Verilator)]
+    engine: PowerEngine,
+    /// Clock of the estimate (the paper compares at 65 MHz).
+    #[arg(long, default_value_t = 65.0)]
+    clock_mhz: f64,
+    /// Resize the image first, WIDTHxHEIGHT (triangle filter).
+    #[arg(long, value_parser = parse_size)]
+    size: Option<(usize, usize)>,
+    /// Threshold T.
+    #[arg(long, default_value_t = 1_000_000)]
+    threshold: u32,
+    /// Print exactly one JSON object on stdout.
+    #[arg(long)]
+    json: bool,
+}
+
+fn power(args: &PowerArgs) -> Result<()> {
+    let PowerEngine::Verilator = args.engine;
+    let mut img = io::load_gray(&args.image)?;
+    if let Some((w, h)) = args.size {
+        let g = image::GrayImage::from_raw(img.width as u32, img.height as u32, img.pixels)
+            .expect("size");
+        let r = image::imageops::resize(
+            &g,
+            w as u32,
+            h as u32,
+            image::imageops::FilterType::Triangle,
+        );
+        img = model::Image::new(w, h, r.into_raw()).map_err(anyhow::Error::msg)?;
+    }
+    let archs: Vec<Arch> = if args.all {
+        Arch::ALL.to_vec()
+    } else {
+        vec![args.arch]
+    };
+    let bar = ProgressBar::new(archs.len() as u64).with_style(
+        ProgressStyle::with_template("verilator {bar:20} {pos}/{len} {msg}").expect("template"),
+    );
+    let mut reports = Vec::new();
+    for a in archs {
+        bar.set_message(a.name());
+        reports.push(harris_hdl::power::estimate(
+            &img,
+            a,
+            args.threshold,
+            args.clock_mhz,
+        )?);
+        bar.inc(1);
+    }
+    bar.finish_and_clear();
+    let base = reports
+        .iter()
+        .find(|r| r.arch == "conventional")
+        .map(|r| r.total_mw);
+    let reduction = |mw: f64| base.map(|b| 100.0 * (b - mw) / b);
+    if args.json {
+        let results: Vec<_> = reports
+            .iter()
+            .map(|r| serde_json::json!({ "report": r, "reduction_percent": reduction(r.total_mw) }))
+            .collect();
+        println!("{}", serde_json::json!({ "results": results }));
+        return Ok(());
+    }
+    println!(
+        "Estimated core dynamic power, {} x {}, {} MHz, second of two identical frames (Verilator toggle coverage):",
+        img.width, img.height, args.clock_mhz
+    );
+    let stages: std::collections::BTreeSet<&str> = reports
+        .iter()
+        .flat_map(|r| r.stages.keys().copied())
+        .collect();
+    print!("| stage |");
+    for r in &reports {
+        print!(" {} toggles | {} mW |", r.arch, r.arch);
+    }
+    println!();
+    println!("|---|{}", "---|---|".repeat(reports.len()));
+    for s in &stages {
+        print!("| {s} |");
+        for r in &reports {
+            match r.stages.get(s) {
+                Some(a) => print!(
+                    " {} | {:.3} |",
+                    a.net_toggles + a.dsp_toggles + a.ram_toggles,
+                    a.mw
+                ),
+                None => print!(" - | - |"),
+            }
+        }
+        println!();
+    }
+    print!("| total |");
+    for r in &reports {
+        print!(" | {:.3} |", r.total_mw);
+    }
+    println!();
+    for r in &reports {
+        if let Some(p) = reduction(r.total_mw).filter(|_| r.arch != "conventional") {
+            println!(
+                "{}: {:.2} % less than the conventional architecture",
+                r.arch, p
+            );
+        }
+    }
+    println!(
+        "An estimate from RTL activity and the coefficients in src/power.rs; Quartus's Power Analyzer adds routing, the clock tree and I/O."
+    );
+    Ok(())
 }
 
 #[derive(clap::Args)]
@@ -573,6 +702,7 @@ fn main() -> ExitCode {
         Command::Area(args) => area(args),
         Command::Bench(args) => bench(args),
         Command::Eval(args) => eval(args),
+        Command::Power(args) => power(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -23,6 +23,11 @@ fn cache_root() -> PathBuf {
 /// Builds (or finds in the cache) the Verilator model of a top level;
 /// returns the simulator binary.
 pub fn build(arch: Arch, width: usize, height: usize) -> Result<PathBuf> {
+    build_flavour(arch, width, height, false)
+}
+
+/// [`build`], with toggle coverage when `coverage` (see `synth/harness.cpp`).
+pub fn build_flavour(arch: Arch, width: usize, height: usize, coverage: bool) -> Result<PathBuf> {
     let version = Command::new("verilator")
         .arg("--version")
         .output()
@@ -32,7 +37,7 @@ pub fn build(arch: Arch, width: usize, height: usize) -> Result<PathBuf> {
     let top = export::top_name(arch);
     let verilog = export::verilog(arch, width, height)?;
     let mut h = std::collections::hash_map::DefaultHasher::new();
-    (&verilog, HARNESS, &version.stdout).hash(&mut h);
+    (&verilog, HARNESS, &version.stdout, coverage).hash(&mut h);
     let dir = cache_root().join(format!("{top}-{width}x{height}-{:016x}", h.finish()));
     let binary = dir.join("obj").join("sim");
     if binary.exists() {
@@ -45,6 +50,11 @@ pub fn build(arch: Arch, width: usize, height: usize) -> Result<PathBuf> {
         " -DHAS_STATS"
     } else {
         ""
+    };
+    let (cov_flag, cov_define): (&[&str], &str) = if coverage {
+        (&["--coverage-toggle"], " -DCOVERAGE")
+    } else {
+        (&[], "")
     };
     let out = Command::new("verilator")
         .current_dir(&dir)
@@ -68,9 +78,10 @@ pub fn build(arch: Arch, width: usize, height: usize) -> Result<PathBuf> {
             "-o",
             "sim",
         ])
+        .args(cov_flag)
         .arg("-CFLAGS")
         .arg(format!(
-            "-O2 -DTOP_HEADER='\"V{top}.h\"' -DTOP_CLASS=V{top}{stats}"
+            "-O2 -DTOP_HEADER='\"V{top}.h\"' -DTOP_CLASS=V{top}{stats}{cov_define}"
         ))
         .arg(format!("{top}.v"))
         .arg("harness.cpp")
@@ -160,6 +171,7 @@ fn parse_events(text: &str, stats: bool) -> Result<(Vec<FrameResult>, u64, f64)>
                 },
             }),
             Some(&"clocks") => clocks = n(1)?,
+            Some(&"measured") => {}
             Some(&"seconds") => {
                 seconds = f
                     .get(1)

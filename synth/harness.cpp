@@ -2,13 +2,19 @@
 // and prints its events. Built by `harris-hdl` (src/verilator.rs), with
 // -DTOP_HEADER, -DTOP_CLASS and, for the proposed tops, -DHAS_STATS.
 //
-// usage: sim STIMULUS.hex THRESHOLD DRAIN
+// usage: sim STIMULUS.hex THRESHOLD DRAIN [COVERAGE.dat]
+//   Built with -DCOVERAGE (and --coverage-toggle), it zeroes the toggle
+//   counts at the first frame_done and writes them to COVERAGE.dat at the
+//   end, so they cover the frames after the first.
 //   STIMULUS.hex: one line per clock, {reset, sof, pixel_valid, pixel} in
 //   hex (`//` lines ignored), as `harris-hdl export` writes it.
 // output, one line per event:  C x y score  |  F pruned frame_max t,
 // then `clocks N` and `seconds S` (the clock loop alone).
 #include TOP_HEADER
 #include "verilated.h"
+#ifdef COVERAGE
+#include "verilated_cov.h"
+#endif
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -16,8 +22,8 @@
 #include <vector>
 
 int main(int argc, char** argv) {
-    if (argc != 4) {
-        std::fprintf(stderr, "usage: %s STIMULUS.hex THRESHOLD DRAIN\n", argv[0]);
+    if (argc != 4 && argc != 5) {
+        std::fprintf(stderr, "usage: %s STIMULUS.hex THRESHOLD DRAIN [COVERAGE.dat]\n", argv[0]);
         return 2;
     }
     std::FILE* f = std::fopen(argv[1], "r");
@@ -42,6 +48,10 @@ int main(int argc, char** argv) {
     top.eval();
     static char out[1 << 16];
     std::setvbuf(stdout, out, _IOFBF, sizeof out);
+#ifdef COVERAGE
+    bool measuring = false;
+    size_t measured_from = 0;
+#endif
     const auto start = std::chrono::steady_clock::now();
     for (size_t i = 0; i < stim.size() + drain; ++i) {
         const unsigned w = i < stim.size() ? stim[i] : 0;
@@ -57,6 +67,13 @@ int main(int argc, char** argv) {
             std::printf("C %u %u %u\n", (unsigned)top.corner_x, (unsigned)top.corner_y, (unsigned)top.corner_score);
         }
         if (top.frame_done) {
+#ifdef COVERAGE
+            if (!measuring) {
+                ctx.coveragep()->zero();
+                measuring = true;
+                measured_from = i + 1;
+            }
+#endif
 #ifdef HAS_STATS
             std::printf("F %u %u %u\n", (unsigned)top.stat_pruned, (unsigned)top.stat_frame_max,
                         (unsigned)top.stat_prune_threshold);
@@ -68,6 +85,10 @@ int main(int argc, char** argv) {
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::printf("clocks %zu\n", stim.size() + drain);
     std::printf("seconds %.6f\n", seconds);
+#ifdef COVERAGE
+    if (argc == 5) ctx.coveragep()->write(argv[4]);
+    std::printf("measured %zu\n", stim.size() + drain - measured_from);
+#endif
     top.final();
     return 0;
 }
