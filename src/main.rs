@@ -69,9 +69,28 @@ struct PowerArgs {
     /// Print exactly one JSON object on stdout.
     #[arg(long)]
     json: bool,
+    /// Also write the measured frame's activity as a VCD (signal names of
+    /// the exported Verilog), for Quartus's Power Analyzer; one architecture.
+    #[arg(long, value_name = "OUT.vcd", conflicts_with = "all")]
+    vcd: Option<PathBuf>,
+    /// Replace the VCD file if it exists.
+    #[arg(long)]
+    force: bool,
 }
 
 fn power(args: &PowerArgs) -> Result<()> {
+    if let Some(v) = &args.vcd {
+        if v.exists() && !args.force {
+            bail!("{} exists already; pass --force to replace it", v.display());
+        }
+        let dir = v
+            .parent()
+            .filter(|d| !d.as_os_str().is_empty())
+            .unwrap_or(std::path::Path::new("."));
+        if !dir.is_dir() {
+            bail!("cannot write {}: no folder {}", v.display(), dir.display());
+        }
+    }
     let PowerEngine::Verilator = args.engine;
     let mut img = io::load_gray(&args.image)?;
     if let Some((w, h)) = args.size {
@@ -96,11 +115,12 @@ fn power(args: &PowerArgs) -> Result<()> {
     let mut reports = Vec::new();
     for a in archs {
         bar.set_message(a.name());
-        reports.push(harris_hdl::power::estimate(
+        reports.push(harris_hdl::power::estimate_with_vcd(
             &img,
             a,
             args.threshold,
             args.clock_mhz,
+            args.vcd.as_deref(),
         )?);
         bar.inc(1);
     }

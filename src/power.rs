@@ -26,6 +26,7 @@ use crate::detect::Arch;
 use crate::export::stream_inputs;
 use crate::model::Image;
 use crate::sim;
+use crate::verilator::Flavour;
 use anyhow::{Context, Result, bail};
 use serde::Serialize;
 use std::collections::{BTreeMap, BTreeSet};
@@ -196,10 +197,28 @@ pub struct PowerReport {
 /// Runs `img` as two identical frames through the Verilator model of
 /// `arch` with toggle coverage and estimates the second frame's power.
 pub fn estimate(img: &Image, arch: Arch, t: u32, clock_mhz: f64) -> Result<PowerReport> {
+    estimate_with_vcd(img, arch, t, clock_mhz, None)
+}
+
+/// [`estimate`], also writing the measured frame's activity as a VCD whose
+/// signal names are those of the exported Verilog (for Quartus's Power
+/// Analyzer, which the export's `.qsf` points at `<top>.vcd`).
+pub fn estimate_with_vcd(
+    img: &Image,
+    arch: Arch,
+    t: u32,
+    clock_mhz: f64,
+    vcd: Option<&std::path::Path>,
+) -> Result<PowerReport> {
     if !(clock_mhz > 0.0 && clock_mhz <= 1000.0) {
         bail!("--clock-mhz {clock_mhz} is not a clock frequency (0 < f <= 1000)");
     }
-    let binary = crate::verilator::build_flavour(arch, img.width, img.height, true)?;
+    let flavour = if vcd.is_some() {
+        Flavour::CoverageTrace
+    } else {
+        Flavour::Coverage
+    };
+    let binary = crate::verilator::build_flavour(arch, img.width, img.height, flavour)?;
     let dir = std::env::temp_dir().join(format!(
         "harris-hdl-power-{}-{}",
         std::process::id(),
@@ -210,11 +229,16 @@ pub fn estimate(img: &Image, arch: Arch, t: u32, clock_mhz: f64) -> Result<Power
     let cov = dir.join("coverage.dat");
     let inputs = stream_inputs(&[img, img], t, 0.0, 1);
     std::fs::write(&stim, crate::export::stimulus_hex(&inputs))?;
-    let out = std::process::Command::new(&binary)
-        .arg(&stim)
+    let mut cmd = std::process::Command::new(&binary);
+    cmd.arg(&stim)
         .arg(t.to_string())
         .arg(sim::DRAIN_CLOCKS.to_string())
-        .arg(&cov)
+        .arg(&cov);
+    if let Some(v) = vcd {
+        cmd.arg(v)
+            .arg(((1e6 / clock_mhz).round() as u64).to_string());
+    }
+    let out = cmd
         .output()
         .with_context(|| format!("cannot run {}", binary.display()))?;
     let text = std::fs::read_to_string(&cov).unwrap_or_default();

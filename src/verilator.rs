@@ -23,11 +23,21 @@ fn cache_root() -> PathBuf {
 /// Builds (or finds in the cache) the Verilator model of a top level;
 /// returns the simulator binary.
 pub fn build(arch: Arch, width: usize, height: usize) -> Result<PathBuf> {
-    build_flavour(arch, width, height, false)
+    build_flavour(arch, width, height, Flavour::Plain)
 }
 
-/// [`build`], with toggle coverage when `coverage` (see `synth/harness.cpp`).
-pub fn build_flavour(arch: Arch, width: usize, height: usize, coverage: bool) -> Result<PathBuf> {
+/// What a Verilator build records besides the events.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Flavour {
+    Plain,
+    /// Toggle coverage of the frames after the first.
+    Coverage,
+    /// Toggle coverage and a VCD of the same clocks.
+    CoverageTrace,
+}
+
+/// [`build`] in a flavour (see `synth/harness.cpp`).
+pub fn build_flavour(arch: Arch, width: usize, height: usize, flavour: Flavour) -> Result<PathBuf> {
     let version = Command::new("verilator")
         .arg("--version")
         .output()
@@ -37,24 +47,28 @@ pub fn build_flavour(arch: Arch, width: usize, height: usize, coverage: bool) ->
     let top = export::top_name(arch);
     let verilog = export::verilog(arch, width, height)?;
     let mut h = std::collections::hash_map::DefaultHasher::new();
-    (&verilog, HARNESS, &version.stdout, coverage).hash(&mut h);
+    (&verilog, HARNESS, &version.stdout, flavour).hash(&mut h);
     let dir = cache_root().join(format!("{top}-{width}x{height}-{:016x}", h.finish()));
     let binary = dir.join("obj").join("sim");
     if binary.exists() {
         return Ok(binary);
     }
     std::fs::create_dir_all(&dir).with_context(|| format!("cannot create {}", dir.display()))?;
-    std::fs::write(dir.join(format!("{top}.v")), &verilog)?;
+    // The export's time scale, so that a VCD's times are in picoseconds.
+    std::fs::write(
+        dir.join(format!("{top}.v")),
+        format!("`timescale 1ns/1ps\n{verilog}"),
+    )?;
     std::fs::write(dir.join("harness.cpp"), HARNESS)?;
     let stats = if arch.mode().is_some() {
         " -DHAS_STATS"
     } else {
         ""
     };
-    let (cov_flag, cov_define): (&[&str], &str) = if coverage {
-        (&["--coverage-toggle"], " -DCOVERAGE")
-    } else {
-        (&[], "")
+    let (cov_flag, cov_define): (&[&str], &str) = match flavour {
+        Flavour::Plain => (&[], ""),
+        Flavour::Coverage => (&["--coverage-toggle"], " -DCOVERAGE"),
+        Flavour::CoverageTrace => (&["--coverage-toggle", "--trace"], " -DCOVERAGE -DTRACE"),
     };
     let out = Command::new("verilator")
         .current_dir(&dir)

@@ -2,7 +2,7 @@
 // and prints its events. Built by `harris-hdl` (src/verilator.rs), with
 // -DTOP_HEADER, -DTOP_CLASS and, for the proposed tops, -DHAS_STATS.
 //
-// usage: sim STIMULUS.hex THRESHOLD DRAIN [COVERAGE.dat]
+// usage: sim STIMULUS.hex THRESHOLD DRAIN [COVERAGE.dat [OUT.vcd PERIOD_PS]]
 //   Built with -DCOVERAGE (and --coverage-toggle), it zeroes the toggle
 //   counts at the first frame_done and writes them to COVERAGE.dat at the
 //   end, so they cover the frames after the first.
@@ -15,14 +15,18 @@
 #ifdef COVERAGE
 #include "verilated_cov.h"
 #endif
+#ifdef TRACE
+#include "verilated_vcd_c.h"
+#endif
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <vector>
 
 int main(int argc, char** argv) {
-    if (argc != 4 && argc != 5) {
+    if (argc != 4 && argc != 5 && argc != 7) {
         std::fprintf(stderr, "usage: %s STIMULUS.hex THRESHOLD DRAIN [COVERAGE.dat]\n", argv[0]);
         return 2;
     }
@@ -42,7 +46,17 @@ int main(int argc, char** argv) {
     const size_t drain = static_cast<size_t>(std::strtoul(argv[3], nullptr, 10));
 
     VerilatedContext ctx;
+#ifdef TRACE
+    ctx.traceEverOn(true);
+#endif
     TOP_CLASS top(&ctx);
+#ifdef TRACE
+    VerilatedVcdC vcd;
+    const uint64_t half = argc == 7 ? std::strtoull(argv[6], nullptr, 10) / 2 : 5000;
+    uint64_t now = 0;
+    bool tracing = false;
+    if (argc == 7) top.trace(&vcd, 99);
+#endif
     top.threshold = threshold;
     top.clock = 0;
     top.eval();
@@ -61,8 +75,16 @@ int main(int argc, char** argv) {
         top.pixel_valid = (w >> 8) & 1;
         top.pixel = w & 0xff;
         top.eval();
+#ifdef TRACE
+        if (tracing) vcd.dump(now);
+        now += half;
+#endif
         top.clock = 1;
         top.eval();
+#ifdef TRACE
+        if (tracing) vcd.dump(now);
+        now += half;
+#endif
         if (top.corner_valid) {
             std::printf("C %u %u %u\n", (unsigned)top.corner_x, (unsigned)top.corner_y, (unsigned)top.corner_score);
         }
@@ -72,6 +94,13 @@ int main(int argc, char** argv) {
                 ctx.coveragep()->zero();
                 measuring = true;
                 measured_from = i + 1;
+#ifdef TRACE
+                if (argc == 7) {
+                    vcd.open(argv[5]);
+                    tracing = true;
+                    now = 0;
+                }
+#endif
             }
 #endif
 #ifdef HAS_STATS
@@ -85,8 +114,11 @@ int main(int argc, char** argv) {
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::printf("clocks %zu\n", stim.size() + drain);
     std::printf("seconds %.6f\n", seconds);
+#ifdef TRACE
+    if (tracing) vcd.close();
+#endif
 #ifdef COVERAGE
-    if (argc == 5) ctx.coveragep()->write(argv[4]);
+    if (argc >= 5) ctx.coveragep()->write(argv[4]);
     std::printf("measured %zu\n", stim.size() + drain - measured_from);
 #endif
     top.final();

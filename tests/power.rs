@@ -81,3 +81,50 @@ fn an_all_zero_image_is_the_floor() {
     assert!(busy.total_mw > floor.total_mw);
     assert_eq!(floor.clocks, busy.clocks);
 }
+
+#[test]
+fn vcd_of_the_measured_frame() {
+    let dir = tempfile::tempdir().unwrap();
+    let png = dir.path().join("sq.png");
+    let sq = common::fixture("square.png");
+    image::GrayImage::from_fn(16, 12, |x, y| {
+        image::Luma([sq.at(x as usize + 8, y as usize + 4)])
+    })
+    .save(&png)
+    .unwrap();
+    let vcd = dir.path().join("harris_conventional.vcd");
+    let run = |extra: &[&str]| {
+        let mut args = vec![
+            "power".to_string(),
+            png.display().to_string(),
+            "--vcd".into(),
+            vcd.display().to_string(),
+        ];
+        args.extend(extra.iter().map(|s| s.to_string()));
+        std::process::Command::new(env!("CARGO_BIN_EXE_harris-hdl"))
+            .args(&args)
+            .output()
+            .unwrap()
+    };
+    let out = run(&[]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = std::fs::read_to_string(&vcd).unwrap();
+    assert!(text.contains("$timescale") && text.contains("$enddefinitions"));
+    for name in ["harris_conventional", "pixel_valid", "corner_valid", "nms"] {
+        assert!(text.contains(name), "{name} in the VCD");
+    }
+    // 65 MHz: a clock is 15385 ps, two edges of it.
+    assert!(
+        text.contains("\n#7692\n") || text.contains("\n#7693\n"),
+        "half a 65 MHz clock"
+    );
+    // An existing VCD stays unless --force.
+    let again = run(&[]);
+    assert!(!again.status.success());
+    assert!(String::from_utf8_lossy(&again.stderr).contains("--force"));
+    assert!(run(&["--force"]).status.success());
+}
