@@ -40,15 +40,6 @@ impl<T: StreamTop> Driver<T> {
         self.uut.outputs()
     }
 
-    /// The pruning statistics the design shows now.
-    pub fn pruning(&self) -> Option<Pruning> {
-        if self.uut.outputs().frame_done {
-            self.uut.pruning()
-        } else {
-            None
-        }
-    }
-
     /// The design, for probing.
     pub fn uut(&self) -> &T {
         &self.uut
@@ -102,7 +93,8 @@ pub fn run<T: StreamTop>(
     };
     for inp in inputs {
         let out = driver.step(&inp);
-        record(out, driver.pruning(), driver.cycle, &mut events, &mut done);
+        let pruning = out.frame_done.then(|| driver.uut().pruning()).flatten();
+        record(out, pruning, driver.cycle, &mut events, &mut done);
         last = inp;
         if driver.cycle.is_multiple_of(4096) {
             progress(driver.cycle);
@@ -119,7 +111,8 @@ pub fn run<T: StreamTop>(
             break;
         }
         let out = driver.step(&idle);
-        record(out, driver.pruning(), driver.cycle, &mut events, &mut done);
+        let pruning = out.frame_done.then(|| driver.uut().pruning()).flatten();
+        record(out, pruning, driver.cycle, &mut events, &mut done);
     }
     progress(driver.cycle);
     events
