@@ -254,6 +254,18 @@ fn response_matches_model_threshold_and_centre_mask() {
     }
 }
 
+/// Records the NMS stage's corner event, if any, with the clock it came in.
+fn collect(uut: &nms::Nms, cycle: u64, got: &mut Vec<(usize, usize, u32, u64)>) {
+    if uut.corner_valid.val() {
+        got.push((
+            uut.corner_x.val().index(),
+            uut.corner_y.val().index(),
+            uut.corner_score.val().to_u32(),
+            cycle,
+        ));
+    }
+}
+
 #[test]
 fn nms_matches_model_with_ties_gaps_and_two_frames() {
     let (w, h) = (16, 12);
@@ -288,14 +300,7 @@ fn nms_matches_model_with_ties_gaps_and_two_frames() {
                     uut.score.next = (rng.next_u64() as u32 as u64).into();
                     tick!(uut);
                     cycle += 1;
-                    if uut.corner_valid.val() {
-                        got.push((
-                            uut.corner_x.val().index(),
-                            uut.corner_y.val().index(),
-                            uut.corner_score.val().to_u32(),
-                            cycle,
-                        ));
-                    }
+                    collect(&uut, cycle, &mut got);
                 }
                 // The score of centre (x-2, y-2) arrives with trigger (x, y);
                 // outside the centre domain the stage sees garbage.
@@ -315,28 +320,14 @@ fn nms_matches_model_with_ties_gaps_and_two_frames() {
                 cycle += 1;
                 pixel_cycle.insert((x, y), cycle);
                 sent.push((cycle, x, y));
-                if uut.corner_valid.val() {
-                    got.push((
-                        uut.corner_x.val().index(),
-                        uut.corner_y.val().index(),
-                        uut.corner_score.val().to_u32(),
-                        cycle,
-                    ));
-                }
+                collect(&uut, cycle, &mut got);
             }
         }
         for _ in 0..nms::LATENCY {
             uut.tag_in.next = tag(false, 0, 0);
             tick!(uut);
             cycle += 1;
-            if uut.corner_valid.val() {
-                got.push((
-                    uut.corner_x.val().index(),
-                    uut.corner_y.val().index(),
-                    uut.corner_score.val().to_u32(),
-                    cycle,
-                ));
-            }
+            collect(&uut, cycle, &mut got);
         }
         let corners: Vec<model::Corner> = got
             .iter()
