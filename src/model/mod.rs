@@ -125,10 +125,13 @@ pub struct Plane<T> {
 
 impl<T: Copy + Default> Plane<T> {
     fn new(width: usize, height: usize) -> Self {
+        Self::filled(width, height, T::default())
+    }
+    fn filled(width: usize, height: usize, v: T) -> Self {
         Self {
             width,
             height,
-            data: vec![T::default(); width * height],
+            data: vec![v; width * height],
         }
     }
     /// Value at column `x`, row `y`.

@@ -105,11 +105,7 @@ pub fn zero_column(nc_left: bool, nc_here: bool, nc_right: bool, mode: Mode) -> 
 pub fn nc_detection(ix: &Plane<i32>, iy: &Plane<i32>, t: u32) -> (Plane<u32>, Plane<bool>) {
     let (w, h) = (ix.width, ix.height);
     let mut q = Plane::new(w, h);
-    let mut nc = Plane {
-        width: w,
-        height: h,
-        data: vec![true; w * h],
-    };
+    let mut nc = Plane::filled(w, h, true);
     for y in 2..h - 2 {
         for x in 2..w - 2 {
             let v = q_value(&ix.window(x, y), &iy.window(x, y));
@@ -124,11 +120,7 @@ pub fn nc_detection(ix: &Plane<i32>, iy: &Plane<i32>, t: u32) -> (Plane<u32>, Pl
 /// zeroed (true outside `1 <= x <= W-2`, `2 <= y <= H-3`).
 pub fn zeroed_columns(nc: &Plane<bool>, mode: Mode) -> Plane<bool> {
     let (w, h) = (nc.width, nc.height);
-    let mut z = Plane {
-        width: w,
-        height: h,
-        data: vec![true; w * h],
-    };
+    let mut z = Plane::filled(w, h, true);
     for y in 2..h - 2 {
         for x in 1..w - 1 {
             z.set(
