@@ -27,13 +27,9 @@ pub struct BenchResult {
 /// The bundled camera image resized to `width x height` (triangle filter).
 pub fn bench_image(width: usize, height: usize) -> Result<Image> {
     let src = image::load_from_memory(include_bytes!("../fixtures/camera-160x120.png"))?.to_luma8();
-    let img = image::imageops::resize(
-        &src,
-        width as u32,
-        height as u32,
-        image::imageops::FilterType::Triangle,
-    );
-    Image::new(width, height, img.into_raw()).map_err(anyhow::Error::msg)
+    let src = Image::new(src.width() as usize, src.height() as usize, src.into_raw())
+        .map_err(anyhow::Error::msg)?;
+    crate::io::resize(&src, width, height)
 }
 
 /// Frames a run uses unless told.

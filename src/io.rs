@@ -73,3 +73,20 @@ pub fn overlay_png(img: &Image, corners: &[Corner]) -> Result<Vec<u8>> {
     rgb.write_to(&mut std::io::Cursor::new(&mut out), image::ImageFormat::Png)?;
     Ok(out)
 }
+
+/// `img` resized to `width x height` with the triangle (bilinear) filter;
+/// the same image when it has that size already.
+pub fn resize(img: &Image, width: usize, height: usize) -> Result<Image> {
+    if (img.width, img.height) == (width, height) {
+        return Ok(img.clone());
+    }
+    let g = image::GrayImage::from_raw(img.width as u32, img.height as u32, img.pixels.clone())
+        .context("image buffer")?;
+    let r = image::imageops::resize(
+        &g,
+        width as u32,
+        height as u32,
+        image::imageops::FilterType::Triangle,
+    );
+    Image::new(width, height, r.into_raw()).map_err(anyhow::Error::msg)
+}

@@ -38,12 +38,6 @@ enum Command {
     Power(PowerArgs),
 }
 
-#[derive(Clone, Copy, clap::ValueEnum)]
-enum PowerEngine {
-    /// Verilator with toggle coverage on the exported Verilog.
-    Verilator,
-}
-
 #[derive(clap::Args)]
 struct PowerArgs {
     /// Image to stream as two identical frames (the second is measured).
@@ -54,9 +48,12 @@ struct PowerArgs {
     /// All three architectures, with the reduction against the conventional one.
     #[arg(long)]
     all: bool,
-    /// Engine that measures the activity.
-    #[arg(long, value_enum, default_value_t = PowerEngine::Verilator)]
-    engine: PowerEngine,
+    /// Engine that counts the toggles of the RTL estimate.
+    #[arg(long, value_enum, default_value_t = harris_hdl::power::Engine::Verilator)]
+    engine: harris_hdl::power::Engine,
+    /// Estimates to make: RTL, gate level (yosys netlist) or both.
+    #[arg(long, value_enum, default_value_t = harris_hdl::power::Level::Both)]
+    level: harris_hdl::power::Level,
     /// Clock of the estimate (the paper compares at 65 MHz).
     #[arg(long, default_value_t = 65.0)]
     clock_mhz: f64,
@@ -91,96 +88,56 @@ fn power(args: &PowerArgs) -> Result<()> {
             bail!("cannot write {}: no folder {}", v.display(), dir.display());
         }
     }
-    let PowerEngine::Verilator = args.engine;
+    use harris_hdl::power::{self as pw, Engine as PowerEngine, Level};
+    if args.vcd.is_some() && (args.engine != PowerEngine::Verilator || args.level == Level::Gate) {
+        bail!(
+            "--vcd needs the RTL estimate on Verilator (--engine verilator, --level rtl or both)"
+        );
+    }
     let mut img = io::load_gray(&args.image)?;
     if let Some((w, h)) = args.size {
-        let g = image::GrayImage::from_raw(img.width as u32, img.height as u32, img.pixels)
-            .expect("size");
-        let r = image::imageops::resize(
-            &g,
-            w as u32,
-            h as u32,
-            image::imageops::FilterType::Triangle,
-        );
-        img = model::Image::new(w, h, r.into_raw()).map_err(anyhow::Error::msg)?;
+        img = io::resize(&img, w, h)?;
     }
     let archs: Vec<Arch> = if args.all {
         Arch::ALL.to_vec()
     } else {
         vec![args.arch]
     };
-    let bar = ProgressBar::new(archs.len() as u64).with_style(
-        ProgressStyle::with_template("verilator {bar:20} {pos}/{len} {msg}").expect("template"),
+    let steps = archs.len() as u64 * if args.level == Level::Both { 2 } else { 1 };
+    let bar = ProgressBar::new(steps).with_style(
+        ProgressStyle::with_template("power {bar:20} {pos}/{len} {msg}").expect("template"),
     );
-    let mut reports = Vec::new();
-    for a in archs {
-        bar.set_message(a.name());
-        reports.push(harris_hdl::power::estimate_with_vcd(
-            &img,
-            a,
-            args.threshold,
-            args.clock_mhz,
-            args.vcd.as_deref(),
-        )?);
-        bar.inc(1);
-    }
+    let mut first = true;
+    let results = pw::compare(
+        &img,
+        &archs,
+        args.threshold,
+        args.clock_mhz,
+        args.engine,
+        args.level,
+        |what| {
+            if !first {
+                bar.inc(1);
+            }
+            first = false;
+            bar.set_message(what.to_string());
+        },
+    )?;
     bar.finish_and_clear();
-    let base = reports
-        .iter()
-        .find(|r| r.arch == "conventional")
-        .map(|r| r.total_mw);
-    let reduction = |mw: f64| base.map(|b| 100.0 * (b - mw) / b);
+    if let Some(v) = &args.vcd {
+        pw::estimate_with_vcd(&img, archs[0], args.threshold, args.clock_mhz, v)?;
+    }
     if args.json {
-        let results: Vec<_> = reports
-            .iter()
-            .map(|r| serde_json::json!({ "report": r, "reduction_percent": reduction(r.total_mw) }))
-            .collect();
         println!("{}", serde_json::json!({ "results": results }));
         return Ok(());
     }
     println!(
-        "Estimated core dynamic power, {} x {}, {} MHz, second of two identical frames (Verilator toggle coverage):",
-        img.width, img.height, args.clock_mhz
+        "Estimated core dynamic power, {} x {}, {} MHz, T = {}, second of two identical frames:\n",
+        img.width, img.height, args.clock_mhz, args.threshold
     );
-    let stages: std::collections::BTreeSet<&str> = reports
-        .iter()
-        .flat_map(|r| r.stages.keys().copied())
-        .collect();
-    print!("| stage |");
-    for r in &reports {
-        print!(" {} toggles | {} mW |", r.arch, r.arch);
-    }
-    println!();
-    println!("|---|{}", "---|---|".repeat(reports.len()));
-    for s in &stages {
-        print!("| {s} |");
-        for r in &reports {
-            match r.stages.get(s) {
-                Some(a) => print!(
-                    " {} | {:.3} |",
-                    a.net_toggles + a.dsp_toggles + a.ram_toggles,
-                    a.mw
-                ),
-                None => print!(" - | - |"),
-            }
-        }
-        println!();
-    }
-    print!("| total |");
-    for r in &reports {
-        print!(" | {:.3} |", r.total_mw);
-    }
-    println!();
-    for r in &reports {
-        if let Some(p) = reduction(r.total_mw).filter(|_| r.arch != "conventional") {
-            println!(
-                "{}: {:.2} % less than the conventional architecture",
-                r.arch, p
-            );
-        }
-    }
+    print!("{}", pw::markdown(&results));
     println!(
-        "An estimate from RTL activity and the coefficients in src/power.rs; Quartus's Power Analyzer adds routing, the clock tree and I/O."
+        "\nEstimates from switching activity and the coefficients documented in src/power; Quartus's Power Analyzer adds real routing, the clock tree and I/O."
     );
     Ok(())
 }
@@ -495,30 +452,16 @@ struct ExportArgs {
     force: bool,
 }
 
-/// The bundled natural image.
-const CAMERA_PNG: &[u8] = include_bytes!("../fixtures/camera-160x120.png");
-
 fn export(args: &ExportArgs) -> Result<()> {
     harris_hdl::params::check_frame_size(args.width, args.height).map_err(anyhow::Error::msg)?;
     if !(0.0..1.0).contains(&args.gaps) {
         bail!("--gaps {} is not a probability below 1", args.gaps);
     }
     let source = match &args.image {
-        Some(path) => {
-            let img = io::load_gray(path)?;
-            image::GrayImage::from_raw(img.width as u32, img.height as u32, img.pixels)
-                .expect("size")
-        }
-        None => image::load_from_memory(CAMERA_PNG)?.to_luma8(),
+        Some(path) => io::load_gray(path)?,
+        None => harris_hdl::bench::bench_image(160, 120)?,
     };
-    let resized = image::imageops::resize(
-        &source,
-        args.width as u32,
-        args.height as u32,
-        image::imageops::FilterType::Triangle,
-    );
-    let img = model::Image::new(args.width, args.height, resized.into_raw())
-        .map_err(anyhow::Error::msg)?;
+    let img = io::resize(&source, args.width, args.height)?;
     let pins = match &args.pins {
         Some(p) => (
             std::fs::read_to_string(p)

@@ -31,11 +31,18 @@ impl<T: StreamTop> Driver<T> {
 
     /// One clock: `inp` is sampled at the rising edge; returns the outputs after it.
     pub fn step(&mut self, inp: &StreamIn) -> StreamOut {
+        self.step_probed(inp, &mut |_| {})
+    }
+
+    /// [`Self::step`], calling `probe` after each half clock has settled.
+    pub fn step_probed(&mut self, inp: &StreamIn, probe: &mut dyn FnMut(&T)) -> StreamOut {
         self.uut.set_clock(false);
         self.uut.set_inputs(inp);
         assert!(simulate(&mut self.uut, MAX_SETTLE), "logic did not settle");
+        probe(&self.uut);
         self.uut.set_clock(true);
         assert!(simulate(&mut self.uut, MAX_SETTLE), "logic did not settle");
+        probe(&self.uut);
         self.cycle += 1;
         self.uut.outputs()
     }

@@ -14,7 +14,7 @@ use std::process::Command;
 
 const HARNESS: &str = include_str!("../synth/harness.cpp");
 
-fn cache_root() -> PathBuf {
+pub fn cache_root() -> PathBuf {
     std::env::var_os("HARRIS_HDL_CACHE")
         .map(PathBuf::from)
         .unwrap_or_else(|| std::env::temp_dir().join("harris-hdl-verilator"))
@@ -139,6 +139,60 @@ pub fn run(
         );
     }
     parse_events(&String::from_utf8_lossy(&out.stdout), stats)
+}
+
+/// What a coverage build measured: the toggle coverage file's text, the
+/// clocks it covers (those after the first `frame_done`) and the frames.
+pub struct Coverage {
+    pub text: String,
+    pub measured: u64,
+    pub frames: Vec<FrameResult>,
+}
+
+/// Streams `frames` back to back (threshold `t`) through a coverage build
+/// (`extra`: the harness's VCD arguments, or none) and reads the coverage.
+pub fn run_coverage(
+    binary: &Path,
+    frames: &[&crate::model::Image],
+    t: u32,
+    stats: bool,
+    extra: &[std::ffi::OsString],
+) -> Result<Coverage> {
+    let dir = tempfile_dir()?;
+    let stim = dir.join("stimulus.hex");
+    let cov = dir.join("coverage.dat");
+    let inputs = crate::sim::frame_inputs(frames, t, || false);
+    std::fs::write(&stim, stimulus_hex(&inputs))?;
+    let out = Command::new(binary)
+        .arg(&stim)
+        .arg(t.to_string())
+        .arg(crate::sim::DRAIN_CLOCKS.to_string())
+        .arg(&cov)
+        .args(extra)
+        .output()
+        .with_context(|| format!("cannot run {}", binary.display()))?;
+    let text = std::fs::read_to_string(&cov).unwrap_or_default();
+    let _ = std::fs::remove_dir_all(&dir);
+    if !out.status.success() || text.is_empty() {
+        bail!(
+            "the Verilator model failed: {}",
+            String::from_utf8_lossy(&out.stderr).trim()
+        );
+    }
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    let measured = stdout
+        .lines()
+        .find_map(|l| {
+            l.strip_prefix("measured ")
+                .and_then(|n| n.trim().parse().ok())
+        })
+        .context("the harness did not say how many clocks it measured")?;
+    let (frames, _, _) = parse_events(&stdout, stats)?;
+    Ok(Coverage {
+        text,
+        measured,
+        frames,
+    })
 }
 
 fn tempfile_dir() -> Result<PathBuf> {

@@ -1,0 +1,410 @@
+//! Gate-level power: the Cyclone V netlist that yosys makes of the exported
+//! Verilog, simulated with yosys's own cell models, its toggles counted per
+//! net and weighted by fanout.
+//!
+//! The flow: `synth_intel_alm -family cyclonev` with each pipeline stage kept
+//! as a module of its own (`keep_hierarchy`; the logic inside a stage is
+//! flattened and optimised as usual), every internal net renamed to a short
+//! name, then `write_json` (the netlist, to compute fanout) and
+//! `write_verilog` (to simulate). Verilator compiles the netlist with the
+//! cell models of `<yosys>/share/yosys/intel_alm/common` and this crate's
+//! own M10K model (`synth/cells/m10k_sim.v`: yosys's does not elaborate in
+//! Verilator 5.006), with toggle coverage on the netlist's nets only. The
+//! run is checked against the model: the netlist must find the same
+//! corners, or no figure is given.
+//!
+//! A net that toggles costs its driver and its routing once and each load
+//! pin it reaches once more, for Cyclone V's 28 nm fabric at 1.1 V
+//! (`E = C V^2 / 2` per transition):
+//!
+//! | what | energy | reasoning |
+//! |---|---|---|
+//! | net toggle (driver and routing) | 5 fJ | a LUT or flip-flop output stage and a local routing wire, about 8 fF |
+//! | logic load pin, per toggle | 3 fJ | a LUT or flip-flop input and the routing multiplexer in front of it, about 5 fF; with about 2.3 loads a net costs the RTL estimate's 12 fJ |
+//! | clock pin of a flip-flop or M10K, per toggle | 3 fJ | as a load pin; two toggles per clock give the RTL estimate's 6 fJ per flip-flop and clock |
+//! | multiplier input pin, per toggle | 60 fJ | a DSP input bit flips a column of the partial-product array (as in the RTL estimate) |
+//! | M10K address, data or enable pin, per toggle | 30 fJ | decoders and bit lines (as in the RTL estimate) |
+//!
+//! I/O buffers are not counted (nor does the RTL estimate count I/O).
+//! Quartus's Power Analyzer knows the real routing and the clock tree: this
+//! is closer to it than the RTL estimate, since each LUT and carry chain
+//! yosys made is counted with its real fanout, and it remains an estimate.
+
+use super::stage_of;
+use crate::detect::Arch;
+use crate::model::Image;
+use anyhow::{Context, Result, bail};
+use serde::Serialize;
+use serde_json::Value;
+use std::collections::{BTreeMap, HashMap};
+use std::hash::{Hash, Hasher};
+use std::path::PathBuf;
+use std::process::Command;
+
+/// Energy per net toggle, driver and routing, joules.
+pub const E_WIRE: f64 = 5e-15;
+/// Energy per toggle at a logic or clock load pin, joules.
+pub const E_PIN: f64 = 3e-15;
+/// Energy per toggle at a multiplier input pin, joules.
+pub const E_DSP_PIN: f64 = 60e-15;
+/// Energy per toggle at an M10K address, data or enable pin, joules.
+pub const E_RAM_PIN: f64 = 30e-15;
+
+const M10K_MODEL: &str = include_str!("../../synth/cells/m10k_sim.v");
+const HARNESS: &str = include_str!("../../synth/harness.cpp");
+/// yosys's Cyclone V cell models that the netlist needs.
+const CELL_MODELS: [&str; 4] = ["alm_sim.v", "dff_sim.v", "dsp_sim.v", "misc_sim.v"];
+
+/// Activity and energy of one stage in the netlist.
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+pub struct GateStage {
+    /// Primitive cells (LUTs, flip-flops, DSP and M10K blocks).
+    pub cells: u64,
+    /// Toggles of the nets the stage's cells drive.
+    pub net_toggles: u64,
+    /// Toggles summed over the logic load pins they reach (net toggles times fanout).
+    pub pin_toggles: u64,
+    /// Toggles at flip-flop and M10K clock pins.
+    pub clock_pin_toggles: u64,
+    /// Toggles at multiplier input pins.
+    pub dsp_pin_toggles: u64,
+    /// Toggles at M10K address, data and enable pins.
+    pub ram_pin_toggles: u64,
+    /// Estimated dynamic power, milliwatts.
+    pub mw: f64,
+}
+
+/// The gate-level estimate of one architecture on one image.
+#[derive(Clone, Debug, Serialize)]
+pub struct GateReport {
+    pub arch: &'static str,
+    pub width: usize,
+    pub height: usize,
+    pub clock_mhz: f64,
+    /// Clocks of the measured (second) frame.
+    pub clocks: u64,
+    pub stages: BTreeMap<&'static str, GateStage>,
+    pub total_mw: f64,
+}
+
+/// Where yosys keeps its Cyclone V cell models: `$YOSYS_DATDIR`, or
+/// `share/yosys` beside the `yosys` on the PATH.
+fn cell_dir() -> Result<PathBuf> {
+    let datdir = match std::env::var_os("YOSYS_DATDIR") {
+        Some(d) => PathBuf::from(d),
+        None => std::env::var_os("PATH")
+            .into_iter()
+            .flat_map(|p| std::env::split_paths(&p).collect::<Vec<_>>())
+            .find(|d| d.join("yosys").is_file())
+            .and_then(|d| d.parent().map(|p| p.join("share").join("yosys")))
+            .context("yosys is not installed (Debian: apt-get install yosys)")?,
+    };
+    let dir = datdir.join("intel_alm").join("common");
+    if !dir.join(CELL_MODELS[0]).is_file() {
+        bail!(
+            "yosys's Cyclone V cell models are not in {} (set YOSYS_DATDIR)",
+            dir.display()
+        );
+    }
+    Ok(dir)
+}
+
+fn tool_version(tool: &str) -> Result<Vec<u8>> {
+    let flag = if tool == "yosys" { "-V" } else { "--version" };
+    Command::new(tool)
+        .arg(flag)
+        .output()
+        .map(|o| o.stdout)
+        .map_err(|_| anyhow::anyhow!("{tool} is not installed (Debian: apt-get install {tool})"))
+}
+
+/// The netlist of `arch` and its coverage simulator, built once and cached
+/// beside the Verilator models; returns the simulator and the netlist JSON.
+pub fn build(arch: Arch, width: usize, height: usize) -> Result<(PathBuf, PathBuf)> {
+    let cells = cell_dir()?;
+    let top = crate::export::top_name(arch);
+    let verilog = crate::export::verilog(arch, width, height)?;
+    let mut h = std::collections::hash_map::DefaultHasher::new();
+    (
+        &verilog,
+        HARNESS,
+        M10K_MODEL,
+        tool_version("yosys")?,
+        tool_version("verilator")?,
+        "gate-1",
+    )
+        .hash(&mut h);
+    let dir = crate::verilator::cache_root()
+        .join(format!("{top}-{width}x{height}-gate-{:016x}", h.finish()));
+    let binary = dir.join("obj").join("sim");
+    let json = dir.join("net.json");
+    if binary.exists() && json.exists() {
+        return Ok((binary, json));
+    }
+    std::fs::create_dir_all(&dir).with_context(|| format!("cannot create {}", dir.display()))?;
+    std::fs::write(dir.join("top.v"), &verilog)?;
+    // The stages: the top's direct children keep their own module.
+    let prefix = format!("module {top}$");
+    let stages: Vec<String> = verilog
+        .lines()
+        .filter_map(|l| l.strip_prefix(&prefix))
+        .filter_map(|l| l.split_once('(').map(|(m, _)| m))
+        .filter(|m| !m.contains('$'))
+        .map(|m| format!("{top}${m}"))
+        .collect();
+    let script = format!(
+        "read_verilog top.v; hierarchy -top {top}; setattr -mod -set keep_hierarchy 1 {}; \
+         synth_intel_alm -family cyclonev -top {top}; \
+         rename -hide w:* i:* %d o:* %d; rename -enumerate -pattern n_%; \
+         write_json net.json; write_verilog -noattr net.v",
+        stages.join(" ")
+    );
+    let out = Command::new("yosys")
+        .current_dir(&dir)
+        .args(["-q", "-p", &script])
+        .output()
+        .context("cannot run yosys")?;
+    if !out.status.success() {
+        let log = String::from_utf8_lossy(&out.stderr);
+        bail!(
+            "yosys failed on {top}: {}",
+            log.lines()
+                .find(|l| l.contains("ERROR"))
+                .unwrap_or("no message")
+        );
+    }
+    std::fs::write(dir.join("m10k_sim.v"), M10K_MODEL)?;
+    std::fs::write(dir.join("harness.cpp"), HARNESS)?;
+    // Coverage of the netlist's nets, not of the cells' insides.
+    let mut vlt = String::from("`verilator_config\nlint_off\n");
+    for m in CELL_MODELS {
+        vlt += &format!("coverage_off -file \"{}\"\n", cells.join(m).display());
+    }
+    vlt += "coverage_off -file \"*m10k_sim.v\"\n";
+    std::fs::write(dir.join("cells.vlt"), vlt)?;
+    let stats = if arch.mode().is_some() {
+        " -DHAS_STATS"
+    } else {
+        ""
+    };
+    let out = Command::new("verilator")
+        .current_dir(&dir)
+        .args([
+            "--cc",
+            "--exe",
+            "--build",
+            "-O3",
+            "-j",
+            "2",
+            "--top-module",
+            top,
+        ])
+        .args(["-Wno-fatal", "-Wno-lint", "-Wno-style", "-Wno-UNOPTFLAT"])
+        .args([
+            "-Wno-MULTIDRIVEN",
+            "--coverage-toggle",
+            "--Mdir",
+            "obj",
+            "-o",
+            "sim",
+        ])
+        .arg("-CFLAGS")
+        .arg(format!(
+            "-O1 -DTOP_HEADER='\"V{top}.h\"' -DTOP_CLASS=V{top}{stats} -DCOVERAGE"
+        ))
+        .args(["cells.vlt", "net.v"])
+        .args(CELL_MODELS.map(|m| cells.join(m)))
+        .args(["m10k_sim.v", "harness.cpp"])
+        .output()
+        .context("cannot run verilator")?;
+    if !out.status.success() || !binary.exists() {
+        let log = String::from_utf8_lossy(&out.stderr);
+        bail!(
+            "verilator could not build the netlist of {top}: {}",
+            log.lines()
+                .find(|l| l.contains("Error") || l.contains("error"))
+                .unwrap_or("no message")
+        );
+    }
+    Ok((binary, json))
+}
+
+/// Runs `img` as two identical frames through the netlist of `arch`,
+/// checks the corners against the model and estimates the second frame's
+/// power.
+pub fn estimate(img: &Image, arch: Arch, t: u32, clock_mhz: f64) -> Result<GateReport> {
+    super::check_clock(clock_mhz)?;
+    let (binary, json) = build(arch, img.width, img.height)?;
+    let cov = crate::verilator::run_coverage(&binary, &[img, img], t, arch.mode().is_some(), &[])?;
+    let want = crate::detect::detect(img, arch, crate::detect::Engine::Model, t, false, |_| {})?;
+    if cov.frames.len() != 2 || cov.frames[1].corners != want.corners {
+        bail!(
+            "the gate-level netlist of {} disagrees with the model: not estimating its power",
+            arch.name()
+        );
+    }
+    let netlist: Value = serde_json::from_str(
+        &std::fs::read_to_string(&json)
+            .with_context(|| format!("cannot read {}", json.display()))?,
+    )
+    .with_context(|| format!("{} is not JSON", json.display()))?;
+    let top = crate::export::top_name(arch);
+    let points = super::parse_coverage(&cov.text);
+    let stages = weigh(&netlist, top, &points, cov.measured, clock_mhz)?;
+    Ok(GateReport {
+        arch: arch.name(),
+        width: img.width,
+        height: img.height,
+        clock_mhz,
+        clocks: cov.measured,
+        total_mw: stages.values().map(|s| s.mw).sum(),
+        stages,
+    })
+}
+
+/// Undoes Verilator's escaping of names (`__0HH` is the character 0xHH).
+fn unescape(name: &str) -> String {
+    let b = name.as_bytes();
+    let mut out = String::with_capacity(name.len());
+    let mut i = 0;
+    while i < b.len() {
+        if b[i..].starts_with(b"__0")
+            && let Some(c) = name
+                .get(i + 3..i + 5)
+                .and_then(|h| u8::from_str_radix(h, 16).ok())
+        {
+            out.push(c as char);
+            i += 5;
+            continue;
+        }
+        out.push(b[i] as char);
+        i += 1;
+    }
+    out
+}
+
+/// The energy of each stage: toggles of the coverage `points` (Verilator's
+/// names, instance paths `TOP.<top>.<stage>`) weighted by the loads each
+/// net has in the yosys JSON `netlist`, over `clocks` clocks at `clock_mhz`.
+pub fn weigh(
+    netlist: &Value,
+    top: &str,
+    points: &[super::Point],
+    clocks: u64,
+    clock_mhz: f64,
+) -> Result<BTreeMap<&'static str, GateStage>> {
+    let modules = netlist["modules"]
+        .as_object()
+        .context("the netlist has no modules")?;
+    let top_module = modules
+        .get(top)
+        .with_context(|| format!("the netlist has no module {top}"))?;
+    // Instance path below the top -> module name.
+    let mut instances: Vec<(String, &str)> = vec![(format!("TOP.{top}"), top)];
+    if let Some(cells) = top_module["cells"].as_object() {
+        for (name, cell) in cells {
+            if let Some(ty) = cell["type"].as_str().filter(|t| modules.contains_key(*t))
+                && !ty.starts_with("MISTRAL_")
+                && ty.starts_with(top)
+            {
+                instances.push((format!("TOP.{top}.{name}"), ty));
+            }
+        }
+    }
+    // Toggles per (instance, bit id), each bit once whatever its aliases.
+    let mut toggles: HashMap<&str, HashMap<i64, u64>> = HashMap::new();
+    let mut names: HashMap<&str, HashMap<String, i64>> = HashMap::new();
+    for (_, module) in &instances {
+        let mut map = HashMap::new();
+        if let Some(nets) = modules[*module]["netnames"].as_object() {
+            for (name, net) in nets {
+                let bits: Vec<i64> = net["bits"]
+                    .as_array()
+                    .map(|b| b.iter().filter_map(Value::as_i64).collect())
+                    .unwrap_or_default();
+                let offset = net["offset"].as_i64().unwrap_or(0);
+                if bits.len() == 1 {
+                    map.insert(name.clone(), bits[0]);
+                }
+                for (i, &bit) in bits.iter().enumerate() {
+                    map.insert(format!("{name}[{}]", i as i64 + offset), bit);
+                }
+            }
+        }
+        names.insert(module, map);
+    }
+    for p in points {
+        if let Some((_, module)) = instances.iter().find(|(path, _)| *path == p.hier)
+            && let Some(&bit) = names[module].get(&unescape(&p.name))
+        {
+            toggles
+                .entry(p.hier.as_str())
+                .or_default()
+                .entry(bit)
+                .or_insert(p.count);
+        }
+    }
+    let seconds = clocks as f64 / (clock_mhz * 1e6);
+    let mut out: BTreeMap<&'static str, GateStage> = BTreeMap::new();
+    for (path, module) in &instances {
+        let below: Vec<&str> = path
+            .strip_prefix(&format!("TOP.{top}"))
+            .unwrap_or("")
+            .split('.')
+            .filter(|s| !s.is_empty())
+            .collect();
+        let s = out.entry(stage_of(&below)).or_default();
+        let empty = HashMap::new();
+        let count = toggles.get(path.as_str()).unwrap_or(&empty);
+        let Some(cells) = modules[*module]["cells"].as_object() else {
+            continue;
+        };
+        for cell in cells.values() {
+            let ty = cell["type"].as_str().unwrap_or("");
+            let Some(kind) = ty.strip_prefix("MISTRAL_") else {
+                continue;
+            };
+            if matches!(kind, "IB" | "OB" | "IO") {
+                // I/O buffers: their output net is the design's input.
+                if let Some(o) = cell["connections"]["O"].as_array() {
+                    for bit in o.iter().filter_map(Value::as_i64) {
+                        s.net_toggles += count.get(&bit).copied().unwrap_or(0);
+                    }
+                }
+                continue;
+            }
+            s.cells += 1;
+            let dirs = &cell["port_directions"];
+            let Some(conns) = cell["connections"].as_object() else {
+                continue;
+            };
+            for (port, bits) in conns {
+                let n: u64 = bits
+                    .as_array()
+                    .into_iter()
+                    .flatten()
+                    .filter_map(Value::as_i64)
+                    .map(|b| count.get(&b).copied().unwrap_or(0))
+                    .sum();
+                match dirs[port.as_str()].as_str() {
+                    Some("output") => s.net_toggles += n,
+                    Some("input") if matches!(port.as_str(), "CLK" | "CLK1") => {
+                        s.clock_pin_toggles += n
+                    }
+                    Some("input") if kind.starts_with("MUL") => s.dsp_pin_toggles += n,
+                    Some("input") if kind == "M10K" => s.ram_pin_toggles += n,
+                    Some("input") => s.pin_toggles += n,
+                    _ => {}
+                }
+            }
+        }
+    }
+    for s in out.values_mut() {
+        let joules = E_WIRE * s.net_toggles as f64
+            + E_PIN * (s.pin_toggles + s.clock_pin_toggles) as f64
+            + E_DSP_PIN * s.dsp_pin_toggles as f64
+            + E_RAM_PIN * s.ram_pin_toggles as f64;
+        s.mw = joules / seconds * 1e3;
+    }
+    Ok(out)
+}

@@ -1,0 +1,491 @@
+//! Dynamic power from switching activity (the paper's Table IV), estimated.
+//!
+//! The exported Verilog runs in Verilator with toggle coverage on two
+//! identical frames; the counts are zeroed at the first `frame_done`, so
+//! they cover the second frame (steady state). Every bit toggle of every
+//! net is counted once: at the deepest module where the net is a port or a
+//! local signal (a parent's stub wire `child$port` is the child's port
+//! again and is skipped). Toggles are grouped by pipeline stage, and turned
+//! into energy with the coefficients below, for Cyclone V's 28 nm fabric at
+//! its 1.1 V core (`E = C V^2 / 2` per transition):
+//!
+//! | kind | energy | reasoning |
+//! |---|---|---|
+//! | logic net bit toggle | 12 fJ | a LUT or flip-flop output with local routing to two or three loads, about 20 fF |
+//! | multiplier port bit toggle | 60 fJ | an input bit of a DSP multiplier flips a column of the partial-product array, about five times a net |
+//! | block-RAM port bit toggle | 30 fJ | address and data bits drive decoders and bit lines of the M10K, about 2.5 times a net |
+//! | flip-flop clock, per flip-flop and clock | 6 fJ | the clock pin and its share of the local clock spine, about 5 fF charged and discharged each cycle |
+//!
+//! `P = E_frame * f_clk / clocks`. This is an estimate of the core's
+//! dynamic power from RTL activity: Quartus's Power Analyzer adds what
+//! placement decides (real routing lengths, the global clock tree, I/O) and
+//! is the authority; the comparison between architectures at the same clock
+//! is what the figure is for.
+
+use crate::detect::Arch;
+use crate::model::Image;
+use crate::model::proposed::Fraction;
+use crate::top::{HarrisConventional, HarrisProposed};
+use crate::verilator::Flavour;
+use anyhow::{Result, bail};
+use serde::Serialize;
+use std::collections::{BTreeMap, BTreeSet};
+
+pub mod gate;
+pub mod native;
+
+/// Energy per logic net bit toggle, joules.
+pub const E_NET: f64 = 12e-15;
+/// Energy per multiplier port bit toggle, joules.
+pub const E_DSP: f64 = 60e-15;
+/// Energy per block-RAM port bit toggle, joules.
+pub const E_RAM: f64 = 30e-15;
+/// Clock energy per flip-flop and clock, joules.
+pub const E_CLOCK: f64 = 6e-15;
+
+/// One toggle-coverage point: module instance, signal bit, count.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Point {
+    pub hier: String,
+    pub name: String,
+    pub count: u64,
+}
+
+/// Parses Verilator's `coverage.dat` (toggle points only).
+pub fn parse_coverage(text: &str) -> Vec<Point> {
+    let mut out = Vec::new();
+    for line in text.lines() {
+        let Some(rest) = line.strip_prefix("C '") else {
+            continue;
+        };
+        let Some((keys, count)) = rest.rsplit_once("' ") else {
+            continue;
+        };
+        let Ok(count) = count.trim().parse::<u64>() else {
+            continue;
+        };
+        let (mut hier, mut name, mut page) = (None, None, None);
+        for kv in keys.split('\u{1}') {
+            if let Some((k, v)) = kv.split_once('\u{2}') {
+                match k {
+                    "h" => hier = Some(v.to_string()),
+                    "o" => name = Some(v.to_string()),
+                    "page" => page = Some(v),
+                    _ => {}
+                }
+            }
+        }
+        if let (Some(hier), Some(name), Some(page)) = (hier, name, page) {
+            if page.starts_with("v_toggle") {
+                // Verilator writes the `$` of rust-hdl's names as `__024`.
+                let (hier, name) = (hier.replace("__024", "$"), name.replace("__024", "$"));
+                out.push(Point { hier, name, count });
+            }
+        }
+    }
+    out
+}
+
+/// Activity of one stage in the measured frame.
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+pub struct StageActivity {
+    /// Logic net bit toggles of the data path.
+    pub net_toggles: u64,
+    /// Net bit toggles of the stream tags (valid, x, y) the stage carries.
+    pub control_toggles: u64,
+    /// Multiplier port bit toggles.
+    pub dsp_toggles: u64,
+    /// Block-RAM port bit toggles.
+    pub ram_toggles: u64,
+    /// Flip-flop bits (clocked every cycle).
+    pub flip_flops: u64,
+    /// Estimated dynamic power, milliwatts.
+    pub mw: f64,
+}
+
+/// The stage a module instance belongs to, from its path below the top.
+pub fn stage_of(path: &[&str]) -> &'static str {
+    match path.first().map(|s| s.split('$').next().unwrap_or(s)) {
+        None => "ports",
+        Some("position" | "window") => "row buffers and window",
+        Some("gradient") => "gradient",
+        Some("ncdzp") => "ncdzp",
+        Some("product") => "product",
+        Some("smoothing") => "smoothing",
+        Some("rpg") => "rpg",
+        Some("response") => "response",
+        Some("nms") => "nms",
+        Some(_) => "control",
+    }
+}
+
+/// Groups toggle points by stage, each net bit once (see the module doc),
+/// over `clocks` measured clocks at `clock_mhz`.
+pub fn activity(
+    points: &[Point],
+    clocks: u64,
+    clock_mhz: f64,
+) -> BTreeMap<&'static str, StageActivity> {
+    let instances: BTreeSet<&str> = points.iter().map(|p| p.hier.as_str()).collect();
+    let top = instances
+        .iter()
+        .min_by_key(|h| h.len())
+        .copied()
+        .unwrap_or("");
+    let mut out: BTreeMap<&'static str, StageActivity> = BTreeMap::new();
+    for p in points {
+        let base = p.name.split('[').next().unwrap_or(&p.name);
+        // A stub `child$port` of a child instance is that child's port.
+        if let Some((child, _)) = base.split_once('$') {
+            let is_stub = instances.iter().any(|i| {
+                i.strip_prefix(p.hier.as_str())
+                    .and_then(|r| r.strip_prefix('.'))
+                    .is_some_and(|r| {
+                        r == child || r.starts_with(&format!("{child}$")) && !r.contains('.')
+                    })
+            });
+            if is_stub {
+                continue;
+            }
+        }
+        let below: Vec<&str> = p
+            .hier
+            .strip_prefix(top)
+            .unwrap_or("")
+            .split('.')
+            .filter(|s| !s.is_empty())
+            .collect();
+        let a = out.entry(stage_of(&below)).or_default();
+        let leaf = below.last().copied().unwrap_or("");
+        if leaf.starts_with("mul_") && base == "product" {
+            // The multiplier's full-width product is a wire of its Verilog
+            // alone; its ports a, b and p are what every engine sees.
+            continue;
+        }
+        if matches!(base, "clock" | "read_clock" | "write_clock") {
+            // The clock is counted per flip-flop below, not as a net.
+        } else if below.iter().any(|c| c.starts_with("tags")) || base.starts_with("tag") {
+            a.control_toggles += p.count;
+        } else if leaf.starts_with("mul_") {
+            a.dsp_toggles += p.count;
+        } else if leaf.starts_with("rows$") {
+            a.ram_toggles += p.count;
+        } else {
+            a.net_toggles += p.count;
+        }
+        // A DFF instance's `q` bits are its flip-flops.
+        if base == "q" {
+            a.flip_flops += 1;
+        }
+    }
+    let seconds = clocks as f64 / (clock_mhz * 1e6);
+    for a in out.values_mut() {
+        let joules = E_NET * (a.net_toggles + a.control_toggles) as f64
+            + E_DSP * a.dsp_toggles as f64
+            + E_RAM * a.ram_toggles as f64
+            + E_CLOCK * (a.flip_flops * clocks) as f64;
+        a.mw = joules / seconds * 1e3;
+    }
+    out
+}
+
+/// The power estimate of one architecture on one image.
+#[derive(Clone, Debug, Serialize)]
+pub struct PowerReport {
+    pub arch: &'static str,
+    /// The engine that counted the toggles.
+    pub engine: &'static str,
+    pub width: usize,
+    pub height: usize,
+    pub clock_mhz: f64,
+    /// Clocks of the measured (second) frame.
+    pub clocks: u64,
+    pub stages: BTreeMap<&'static str, StageActivity>,
+    pub total_mw: f64,
+}
+
+/// What counts the toggles of the RTL estimate.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Engine {
+    /// Native rust-hdl simulation with a toggle-counting probe (no tools needed).
+    Rtl,
+    /// Verilator with toggle coverage on the exported Verilog.
+    Verilator,
+}
+
+impl Engine {
+    pub fn name(self) -> &'static str {
+        match self {
+            Engine::Rtl => "rtl",
+            Engine::Verilator => "verilator",
+        }
+    }
+}
+
+fn check_clock(clock_mhz: f64) -> Result<()> {
+    if !(clock_mhz > 0.0 && clock_mhz <= 1000.0) {
+        bail!("--clock-mhz {clock_mhz} is not a clock frequency (0 < f <= 1000)");
+    }
+    Ok(())
+}
+
+/// Runs `img` as two identical frames through `arch` on `engine` and
+/// estimates the second frame's power.
+pub fn estimate(
+    img: &Image,
+    arch: Arch,
+    t: u32,
+    clock_mhz: f64,
+    engine: Engine,
+) -> Result<PowerReport> {
+    check_clock(clock_mhz)?;
+    let (points, clocks) = match engine {
+        Engine::Verilator => verilator_toggles(img, arch, t, clock_mhz, None)?,
+        Engine::Rtl => native_toggles(img, arch, t)?,
+    };
+    Ok(report(img, arch, engine, clock_mhz, &points, clocks))
+}
+
+/// [`estimate`] on Verilator, also writing the measured frame's activity as
+/// a VCD whose signal names are those of the exported Verilog (for
+/// Quartus's Power Analyzer, which the export's `.qsf` points at `<top>.vcd`).
+pub fn estimate_with_vcd(
+    img: &Image,
+    arch: Arch,
+    t: u32,
+    clock_mhz: f64,
+    vcd: &std::path::Path,
+) -> Result<PowerReport> {
+    check_clock(clock_mhz)?;
+    let (points, clocks) = verilator_toggles(img, arch, t, clock_mhz, Some(vcd))?;
+    Ok(report(
+        img,
+        arch,
+        Engine::Verilator,
+        clock_mhz,
+        &points,
+        clocks,
+    ))
+}
+
+fn report(
+    img: &Image,
+    arch: Arch,
+    engine: Engine,
+    clock_mhz: f64,
+    points: &[Point],
+    clocks: u64,
+) -> PowerReport {
+    let stages = activity(points, clocks, clock_mhz);
+    PowerReport {
+        arch: arch.name(),
+        engine: engine.name(),
+        width: img.width,
+        height: img.height,
+        clock_mhz,
+        clocks,
+        total_mw: stages.values().map(|a| a.mw).sum(),
+        stages,
+    }
+}
+
+/// The toggle points of the native simulation and the clocks measured.
+pub fn native_toggles(img: &Image, arch: Arch, t: u32) -> Result<(Vec<Point>, u64)> {
+    let frames = [img, img];
+    let top = crate::export::top_name(arch);
+    match arch.mode() {
+        None => native::toggles(
+            HarrisConventional::new(img.width, img.height).map_err(anyhow::Error::msg)?,
+            top,
+            &frames,
+            t,
+        ),
+        Some(mode) => native::toggles(
+            HarrisProposed::new(img.width, img.height, mode, Fraction::default())
+                .map_err(anyhow::Error::msg)?,
+            top,
+            &frames,
+            t,
+        ),
+    }
+}
+
+/// The toggle points of Verilator's coverage and the clocks measured.
+pub fn verilator_toggles(
+    img: &Image,
+    arch: Arch,
+    t: u32,
+    clock_mhz: f64,
+    vcd: Option<&std::path::Path>,
+) -> Result<(Vec<Point>, u64)> {
+    let flavour = if vcd.is_some() {
+        Flavour::CoverageTrace
+    } else {
+        Flavour::Coverage
+    };
+    let binary = crate::verilator::build_flavour(arch, img.width, img.height, flavour)?;
+    let mut extra = Vec::new();
+    if let Some(v) = vcd {
+        extra.push(v.as_os_str().to_owned());
+        extra.push(((1e6 / clock_mhz).round() as u64).to_string().into());
+    }
+    let cov =
+        crate::verilator::run_coverage(&binary, &[img, img], t, arch.mode().is_some(), &extra)?;
+    Ok((parse_coverage(&cov.text), cov.measured))
+}
+
+/// Which estimates to make.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Level {
+    /// The RTL estimate (register and port toggles).
+    Rtl,
+    /// The gate-level estimate (yosys netlist, fanout-weighted net toggles).
+    Gate,
+    /// Both, side by side.
+    Both,
+}
+
+/// The estimates of one architecture, with the reduction against the
+/// conventional architecture where it was measured too.
+#[derive(Clone, Debug, Serialize)]
+pub struct ArchPower {
+    pub arch: &'static str,
+    pub rtl: Option<PowerReport>,
+    pub gate: Option<gate::GateReport>,
+    pub rtl_reduction_percent: Option<f64>,
+    pub gate_reduction_percent: Option<f64>,
+}
+
+/// Estimates the power of each of `archs` on `img` (two identical frames,
+/// the second measured) at `level`; `step` is told each estimate as it
+/// starts.
+pub fn compare(
+    img: &Image,
+    archs: &[Arch],
+    t: u32,
+    clock_mhz: f64,
+    engine: Engine,
+    level: Level,
+    mut step: impl FnMut(&str),
+) -> Result<Vec<ArchPower>> {
+    check_clock(clock_mhz)?;
+    let mut out: Vec<ArchPower> = Vec::new();
+    for &arch in archs {
+        let rtl = if level != Level::Gate {
+            step(&format!("{} rtl ({})", arch.name(), engine.name()));
+            Some(estimate(img, arch, t, clock_mhz, engine)?)
+        } else {
+            None
+        };
+        let gate = if level != Level::Rtl {
+            step(&format!("{} gate level", arch.name()));
+            Some(gate::estimate(img, arch, t, clock_mhz)?)
+        } else {
+            None
+        };
+        out.push(ArchPower {
+            arch: arch.name(),
+            rtl,
+            gate,
+            rtl_reduction_percent: None,
+            gate_reduction_percent: None,
+        });
+    }
+    let base = out
+        .iter()
+        .find(|p| p.arch == Arch::Conventional.name())
+        .map(|p| {
+            (
+                p.rtl.as_ref().map(|r| r.total_mw),
+                p.gate.as_ref().map(|g| g.total_mw),
+            )
+        });
+    if let Some((rtl_base, gate_base)) = base {
+        let cut = |b: Option<f64>, mw: Option<f64>| Some(100.0 * (b? - mw?) / b?);
+        for p in &mut out {
+            p.rtl_reduction_percent = cut(rtl_base, p.rtl.as_ref().map(|r| r.total_mw));
+            p.gate_reduction_percent = cut(gate_base, p.gate.as_ref().map(|g| g.total_mw));
+        }
+    }
+    Ok(out)
+}
+
+/// Markdown tables of [`compare`]'s results: per-stage toggles and power
+/// for each estimate made, then the totals with the reductions.
+pub fn markdown(results: &[ArchPower]) -> String {
+    use std::fmt::Write;
+    let mut s = String::new();
+    let rtl: Vec<&PowerReport> = results.iter().filter_map(|r| r.rtl.as_ref()).collect();
+    let gate: Vec<&gate::GateReport> = results.iter().filter_map(|r| r.gate.as_ref()).collect();
+    if let Some(first) = rtl.first() {
+        let stages: BTreeSet<&str> = rtl.iter().flat_map(|r| r.stages.keys().copied()).collect();
+        let _ = writeln!(
+            s,
+            "RTL estimate ({} engine), toggles of registers and ports per stage:\n",
+            first.engine
+        );
+        s += "| stage |";
+        for r in &rtl {
+            let _ = write!(s, " {} toggles | mW |", r.arch);
+        }
+        let _ = writeln!(s, "\n|---|{}", "---:|---:|".repeat(rtl.len()));
+        for st in &stages {
+            let _ = write!(s, "| {st} |");
+            for r in &rtl {
+                match r.stages.get(st) {
+                    Some(a) => {
+                        let n = a.net_toggles + a.control_toggles + a.dsp_toggles + a.ram_toggles;
+                        let _ = write!(s, " {n} | {:.3} |", a.mw);
+                    }
+                    None => s += " - | - |",
+                }
+            }
+            s += "\n";
+        }
+        s += "\n";
+    }
+    if !gate.is_empty() {
+        let stages: BTreeSet<&str> = gate.iter().flat_map(|r| r.stages.keys().copied()).collect();
+        s += "Gate-level estimate (yosys Cyclone V netlist), net toggles and load-pin toggles per stage:\n\n";
+        s += "| stage |";
+        for r in &gate {
+            let _ = write!(s, " {} nets | pins | mW |", r.arch);
+        }
+        let _ = writeln!(s, "\n|---|{}", "---:|---:|---:|".repeat(gate.len()));
+        for st in &stages {
+            let _ = write!(s, "| {st} |");
+            for r in &gate {
+                match r.stages.get(st) {
+                    Some(g) => {
+                        let pins = g.pin_toggles
+                            + g.clock_pin_toggles
+                            + g.dsp_pin_toggles
+                            + g.ram_pin_toggles;
+                        let _ = write!(s, " {} | {pins} | {:.3} |", g.net_toggles, g.mw);
+                    }
+                    None => s += " - | - | - |",
+                }
+            }
+            s += "\n";
+        }
+        s += "\n";
+    }
+    s += "| architecture | RTL mW | RTL reduction | gate-level mW | gate-level reduction |\n|---|---:|---:|---:|---:|\n";
+    let pct = |p: Option<f64>| p.map_or("-".to_string(), |p| format!("{p:.2} %"));
+    for r in results {
+        let _ = writeln!(
+            s,
+            "| {} | {} | {} | {} | {} |",
+            r.arch,
+            r.rtl
+                .as_ref()
+                .map_or("-".into(), |p| format!("{:.3}", p.total_mw)),
+            pct(r.rtl_reduction_percent),
+            r.gate
+                .as_ref()
+                .map_or("-".into(), |p| format!("{:.3}", p.total_mw)),
+            pct(r.gate_reduction_percent),
+        );
+    }
+    s
+}

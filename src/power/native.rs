@@ -1,0 +1,130 @@
+//! Toggle counting in the native rust-hdl simulation (`power --engine rtl`).
+//!
+//! After each half clock has settled, a [`Probe`] walks every port and
+//! register of the design and counts the bits that changed since the last
+//! visit, the way Verilator's toggle coverage counts them once per
+//! evaluation. The points carry Verilator's instance paths and bit names,
+//! so [`super::activity`] groups them the same way for both engines.
+
+use super::Point;
+use crate::model::Image;
+use crate::sim::{self, Driver};
+use crate::top::{StreamIn, StreamTop};
+use anyhow::{Result, bail};
+use rust_hdl::prelude::*;
+use std::collections::HashMap;
+
+/// One signal: where it is, its bits last seen, and each bit's toggles.
+struct Tracked {
+    hier: String,
+    name: String,
+    last: u128,
+    counts: Vec<u64>,
+}
+
+/// A [`Probe`] that counts bit toggles per signal.
+#[derive(Default)]
+struct Counter {
+    scope: Vec<String>,
+    signals: HashMap<usize, Tracked>,
+    counting: bool,
+}
+
+fn value_bits(v: &VCDValue) -> u128 {
+    match v {
+        VCDValue::Single(b) => (*b == vcd::Value::V1) as u128,
+        // Most significant bit first.
+        VCDValue::Vector(bits) => bits
+            .iter()
+            .fold(0, |acc, b| (acc << 1) | (*b == vcd::Value::V1) as u128),
+        VCDValue::String(_) | VCDValue::Composite(_) => 0,
+    }
+}
+
+impl Probe for Counter {
+    fn visit_start_scope(&mut self, name: &str, _node: &dyn Block) {
+        self.scope.push(name.to_string());
+    }
+
+    fn visit_end_scope(&mut self, _name: &str, _node: &dyn Block) {
+        self.scope.pop();
+    }
+
+    fn visit_atom(&mut self, name: &str, signal: &dyn Atom) {
+        let bits = signal.bits().min(128);
+        let value = value_bits(&signal.vcd());
+        let counting = self.counting;
+        let t = self.signals.entry(signal.id()).or_insert_with(|| Tracked {
+            hier: self.scope.join("."),
+            name: name.to_string(),
+            last: value,
+            counts: vec![0; bits],
+        });
+        let mut changed = t.last ^ value;
+        t.last = value;
+        if counting {
+            while changed != 0 {
+                let i = changed.trailing_zeros() as usize;
+                t.counts[i] += 1;
+                changed &= changed - 1;
+            }
+        }
+    }
+}
+
+/// Streams `frames` (the same frame twice, say) through `uut`, counting
+/// toggles from the clock after the first `frame_done` to the end of the
+/// drain; returns the points and the clocks measured.
+/// `top` names the top level as the export does.
+pub fn toggles<T: StreamTop>(
+    uut: T,
+    top: &str,
+    frames: &[&Image],
+    t: u32,
+) -> Result<(Vec<Point>, u64)> {
+    let mut driver = Driver::new(uut);
+    let mut counter = Counter::default();
+    let mut inputs = sim::frame_inputs(frames, t, || false);
+    inputs.extend(std::iter::repeat_n(
+        StreamIn {
+            threshold: t,
+            ..Default::default()
+        },
+        sim::DRAIN_CLOCKS,
+    ));
+    let (mut measured, mut done) = (0u64, 0usize);
+    for inp in &inputs {
+        let out = driver.step_probed(inp, &mut |uut: &T| uut.accept(top, &mut counter));
+        if counter.counting {
+            measured += 1;
+        }
+        if out.frame_done {
+            done += 1;
+            counter.counting = true;
+        }
+    }
+    if done != frames.len() {
+        bail!("{done} of {} frames finished", frames.len());
+    }
+    let mut points: Vec<Point> = Vec::new();
+    for s in counter.signals.into_values() {
+        let hier = format!("TOP.{}", s.hier);
+        if s.counts.len() == 1 {
+            points.push(Point {
+                hier,
+                name: s.name,
+                count: s.counts[0],
+            });
+        } else {
+            for (i, &count) in s.counts.iter().enumerate() {
+                points.push(Point {
+                    hier: hier.clone(),
+                    name: format!("{}[{i}]", s.name),
+                    count,
+                });
+            }
+        }
+    }
+    points.sort_by(|a, b| (&a.hier, &a.name).cmp(&(&b.hier, &b.name)));
+    Ok((points, measured))
+}
