@@ -5,7 +5,8 @@ mod common;
 
 use harris_hdl::detect::Arch;
 use harris_hdl::model::Image;
-use harris_hdl::power::{self, E_CLOCK, E_DSP, E_NET, E_RAM, parse_coverage};
+use harris_hdl::power::gate::{self, E_DSP_PIN, E_PIN, E_WIRE};
+use harris_hdl::power::{self, E_CLOCK, E_DSP, E_NET, E_RAM, Engine, parse_coverage};
 
 fn point(hier: &str, name: &str, count: u64) -> String {
     format!(
@@ -58,8 +59,22 @@ fn an_all_zero_image_is_the_floor() {
     let zero = Image::from_fn(16, 12, |_, _| 0);
     let square = common::fixture("square.png");
     let square = Image::from_fn(16, 12, |x, y| square.at(x + 8, y + 4));
-    let floor = power::estimate(&zero, Arch::Conventional, 1_000_000, 65.0).unwrap();
-    let busy = power::estimate(&square, Arch::Conventional, 1_000_000, 65.0).unwrap();
+    let floor = power::estimate(
+        &zero,
+        Arch::Conventional,
+        1_000_000,
+        65.0,
+        Engine::Verilator,
+    )
+    .unwrap();
+    let busy = power::estimate(
+        &square,
+        Arch::Conventional,
+        1_000_000,
+        65.0,
+        Engine::Verilator,
+    )
+    .unwrap();
     // No pixel changes: the arithmetic stages see no data toggle at all,
     // and what is left is their clock and the stream tags they carry.
     for stage in ["gradient", "product", "smoothing", "response"] {
@@ -127,4 +142,114 @@ fn vcd_of_the_measured_frame() {
     assert!(!again.status.success());
     assert!(String::from_utf8_lossy(&again.stderr).contains("--force"));
     assert!(run(&["--force"]).status.success());
+}
+
+/// The square fixture cut to 16 x 12: corners, edges and flat parts.
+fn small_square() -> Image {
+    let square = common::fixture("square.png");
+    Image::from_fn(16, 12, |x, y| square.at(x + 8, y + 4))
+}
+
+#[test]
+fn native_toggles_equal_verilators() {
+    // The native probe and Verilator's toggle coverage count the same
+    // signals the same way, bit for bit, in every stage.
+    let img = small_square();
+    for arch in [Arch::Conventional, Arch::Proposed] {
+        let native = power::estimate(&img, arch, 1_000_000, 65.0, Engine::Rtl).unwrap();
+        let verilator = power::estimate(&img, arch, 1_000_000, 65.0, Engine::Verilator).unwrap();
+        assert_eq!(native.clocks, verilator.clocks, "{arch:?}");
+        assert_eq!(native.stages, verilator.stages, "{arch:?}");
+        assert!(native.stages["gradient"].net_toggles > 0, "{arch:?}");
+    }
+}
+
+#[test]
+fn fanout_weighting_of_a_known_netlist() {
+    // A top `t` with I/O buffers and one stage `product` holding a LUT, a
+    // flip-flop and a multiplier, as yosys writes them in JSON.
+    let netlist: serde_json::Value = serde_json::from_str(
+        r#"{"modules": {
+          "t": {
+            "cells": {
+              "product": {"type": "t$product", "connections": {"clock": [2], "x": [3]}},
+              "ib": {"type": "MISTRAL_IB", "port_directions": {"PAD": "input", "O": "output"},
+                     "connections": {"PAD": [10], "O": [3]}}
+            },
+            "netnames": {"clock": {"bits": [2]}, "pixel": {"bits": [10]}, "n_1": {"bits": [3]}}
+          },
+          "t$product": {
+            "cells": {
+              "lut": {"type": "MISTRAL_ALUT2",
+                      "port_directions": {"A": "input", "B": "input", "Q": "output"},
+                      "connections": {"A": [5], "B": [6], "Q": [7]}},
+              "ff": {"type": "MISTRAL_FF",
+                     "port_directions": {"DATAIN": "input", "CLK": "input", "ENA": "input", "Q": "output"},
+                     "connections": {"DATAIN": [7], "CLK": [4], "ENA": ["1"], "Q": [5]}},
+              "mul": {"type": "MISTRAL_MUL9X9",
+                      "port_directions": {"A": "input", "B": "input", "Y": "output"},
+                      "connections": {"A": [5, 6], "B": [7, "0"], "Y": [8, 9]}}
+            },
+            "netnames": {"clock": {"bits": [4]}, "x$0": {"bits": [5, 6]}, "n_1": {"bits": [7]},
+                         "alias": {"bits": [7]}, "y": {"bits": [8, 9]}}
+          }
+        }}"#,
+    )
+    .unwrap();
+    let text = [
+        point("TOP.t", "clock", 20),
+        point("TOP.t", "n_1", 9),
+        point("TOP.t.product", "clock", 20),
+        point("TOP.t.product", "x__0240[0]", 4), // `x$0`, escaped by Verilator
+        point("TOP.t.product", "x__0240[1]", 6),
+        point("TOP.t.product", "n_1", 3),
+        point("TOP.t.product", "alias", 3), // the same net again
+        point("TOP.t.product", "y[0]", 2),
+        point("TOP.t.product", "y[1]", 1),
+    ]
+    .concat();
+    let clocks = 10;
+    let s = gate::weigh(&netlist, "t", &parse_coverage(&text), clocks, 50.0).unwrap();
+    let p = &s["product"];
+    // Driven nets: the LUT's 3, the flip-flop's 4, the product's 2 + 1.
+    assert_eq!(p.net_toggles, 10);
+    // Logic load pins: LUT A (4) and B (6), the flip-flop's data (3); a
+    // constant enable never toggles.
+    assert_eq!(p.pin_toggles, 13);
+    assert_eq!(p.clock_pin_toggles, 20);
+    // Multiplier inputs: A is x (4 + 6), B the LUT output (3) and a constant.
+    assert_eq!(p.dsp_pin_toggles, 13);
+    assert_eq!((p.ram_pin_toggles, p.cells), (0, 3));
+    // The input buffer drives the design's input net; I/O is not a cell.
+    assert_eq!((s["ports"].net_toggles, s["ports"].cells), (9, 0));
+    let e = 10.0 * E_WIRE + 33.0 * E_PIN + 13.0 * E_DSP_PIN;
+    // 10 clocks at 50 MHz = 0.2 us.
+    assert!((p.mw - e / 0.2e-6 * 1e3).abs() < 1e-12);
+}
+
+#[test]
+fn gate_level_netlist_of_each_top() {
+    // The netlist must find the model's corners (gate::estimate refuses a
+    // figure otherwise), and an all-zero image leaves the arithmetic
+    // stages' nets still while a busy one moves them.
+    let busy = small_square();
+    let zero = Image::from_fn(16, 12, |_, _| 0);
+    for arch in [Arch::Conventional, Arch::Proposed] {
+        let b = gate::estimate(&busy, arch, 1_000_000, 65.0).unwrap();
+        let z = gate::estimate(&zero, arch, 1_000_000, 65.0).unwrap();
+        assert_eq!(b.clocks, z.clocks);
+        for stage in ["gradient", "product", "smoothing", "response"] {
+            assert!(
+                b.stages[stage].net_toggles > z.stages[stage].net_toggles,
+                "{arch:?} {stage}"
+            );
+            assert!(b.stages[stage].cells > 0, "{arch:?} {stage}");
+            assert_eq!(
+                b.stages[stage].dsp_pin_toggles > 0,
+                matches!(stage, "product" | "response"),
+                "{arch:?} {stage}"
+            );
+        }
+        assert!(b.total_mw > z.total_mw, "{arch:?}");
+    }
 }
