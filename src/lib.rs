@@ -15,6 +15,7 @@ pub mod io;
 pub mod model;
 pub mod params;
 pub mod power;
+pub mod report;
 pub mod sim;
 pub mod stages;
 pub mod top;

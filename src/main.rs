@@ -167,6 +167,25 @@ struct EvalArgs {
     /// Print exactly one JSON object on stdout.
     #[arg(long)]
     json: bool,
+    /// Power of each set's img1 (Table IV) at this level [default: both
+    /// with --report, none without].
+    #[arg(long, value_enum)]
+    power: Option<harris_hdl::power::Level>,
+    /// No power columns, even with --report.
+    #[arg(long, conflicts_with = "power")]
+    no_power: bool,
+    /// Engine that counts the RTL estimate's toggles.
+    #[arg(long, value_enum, default_value_t = harris_hdl::power::Engine::Verilator)]
+    power_engine: harris_hdl::power::Engine,
+    /// Clock of the power estimate.
+    #[arg(long, default_value_t = 65.0)]
+    clock_mhz: f64,
+    /// Write a Markdown report with PNG plots into this folder.
+    #[arg(long, value_name = "OUT_DIR")]
+    report: Option<PathBuf>,
+    /// Replace the files of an earlier report.
+    #[arg(long)]
+    force: bool,
 }
 
 fn eval(args: &EvalArgs) -> Result<()> {
@@ -194,11 +213,35 @@ fn eval(args: &EvalArgs) -> Result<()> {
     if policies.is_empty() {
         policies = vec![Policy::Absolute(1_000_000), Policy::Relative(0.01)];
     }
+    let level = match (args.power, args.no_power, &args.report) {
+        (_, true, _) => None,
+        (Some(l), _, _) => Some(l),
+        (None, _, Some(_)) => Some(harris_hdl::power::Level::Both),
+        (None, _, None) => None,
+    };
+    if let Some(dir) = &args.report
+        && dir.join("report.md").exists()
+        && !args.force
+    {
+        bail!(
+            "{} exists already; pass --force to replace it",
+            dir.join("report.md").display()
+        );
+    }
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
-    let bar = ProgressBar::new((args.sets.len() * policies.len()) as u64).with_style(
-        ProgressStyle::with_template("eval {bar:30} {pos}/{len} {msg}").expect("template"),
-    );
+    let power_steps = match level {
+        None => 0,
+        Some(harris_hdl::power::Level::Both) => 6,
+        Some(_) => 3,
+    };
+    let bar = ProgressBar::new((args.sets.len() * (policies.len() + power_steps)) as u64)
+        .with_style(
+            ProgressStyle::with_template("eval {bar:30} {pos}/{len} {msg} [{elapsed}]")
+                .expect("template"),
+        );
     let mut results = Vec::new();
+    let mut sets = Vec::new();
+    let mut power = Vec::new();
     for name in &args.sets {
         bar.set_message(name.clone());
         let set = ev::load_set(&args.dataset, name, size)
@@ -207,44 +250,76 @@ fn eval(args: &EvalArgs) -> Result<()> {
             results.push(ev::evaluate(&set, p, args.epsilon, threads));
             bar.inc(1);
         }
+        if let Some(level) = level {
+            let img = &set.images[0];
+            let t = ev::threshold_for(img, policies[0]);
+            let mut started = false;
+            let p = harris_hdl::power::compare(
+                img,
+                &Arch::ALL,
+                t,
+                args.clock_mhz,
+                args.power_engine,
+                level,
+                |what| {
+                    if started {
+                        bar.inc(1);
+                    }
+                    started = true;
+                    bar.set_message(format!("{name}: power, {what}"));
+                },
+            )
+            .map_err(|e| anyhow::anyhow!("set {name}: {e:#}"))?;
+            bar.inc(1);
+            power.push((name.clone(), p));
+        }
+        sets.push(set);
     }
     bar.finish_and_clear();
+    if let Some(dir) = &args.report {
+        let command = std::iter::once("harris-hdl".to_string())
+            .chain(std::env::args().skip(1))
+            .collect::<Vec<_>>()
+            .join(" ");
+        let written = harris_hdl::report::write(
+            dir,
+            &harris_hdl::report::Inputs {
+                command,
+                size: args.size.clone(),
+                epsilon: args.epsilon,
+                sets: &sets,
+                results: &results,
+                power: &power,
+                clock_mhz: args.clock_mhz,
+            },
+            args.force,
+        )?;
+        eprintln!("wrote {} files into {}", written.len(), dir.display());
+    }
     if args.json {
         println!(
             "{}",
-            serde_json::json!({ "epsilon": args.epsilon, "size": args.size, "results": results })
+            serde_json::json!({ "epsilon": args.epsilon, "size": args.size, "results": results, "power": power })
         );
         return Ok(());
     }
+    use harris_hdl::report;
     for &p in &policies {
-        let label = match p {
-            Policy::Absolute(t) => format!("T = {t} for every image"),
-            Policy::Relative(f) => format!("T = {f} x the image's maximum R"),
-        };
+        let label = report::policy_label(p);
         println!(
             "Table I, {label}, epsilon = {} px, size {}:",
             args.epsilon, args.size
         );
-        println!(
-            "| set | corners img1 conv / prop / exact | proposed |dr| max / min / avg | exact |dr| max / min / avg |"
-        );
-        println!("|---|---|---|---|");
-        for r in results.iter().filter(|r| r.policy == p) {
-            let [c, pr, ex] = r.corners_img1;
-            let [a, b, m] = r.delta_proposed;
-            let [d, e, f] = r.delta_exact;
-            println!(
-                "| {} | {c} / {pr} / {ex} | {a:.5} / {b:.5} / {m:.5} | {d:.5} / {e:.5} / {f:.5} |",
-                r.set
-            );
-        }
-        println!();
+        println!("{}", report::table_one(&results, p));
     }
     println!("Table II, pruned centres of img1 (proposed, steady state):");
-    println!("| set | pruned |");
-    println!("|---|---|");
-    for r in results.iter().filter(|r| r.policy == policies[0]) {
-        println!("| {} | {:.2} % |", r.set, r.pruned_percent);
+    println!("{}", report::table_two(&results, policies[0]));
+    if !power.is_empty() {
+        println!(
+            "Table IV, dynamic power of img1 at {} MHz (estimates):",
+            args.clock_mhz
+        );
+        println!("{}", report::table_four(&power));
     }
     Ok(())
 }

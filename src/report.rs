@@ -1,0 +1,499 @@
+//! `eval --report`: the paper's tables beside ours, as Markdown, and the
+//! plots (repeatability curves, pruning maps, power bars) as PNG.
+//!
+//! Plots are drawn with plotters into memory and labelled with the bundled
+//! DejaVu Sans subset (`assets/`), so they need no font on the machine.
+
+use crate::eval::{Policy, Set, SetResult};
+use crate::model::proposed::{Fraction, Mode};
+use crate::power::ArchPower;
+use anyhow::{Context, Result};
+use plotters::prelude::*;
+use std::fmt::Write;
+use std::path::{Path, PathBuf};
+
+const FONT: &[u8] = include_bytes!("../assets/DejaVuSans-subset.ttf");
+const COLORS: [RGBColor; 3] = [
+    RGBColor(31, 119, 180),
+    RGBColor(255, 127, 14),
+    RGBColor(44, 160, 44),
+];
+const ARCHS: [&str; 3] = ["conventional", "proposed", "proposed-exact"];
+
+/// The paper's figures (Lam, Bijarniya, Wu), per set.
+pub struct Paper {
+    pub set: &'static str,
+    /// Table II: share of pruned pixels, percent.
+    pub pruned_percent: f64,
+    /// Table IV: power reduction of the proposed architecture, percent.
+    pub power_reduction_percent: f64,
+}
+
+pub const PAPER: [Paper; 4] = [
+    Paper {
+        set: "bikes",
+        pruned_percent: 94.46,
+        power_reduction_percent: 13.23,
+    },
+    Paper {
+        set: "leuven",
+        pruned_percent: 92.01,
+        power_reduction_percent: 10.44,
+    },
+    Paper {
+        set: "trees",
+        pruned_percent: 68.38,
+        power_reduction_percent: 7.55,
+    },
+    Paper {
+        set: "ubc",
+        pruned_percent: 88.21,
+        power_reduction_percent: 10.07,
+    },
+];
+
+/// The paper's average |delta r| over all sets (Table I).
+pub const PAPER_AVG_DELTA_R: f64 = 0.00485;
+
+fn paper(set: &str) -> Option<&'static Paper> {
+    PAPER.iter().find(|p| p.set == set)
+}
+
+/// Everything a report is made of.
+pub struct Inputs<'a> {
+    /// The command line that made it.
+    pub command: String,
+    pub size: String,
+    pub epsilon: f64,
+    pub sets: &'a [Set],
+    pub results: &'a [SetResult],
+    /// Power of img1 per set (under the first policy), when measured.
+    pub power: &'a [(String, Vec<ArchPower>)],
+    pub clock_mhz: f64,
+}
+
+pub fn policy_label(p: Policy) -> String {
+    match p {
+        Policy::Absolute(t) => format!("T = {t} for every image"),
+        Policy::Relative(f) => format!("T = {f} x each image's maximum R"),
+    }
+}
+
+fn policy_file(p: Policy) -> String {
+    match p {
+        Policy::Absolute(t) => format!("repeatability-t{t}.png"),
+        Policy::Relative(f) => format!("repeatability-rel{f}.png"),
+    }
+}
+
+/// Table I under one policy, as Markdown.
+pub fn table_one(results: &[SetResult], policy: Policy) -> String {
+    let mut s = String::from(
+        "| set | corners img1 conv / prop / exact | proposed abs(dr) max / min / avg | exact abs(dr) max / min / avg |\n|---|---|---|---|\n",
+    );
+    for r in results.iter().filter(|r| r.policy == policy) {
+        let [c, p, e] = r.corners_img1;
+        let [a, b, m] = r.delta_proposed;
+        let [d, f, g] = r.delta_exact;
+        let _ = writeln!(
+            s,
+            "| {} | {c} / {p} / {e} | {a:.5} / {b:.5} / {m:.5} | {d:.5} / {f:.5} / {g:.5} |",
+            r.set
+        );
+    }
+    s
+}
+
+/// Table II, ours beside the paper's.
+pub fn table_two(results: &[SetResult], policy: Policy) -> String {
+    let mut s = String::from("| set | pruned (ours) | pruned (paper) |\n|---|---:|---:|\n");
+    for r in results.iter().filter(|r| r.policy == policy) {
+        let theirs = paper(&r.set).map_or("-".into(), |p| format!("{:.2} %", p.pruned_percent));
+        let _ = writeln!(s, "| {} | {:.2} % | {theirs} |", r.set, r.pruned_percent);
+    }
+    s
+}
+
+/// Table IV, ours (RTL and gate level) beside the paper's.
+pub fn table_four(power: &[(String, Vec<ArchPower>)]) -> String {
+    let mut s = String::from(
+        "| set | conventional mW RTL / gate | proposed mW RTL / gate | reduction RTL / gate | exact reduction RTL / gate | paper reduction |\n|---|---:|---:|---:|---:|---:|\n",
+    );
+    let mw = |p: Option<&ArchPower>| {
+        let rtl = p
+            .and_then(|p| p.rtl.as_ref())
+            .map_or("-".into(), |r| format!("{:.3}", r.total_mw));
+        let gate = p
+            .and_then(|p| p.gate.as_ref())
+            .map_or("-".into(), |g| format!("{:.3}", g.total_mw));
+        format!("{rtl} / {gate}")
+    };
+    let cut = |p: Option<&ArchPower>| {
+        let f = |v: Option<f64>| v.map_or("-".into(), |v| format!("{v:.2} %"));
+        format!(
+            "{} / {}",
+            f(p.and_then(|p| p.rtl_reduction_percent)),
+            f(p.and_then(|p| p.gate_reduction_percent))
+        )
+    };
+    for (set, results) in power {
+        let get = |a: &str| results.iter().find(|r| r.arch == a);
+        let theirs = paper(set).map_or("-".into(), |p| {
+            format!("{:.2} %", p.power_reduction_percent)
+        });
+        let _ = writeln!(
+            s,
+            "| {set} | {} | {} | {} | {} | {theirs} |",
+            mw(get(ARCHS[0])),
+            mw(get(ARCHS[1])),
+            cut(get(ARCHS[1])),
+            cut(get(ARCHS[2])),
+        );
+    }
+    s
+}
+
+/// Draws into an RGB buffer of `size` and encodes it as PNG.
+fn png(
+    size: (u32, u32),
+    draw: impl FnOnce(DrawingArea<BitMapBackend, plotters::coord::Shift>) -> Result<()>,
+) -> Result<Vec<u8>> {
+    // Registering the same font again is harmless; the first call wins.
+    let _ = plotters::style::register_font("sans-serif", FontStyle::Normal, FONT);
+    let mut buf = vec![255u8; (size.0 * size.1 * 3) as usize];
+    {
+        let root = BitMapBackend::with_buffer(&mut buf, size).into_drawing_area();
+        draw(root)?;
+    }
+    let img = image::RgbImage::from_raw(size.0, size.1, buf).context("plot buffer")?;
+    let mut out = Vec::new();
+    img.write_to(&mut std::io::Cursor::new(&mut out), image::ImageFormat::Png)?;
+    Ok(out)
+}
+
+fn plot_err<E: std::fmt::Debug>(e: E) -> anyhow::Error {
+    anyhow::anyhow!("cannot draw the plot: {e:?}")
+}
+
+/// Repeatability against image index, one panel per set, three lines.
+pub fn repeatability_plot(results: &[SetResult], policy: Policy) -> Result<Vec<u8>> {
+    let rs: Vec<&SetResult> = results.iter().filter(|r| r.policy == policy).collect();
+    let cols = rs.len().clamp(1, 2);
+    let rows = rs.len().div_ceil(cols).max(1);
+    png((560 * cols as u32, 400 * rows as u32), |root| {
+        root.fill(&WHITE).map_err(plot_err)?;
+        let panels = root.split_evenly((rows, cols));
+        for (r, area) in rs.iter().zip(panels.iter()) {
+            let mut chart = ChartBuilder::on(area)
+                .caption(
+                    format!("{}: {}", r.set, policy_label(policy)),
+                    ("sans-serif", 18),
+                )
+                .margin(12)
+                .x_label_area_size(36)
+                .y_label_area_size(48)
+                .build_cartesian_2d(1.8f64..6.2, 0f64..1.0)
+                .map_err(plot_err)?;
+            chart
+                .configure_mesh()
+                .x_desc("image (pair img1 - imgN)")
+                .y_desc("repeatability r")
+                .x_labels(5)
+                .x_label_formatter(&|x| format!("{x:.0}"))
+                .draw()
+                .map_err(plot_err)?;
+            for (a, name) in ARCHS.iter().enumerate() {
+                let color = COLORS[a];
+                let pts: Vec<(f64, f64)> = r.repeatability[a]
+                    .iter()
+                    .enumerate()
+                    .map(|(i, rep)| (i as f64 + 2.0, rep.r))
+                    .collect();
+                // A small sideways shift keeps equal lines apart.
+                let dx = (a as f64 - 1.0) * 0.04;
+                let shifted: Vec<(f64, f64)> = pts.iter().map(|&(x, y)| (x + dx, y)).collect();
+                chart
+                    .draw_series(LineSeries::new(shifted.clone(), color.stroke_width(2)))
+                    .map_err(plot_err)?
+                    .label(*name)
+                    .legend(move |(x, y)| {
+                        PathElement::new(vec![(x, y), (x + 18, y)], color.stroke_width(2))
+                    });
+                chart
+                    .draw_series(shifted.iter().map(|&p| Circle::new(p, 4, color.filled())))
+                    .map_err(plot_err)?;
+            }
+            chart
+                .configure_series_labels()
+                .position(SeriesLabelPosition::LowerLeft)
+                .background_style(WHITE.mix(0.85))
+                .border_style(BLACK)
+                .label_font(("sans-serif", 14))
+                .draw()
+                .map_err(plot_err)?;
+        }
+        root.present().map_err(plot_err)
+    })
+}
+
+/// img1 of a set with its pruned centres (steady state, paper mode) tinted
+/// blue; the centres that go on to the later stages keep their gray.
+pub fn pruning_map(set: &Set, t: u32) -> Result<Vec<u8>> {
+    let img = &set.images[0];
+    let frames =
+        crate::model::proposed::detect_stream(&[img, img], t, Mode::Paper, Fraction::default());
+    let nc = &frames[1].nc;
+    let rgb = image::RgbImage::from_fn(img.width as u32, img.height as u32, |x, y| {
+        let (x, y) = (x as usize, y as usize);
+        let v = img.at(x, y) as u32;
+        let centre = x >= 2 && y >= 2 && x < img.width - 2 && y < img.height - 2;
+        if centre && nc.at(x, y) {
+            image::Rgb([
+                (v * 2 / 5) as u8,
+                (v * 2 / 5) as u8,
+                (100 + v * 3 / 5) as u8,
+            ])
+        } else {
+            image::Rgb([v as u8; 3])
+        }
+    });
+    let mut out = Vec::new();
+    rgb.write_to(&mut std::io::Cursor::new(&mut out), image::ImageFormat::Png)?;
+    Ok(out)
+}
+
+/// Grouped bars: `groups` along x, one bar per architecture in each.
+fn bars(
+    area: &DrawingArea<BitMapBackend, plotters::coord::Shift>,
+    title: &str,
+    y_desc: &str,
+    groups: &[String],
+    values: &[[f64; 3]],
+) -> Result<()> {
+    let top = values
+        .iter()
+        .flatten()
+        .copied()
+        .fold(0.0, f64::max)
+        .max(1e-9)
+        * 1.15;
+    let n = groups.len() as f64;
+    let mut chart = ChartBuilder::on(area)
+        .caption(title, ("sans-serif", 18))
+        .margin(12)
+        .x_label_area_size(60)
+        .y_label_area_size(56)
+        .build_cartesian_2d(0f64..n, 0f64..top)
+        .map_err(plot_err)?;
+    let names = groups.to_vec();
+    chart
+        .configure_mesh()
+        .disable_x_mesh()
+        .y_desc(y_desc)
+        .x_labels(groups.len() * 2 + 1)
+        .x_label_formatter(&move |x| {
+            let i = x.floor() as usize;
+            if (x - i as f64 - 0.5).abs() < 0.26 {
+                names.get(i).cloned().unwrap_or_default()
+            } else {
+                String::new()
+            }
+        })
+        .x_label_style(("sans-serif", 12))
+        .draw()
+        .map_err(plot_err)?;
+    for (a, name) in ARCHS.iter().enumerate() {
+        let color = COLORS[a];
+        chart
+            .draw_series(values.iter().enumerate().map(|(g, v)| {
+                let x0 = g as f64 + 0.12 + a as f64 * 0.26;
+                Rectangle::new([(x0, 0.0), (x0 + 0.24, v[a])], color.filled())
+            }))
+            .map_err(plot_err)?
+            .label(*name)
+            .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 14, y + 5)], color.filled()));
+    }
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::UpperRight)
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .label_font(("sans-serif", 14))
+        .draw()
+        .map_err(plot_err)
+}
+
+fn arch_values(results: &[ArchPower], f: impl Fn(&ArchPower) -> Option<f64>) -> [f64; 3] {
+    ARCHS.map(|a| {
+        results
+            .iter()
+            .find(|r| r.arch == a)
+            .and_then(&f)
+            .unwrap_or(0.0)
+    })
+}
+
+/// Total power per set and architecture: RTL and gate level side by side.
+pub fn power_plot(power: &[(String, Vec<ArchPower>)], clock_mhz: f64) -> Result<Vec<u8>> {
+    let groups: Vec<String> = power.iter().map(|(s, _)| s.clone()).collect();
+    let rtl: Vec<[f64; 3]> = power
+        .iter()
+        .map(|(_, r)| arch_values(r, |p| p.rtl.as_ref().map(|x| x.total_mw)))
+        .collect();
+    let gate: Vec<[f64; 3]> = power
+        .iter()
+        .map(|(_, r)| arch_values(r, |p| p.gate.as_ref().map(|x| x.total_mw)))
+        .collect();
+    png((1120, 420), |root| {
+        root.fill(&WHITE).map_err(plot_err)?;
+        let (l, r) = root.split_horizontally(560);
+        bars(
+            &l,
+            &format!("RTL estimate, img1, {clock_mhz} MHz"),
+            "mW",
+            &groups,
+            &rtl,
+        )?;
+        bars(
+            &r,
+            &format!("gate-level estimate, img1, {clock_mhz} MHz"),
+            "mW",
+            &groups,
+            &gate,
+        )?;
+        root.present().map_err(plot_err)
+    })
+}
+
+/// Per-stage gate-level power of one set's img1, one bar per architecture.
+pub fn stage_plot(set: &str, results: &[ArchPower]) -> Result<Vec<u8>> {
+    let stages: Vec<String> = results
+        .iter()
+        .filter_map(|r| r.gate.as_ref())
+        .flat_map(|g| {
+            g.stages
+                .iter()
+                .filter(|(_, s)| s.mw > 0.001)
+                .map(|(k, _)| k.to_string())
+        })
+        .collect::<std::collections::BTreeSet<_>>()
+        .into_iter()
+        .collect();
+    let values: Vec<[f64; 3]> = stages
+        .iter()
+        .map(|st| {
+            arch_values(results, |p| {
+                p.gate
+                    .as_ref()
+                    .and_then(|g| g.stages.get(st.as_str()))
+                    .map(|s| s.mw)
+            })
+        })
+        .collect();
+    let labels: Vec<String> = stages
+        .iter()
+        .map(|s| s.replace("row buffers and window", "rows+window"))
+        .collect();
+    png((1120, 440), |root| {
+        root.fill(&WHITE).map_err(plot_err)?;
+        bars(
+            &root,
+            &format!("{set} img1: gate-level power per stage"),
+            "mW",
+            &labels,
+            &values,
+        )?;
+        root.present().map_err(plot_err)
+    })
+}
+
+/// Writes `report.md` and its plots into `dir` (created if missing);
+/// existing files are replaced only with `force`. Returns the files written.
+pub fn write(dir: &Path, inp: &Inputs, force: bool) -> Result<Vec<PathBuf>> {
+    std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
+    let md_path = dir.join("report.md");
+    if md_path.exists() && !force {
+        anyhow::bail!(
+            "{} exists already; pass --force to replace it",
+            md_path.display()
+        );
+    }
+    let mut files: Vec<(String, Vec<u8>)> = Vec::new();
+    let mut policies: Vec<Policy> = Vec::new();
+    for r in inp.results {
+        if !policies.contains(&r.policy) {
+            policies.push(r.policy);
+        }
+    }
+    let mut md = String::new();
+    let _ = writeln!(md, "# harris-hdl evaluation report\n");
+    let _ = writeln!(
+        md,
+        "Made by `{}`: images resized to {} (triangle filter), steady state (each image streamed as two identical frames), match tolerance epsilon = {} px, model engine (bit-exact with the hardware).\n",
+        inp.command, inp.size, inp.epsilon
+    );
+    for &p in &policies {
+        let _ = writeln!(md, "## Table I: repeatability, {}\n", policy_label(p));
+        md += &table_one(inp.results, p);
+        let _ = writeln!(
+            md,
+            "\nPaper: average abs(dr) {PAPER_AVG_DELTA_R} (its threshold is not stated; it reports 477 to 798 corners per image).\n"
+        );
+        let name = policy_file(p);
+        let _ = writeln!(md, "![repeatability]({name})\n");
+        files.push((name, repeatability_plot(inp.results, p)?));
+    }
+    let _ = writeln!(
+        md,
+        "## Table II: pruned centres of img1 (proposed, {})\n",
+        policy_label(policies[0])
+    );
+    md += &table_two(inp.results, policies[0]);
+    md += "\nPruning maps (pruned centres tinted blue):\n\n";
+    for set in inp.sets {
+        let t = crate::eval::threshold_for(&set.images[0], policies[0]);
+        let name = format!("pruning-{}.png", set.name);
+        let _ = writeln!(md, "![{} pruning]({name})", set.name);
+        files.push((name, pruning_map(set, t)?));
+    }
+    md += "\n";
+    if !inp.power.is_empty() {
+        let _ = writeln!(
+            md,
+            "## Table IV: dynamic power of img1 at {} MHz ({})\n",
+            inp.clock_mhz,
+            policy_label(policies[0])
+        );
+        md += &table_four(inp.power);
+        md += "\nPaper (Quartus Power Analyzer, whole device): Bikes 144.39 -> 125.29 mW. Ours: core dynamic power only, estimated from switching activity (RTL: register and port toggles; gate level: the yosys Cyclone V netlist, net toggles weighted by fanout); coefficients in `src/power/`. Quartus adds real routing, the clock tree, I/O and static power.\n\n";
+        md += "![power](power.png)\n\n";
+        files.push(("power.png".into(), power_plot(inp.power, inp.clock_mhz)?));
+        for (set, results) in inp.power {
+            let name = format!("power-stages-{set}.png");
+            let _ = writeln!(md, "![{set} per stage]({name})");
+            files.push((name, stage_plot(set, results)?));
+        }
+        md += "\n";
+        for (set, results) in inp.power {
+            let _ = writeln!(md, "### {set} img1, per stage\n");
+            md += &crate::power::markdown(results);
+            md += "\n";
+        }
+    }
+    // Nothing is written when something would be replaced without --force.
+    if !force && let Some((name, _)) = files.iter().find(|(n, _)| dir.join(n).exists()) {
+        anyhow::bail!(
+            "{} exists already; pass --force to replace it",
+            dir.join(name).display()
+        );
+    }
+    let mut written = Vec::new();
+    for (name, bytes) in files {
+        let path = dir.join(name);
+        crate::io::write_new(&path, &bytes, force)?;
+        written.push(path);
+    }
+    crate::io::write_new(&md_path, md.as_bytes(), force)?;
+    written.push(md_path);
+    Ok(written)
+}
