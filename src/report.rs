@@ -365,16 +365,30 @@ pub fn power_plot(power: &[(String, Vec<ArchPower>)], clock_mhz: f64) -> Result<
     })
 }
 
-/// Per-stage gate-level power of one set's img1, one bar per architecture.
+/// Per-stage power of one set's img1, one bar per architecture: the
+/// gate-level estimate where it was made, else the RTL one.
 pub fn stage_plot(set: &str, results: &[ArchPower]) -> Result<Vec<u8>> {
-    let stages: Vec<String> = results
-        .iter()
-        .filter_map(|r| r.gate.as_ref())
-        .flat_map(|g| {
-            g.stages
+    let gate = results.iter().any(|r| r.gate.is_some());
+    let stage_mw = |p: &ArchPower| -> Vec<(&'static str, f64)> {
+        if gate {
+            p.gate
                 .iter()
-                .filter(|(_, s)| s.mw > 0.001)
-                .map(|(k, _)| k.to_string())
+                .flat_map(|g| g.stages.iter().map(|(k, s)| (*k, s.mw)))
+                .collect()
+        } else {
+            p.rtl
+                .iter()
+                .flat_map(|r| r.stages.iter().map(|(k, s)| (*k, s.mw)))
+                .collect()
+        }
+    };
+    let stages: Vec<&str> = results
+        .iter()
+        .flat_map(|r| {
+            stage_mw(r)
+                .into_iter()
+                .filter(|(_, mw)| *mw > 0.001)
+                .map(|(k, _)| k)
         })
         .collect::<std::collections::BTreeSet<_>>()
         .into_iter()
@@ -383,10 +397,10 @@ pub fn stage_plot(set: &str, results: &[ArchPower]) -> Result<Vec<u8>> {
         .iter()
         .map(|st| {
             arch_values(results, |p| {
-                p.gate
-                    .as_ref()
-                    .and_then(|g| g.stages.get(st.as_str()))
-                    .map(|s| s.mw)
+                stage_mw(p)
+                    .into_iter()
+                    .find(|(k, _)| k == st)
+                    .map(|(_, mw)| mw)
             })
         })
         .collect();
@@ -394,11 +408,12 @@ pub fn stage_plot(set: &str, results: &[ArchPower]) -> Result<Vec<u8>> {
         .iter()
         .map(|s| s.replace("row buffers and window", "rows+window"))
         .collect();
+    let level = if gate { "gate-level" } else { "RTL" };
     png((1120, 440), |root| {
         root.fill(&WHITE).map_err(plot_err)?;
         bars(
             &root,
-            &format!("{set} img1: gate-level power per stage"),
+            &format!("{set} img1: {level} power per stage"),
             "mW",
             &labels,
             &values,

@@ -251,3 +251,98 @@ fn eval_on_the_paper_sets_when_present() {
     let pruned = r["pruned_percent"].as_f64().unwrap();
     assert!(pruned > 50.0 && pruned < 100.0);
 }
+
+#[test]
+fn eval_report_with_power_columns() {
+    let dir = tempfile::tempdir().unwrap();
+    write_set(dir.path(), "toy");
+    let root = dir.path().display().to_string();
+    let out_dir = dir.path().join("report");
+    let report = out_dir.display().to_string();
+    let args = [
+        "eval",
+        "--dataset",
+        &root,
+        "--sets",
+        "toy",
+        "--size",
+        "native",
+        "--threshold",
+        "1000",
+        "--report",
+        &report,
+        "--power",
+        "rtl",
+        "--power-engine",
+        "rtl",
+        "--json",
+    ];
+    let out = harris(&args);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    // The power columns are those `power` gives for img1 on its own.
+    let img1 = dir.path().join("toy/img1.png").display().to_string();
+    let alone = harris(&[
+        "power",
+        &img1,
+        "--all",
+        "--engine",
+        "rtl",
+        "--level",
+        "rtl",
+        "--threshold",
+        "1000",
+        "--json",
+    ]);
+    assert!(alone.status.success());
+    let alone: serde_json::Value = serde_json::from_slice(&alone.stdout).unwrap();
+    let (set, power) = (&v["power"][0][0], &v["power"][0][1]);
+    assert_eq!(set, "toy");
+    assert_eq!(power, &alone["results"]);
+    assert!(power[1]["rtl_reduction_percent"].is_number());
+    // The report and its plots.
+    let md = std::fs::read_to_string(out_dir.join("report.md")).unwrap();
+    for needle in [
+        "Table I",
+        "Table II",
+        "Table IV",
+        "pruned (paper)",
+        "0.00485",
+        "--power rtl",
+    ] {
+        assert!(md.contains(needle), "{needle} in the report");
+    }
+    for png in [
+        "repeatability-t1000.png",
+        "pruning-toy.png",
+        "power.png",
+        "power-stages-toy.png",
+    ] {
+        assert!(md.contains(png), "{png} linked");
+        image::open(out_dir.join(png)).unwrap();
+    }
+    // The pruning map tints exactly the pruned centres.
+    let map = image::open(out_dir.join("pruning-toy.png"))
+        .unwrap()
+        .to_rgb8();
+    assert_eq!(map.dimensions(), (40, 30));
+    let tinted = map.pixels().filter(|p| p[2] != p[0]).count() as f64;
+    let pruned = v["results"][0]["pruned_percent"].as_f64().unwrap() * 36.0 * 26.0 / 100.0;
+    assert_eq!(tinted, pruned.round());
+    // A second run does not replace the report without --force.
+    let before = std::fs::read(out_dir.join("power.png")).unwrap();
+    let again = harris(&args);
+    let err = String::from_utf8_lossy(&again.stderr);
+    assert!(
+        !again.status.success() && err.lines().count() == 1 && err.contains("--force"),
+        "{err}"
+    );
+    assert_eq!(std::fs::read(out_dir.join("power.png")).unwrap(), before);
+    let mut forced = args.to_vec();
+    forced.push("--force");
+    assert!(harris(&forced).status.success());
+}
