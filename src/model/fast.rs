@@ -70,6 +70,9 @@ fn gradient_row(img: &Image, y: usize, ix: &mut [i32], iy: &mut [i32]) {
     }
 }
 
+/// Columns the proposed path skips or computes together.
+const CHUNK: usize = 16;
+
 /// Runs one frame: the conventional architecture, or a proposed one.
 pub fn detect_frame(img: &Image, t: u32, prune: Option<Prune>, ws: &mut Workspace) -> Frame {
     let (w, h) = (img.width, img.height);
@@ -105,6 +108,10 @@ pub fn detect_frame(img: &Image, t: u32, prune: Option<Prune>, ws: &mut Workspac
         }
         let (ix0, ix1, ix2) = (&ws.ix[a], &ws.ix[b], &ws.ix[c]);
         let (iy0, iy1, iy2) = (&ws.iy[a], &ws.iy[b], &ws.iy[c]);
+        // Local slices of the row length: no reloads, fewer bounds checks.
+        let (ix0, ix1, ix2) = (&ix0[..w], &ix1[..w], &ix2[..w]);
+        let (iy0, iy1, iy2) = (&iy0[..w], &iy1[..w], &iy2[..w]);
+        let (vxx, vyy, vxy) = (&mut ws.vxx[..w], &mut ws.vyy[..w], &mut ws.vxy[..w]);
         // Vertical [1,2,1] of the three products of column x.
         let vertical = |x: usize| {
             let (x0, x1, x2) = (ix0[x], ix1[x], ix2[x]);
@@ -116,21 +123,27 @@ pub fn detect_frame(img: &Image, t: u32, prune: Option<Prune>, ws: &mut Workspac
             )
         };
         if let (Some(p), Some(pt)) = (prune, prune_t) {
-            // NCDZP: column sums of |Ix|, |Iy|, box sums, q, NC per centre.
-            for x in 1..w - 1 {
-                ws.sx[x] = ix0[x].abs() + ix1[x].abs() + ix2[x].abs();
-                ws.sy[x] = iy0[x].abs() + iy1[x].abs() + iy2[x].abs();
-            }
+            // NCDZP: column sums of |Ix|, |Iy|, box sums, q, NC per centre
+            // (local slices and zipped iterators, so that the loops vectorise).
+            let col = |a: &[i32], b: &[i32], c: &[i32], out: &mut [i32]| {
+                for (((o, a), b), c) in out.iter_mut().zip(a).zip(b).zip(c) {
+                    *o = a.abs() + b.abs() + c.abs();
+                }
+            };
+            col(ix0, ix1, ix2, &mut ws.sx[..w]);
+            col(iy0, iy1, iy2, &mut ws.sy[..w]);
             let pt = pt.min(i32::MAX as u32) as i32;
             let mut row_pruned = 0u32;
             let mut row_max = 0i32;
-            for x in 2..w - 2 {
+            for ((nc, sx), sy) in ws.nc[2..w - 2]
+                .iter_mut()
+                .zip(ws.sx[1..w - 1].windows(3))
+                .zip(ws.sy[1..w - 1].windows(3))
+            {
                 // q <= 2295^2 fits i32; NC iff q <= t (`proposed::is_nc`).
-                let q = (ws.sx[x - 1] + ws.sx[x] + ws.sx[x + 1])
-                    * (ws.sy[x - 1] + ws.sy[x] + ws.sy[x + 1]);
-                let nc = u8::from(q <= pt);
-                ws.nc[x] = nc;
-                row_pruned += u32::from(nc);
+                let q = (sx[0] + sx[1] + sx[2]) * (sy[0] + sy[1] + sy[2]);
+                *nc = u8::from(q <= pt);
+                row_pruned += u32::from(*nc);
                 row_max = row_max.max(q);
             }
             pruned += u64::from(row_pruned);
@@ -138,13 +151,26 @@ pub fn detect_frame(img: &Image, t: u32, prune: Option<Prune>, ws: &mut Workspac
             // Zero propagation (`proposed::zero_column`): a zeroed column's
             // products are never computed, as the hardware's are zeros.
             let paper = u8::from(p.mode == Mode::Paper);
-            for x in 1..w - 1 {
-                let z = ws.nc[x - 1] & ws.nc[x] & (ws.nc[x + 1] | paper);
-                (ws.vxx[x], ws.vyy[x], ws.vxy[x]) = if z == 1 { (0, 0, 0) } else { vertical(x) };
+            // In runs of CHUNK columns: a run that is zeroed as a whole is
+            // filled at once, others are computed and masked (vectorised).
+            let mut x = 1;
+            while x < w - 1 {
+                let end = (x + CHUNK).min(w - 1);
+                let zeroed = |x: usize| ws.nc[x - 1] & ws.nc[x] & (ws.nc[x + 1] | paper) == 1;
+                if (x..end).all(zeroed) {
+                    vxx[x..end].fill(0);
+                    vyy[x..end].fill(0);
+                    vxy[x..end].fill(0);
+                } else {
+                    for x in x..end {
+                        (vxx[x], vyy[x], vxy[x]) = if zeroed(x) { (0, 0, 0) } else { vertical(x) };
+                    }
+                }
+                x = end;
             }
         } else {
             for x in 1..w - 1 {
-                (ws.vxx[x], ws.vyy[x], ws.vxy[x]) = vertical(x);
+                (vxx[x], vyy[x], vxy[x]) = vertical(x);
             }
         }
         // Horizontal [1,2,1], >> 4, response, threshold; RPG: an NC centre
@@ -152,15 +178,24 @@ pub fn detect_frame(img: &Image, t: u32, prune: Option<Prune>, ws: &mut Workspac
         let srow = cy % 3;
         let s = &mut ws.s[srow];
         let score = |x: usize| {
-            let a = i64::from((ws.vxx[x - 1] + 2 * ws.vxx[x] + ws.vxx[x + 1]) >> 4);
-            let c = i64::from((ws.vyy[x - 1] + 2 * ws.vyy[x] + ws.vyy[x + 1]) >> 4);
-            let b = i64::from((ws.vxy[x - 1] + 2 * ws.vxy[x] + ws.vxy[x + 1]) >> 4);
+            let a = i64::from((vxx[x - 1] + 2 * vxx[x] + vxx[x + 1]) >> 4);
+            let c = i64::from((vyy[x - 1] + 2 * vyy[x] + vyy[x + 1]) >> 4);
+            let b = i64::from((vxy[x - 1] + 2 * vxy[x] + vxy[x + 1]) >> 4);
             let r = (a * c - b * b) - (((a + c) * (a + c)) >> 4);
             if r > i64::from(t) { r as u32 } else { 0 }
         };
         if prune.is_some() {
-            for x in 2..w - 2 {
-                s[x] = if ws.nc[x] == 1 { 0 } else { score(x) };
+            let mut x = 2;
+            while x < w - 2 {
+                let end = (x + CHUNK).min(w - 2);
+                if ws.nc[x..end].iter().all(|&n| n == 1) {
+                    s[x..end].fill(0);
+                } else {
+                    for x in x..end {
+                        s[x] = if ws.nc[x] == 1 { 0 } else { score(x) };
+                    }
+                }
+                x = end;
             }
         } else {
             for x in 2..w - 2 {
