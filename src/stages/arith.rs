@@ -78,3 +78,93 @@ impl<const A: usize, const B: usize> Logic for SignExtend<A, B> {
         ))
     }
 }
+
+/// The Gaussian 3x3 sum `sum w_i * z_i` with weights `[1,2,1],[2,4,2],[1,2,1]`
+/// (window `[row * 3 + col]`) of `IN`-bit values, extended to `N` bits (sign
+/// extension when `SIGNED`, else zeros) and summed modulo `2^N`; `out` is
+/// bits `SHIFT .. SHIFT+OUT` of the sum. Combinational, with no named
+/// intermediate: native simulation in `u64`, and no BigUint shifts.
+#[derive(LogicBlock, Default)]
+pub struct Gauss3x3<
+    const IN: usize,
+    const N: usize,
+    const OUT: usize,
+    const SHIFT: usize,
+    const SIGNED: bool,
+> {
+    pub w: [Signal<In, Bits<IN>>; 9],
+    pub out: Signal<Out, Bits<OUT>>,
+}
+
+/// The weights' shifts of [`Gauss3x3`].
+const GAUSS_W: [u32; 9] = [0, 1, 0, 1, 2, 1, 0, 1, 0];
+
+impl<const IN: usize, const N: usize, const OUT: usize, const SHIFT: usize, const SIGNED: bool>
+    Logic for Gauss3x3<IN, N, OUT, SHIFT, SIGNED>
+{
+    fn update(&mut self) {
+        let mut sum = 0u64;
+        for (w, s) in self.w.iter().zip(GAUSS_W) {
+            let v = w.val().to_u64();
+            let v = if SIGNED { sign_extend(v, IN) as u64 } else { v };
+            sum = sum.wrapping_add(v << s);
+        }
+        self.out.next = (((sum & mask(N)) >> SHIFT) & mask(OUT)).into();
+    }
+    fn connect(&mut self) {
+        assert!(IN <= N && N < 64 && SHIFT + OUT <= N, "Gaussian sum widths");
+        self.out.connect();
+    }
+    fn hdl(&self) -> Verilog {
+        let ext = |i: usize| {
+            let pad = N - IN;
+            if pad == 0 {
+                format!("w${i}")
+            } else if SIGNED {
+                format!("{{{{{pad}{{w${i}[{}]}}}}, w${i}}}", IN - 1)
+            } else {
+                format!("{{{pad}'d0, w${i}}}")
+            }
+        };
+        let terms: Vec<String> = GAUSS_W
+            .iter()
+            .enumerate()
+            .map(|(i, &s)| match s {
+                0 => ext(i),
+                s => format!("({} << {s})", ext(i)),
+            })
+            .collect();
+        Verilog::Custom(format!(
+            "always @(*) out = ({}) >> {SHIFT};",
+            terms.join(" + ")
+        ))
+    }
+}
+
+/// `y = x >> amount`, logical (a barrel shifter; native simulation without
+/// rust-hdl's BigUint shifts). Combinational.
+#[derive(LogicBlock, Default)]
+pub struct ShiftRight<const N: usize, const S: usize> {
+    pub x: Signal<In, Bits<N>>,
+    pub amount: Signal<In, Bits<S>>,
+    pub y: Signal<Out, Bits<N>>,
+}
+
+impl<const N: usize, const S: usize> Logic for ShiftRight<N, S> {
+    fn update(&mut self) {
+        let a = self.amount.val().to_u64();
+        self.y.next = (if a >= 64 {
+            0
+        } else {
+            self.x.val().to_u64() >> a
+        })
+        .into();
+    }
+    fn connect(&mut self) {
+        assert!(N <= 64 && S < 8, "shifter widths");
+        self.y.connect();
+    }
+    fn hdl(&self) -> Verilog {
+        Verilog::Custom("always @(*) y = x >> amount;".into())
+    }
+}

@@ -31,9 +31,9 @@
 //!   arrival of `x+1` (paper) or `x+2` (exact), or in the flush after the
 //!   row's last pixel.
 
-use super::arith::Mul;
+use super::arith::{Mul, ShiftRight};
 use super::gradient::Grad;
-use super::tag::{Coord, Tag};
+use super::tag::{Coord, Tag, TagFields};
 use crate::model::proposed::{Fraction, Mode};
 use crate::params::{ABSSUM_BITS, COUNT_BITS, FRAC_NUM_BITS, PRUNE_T_BITS, Q_BITS};
 use rust_hdl::prelude::*;
@@ -73,12 +73,14 @@ pub struct Ncdzp {
     s1_ix: [DFF<Grad>; 3],
     s1_iy: [DFF<Grad>; 3],
     s1_tag: DFF<Tag>,
+    s1_xy: TagFields,
     s1_sx: DFF<Bits<10>>,
     s1_sy: DFF<Bits<10>>,
     /// Clock 2: the column, its tag and its centre's q.
     s2_ix: [DFF<Grad>; 3],
     s2_iy: [DFF<Grad>; 3],
     s2_tag: DFF<Tag>,
+    s2_xy: TagFields,
     q2: DFF<Q>,
     /// Column sums of the previous two arrivals.
     sum_x_w: [DFF<Bits<10>>; 2],
@@ -87,6 +89,7 @@ pub struct Ncdzp {
     c1: Signal<Local, Bits<ABSSUM_BITS>>,
     mul_q: Mul<{ ABSSUM_BITS + 1 }, { ABSSUM_BITS + 1 }, Q_BITS, 0>,
     mul_t: Mul<{ Q_BITS + 1 }, { FRAC_NUM_BITS + 1 }, PRUNE_T_BITS, 0>,
+    shift_t: ShiftRight<PRUNE_T_BITS, 5>,
     t: Signal<Local, PruneT>,
     t_r: DFF<PruneT>,
     /// This clock moves the column buffer: an arrival at x >= 2 or a flush.
@@ -165,11 +168,13 @@ impl Ncdzp {
             s1_ix: Default::default(),
             s1_iy: Default::default(),
             s1_tag: Default::default(),
+            s1_xy: Default::default(),
             s1_sx: Default::default(),
             s1_sy: Default::default(),
             s2_ix: Default::default(),
             s2_iy: Default::default(),
             s2_tag: Default::default(),
+            s2_xy: Default::default(),
             q2: Default::default(),
             sum_x_w: Default::default(),
             sum_y_w: Default::default(),
@@ -177,6 +182,7 @@ impl Ncdzp {
             c1: Default::default(),
             mul_q: Default::default(),
             mul_t: Default::default(),
+            shift_t: Default::default(),
             t: Default::default(),
             t_r: Default::default(),
             step: Default::default(),
@@ -284,14 +290,31 @@ impl Logic for Ncdzp {
             // |Ix|, |Iy| (the range is -255 ..= 255, so 8 bits hold them).
             self.neg_ix[k].next = self.zero_grad.val() - self.ix[k].val();
             self.neg_iy[k].next = self.zero_grad.val() - self.iy[k].val();
-            self.abs_ix[k].next = self.ix[k].val().get_bits::<8>(0);
-            if self.ix[k].val().get_bit(8) {
-                self.abs_ix[k].next = self.neg_ix[k].val().get_bits::<8>(0);
-            }
-            self.abs_iy[k].next = self.iy[k].val().get_bits::<8>(0);
-            if self.iy[k].val().get_bit(8) {
-                self.abs_iy[k].next = self.neg_iy[k].val().get_bits::<8>(0);
-            }
+        }
+        // (`bit_cast` cannot take a loop index in hdl_gen, hence written out.)
+        self.abs_ix[0].next = bit_cast::<8, 9>(self.ix[0].val());
+        if self.ix[0].val().get_bit(8) {
+            self.abs_ix[0].next = bit_cast::<8, 9>(self.neg_ix[0].val());
+        }
+        self.abs_iy[0].next = bit_cast::<8, 9>(self.iy[0].val());
+        if self.iy[0].val().get_bit(8) {
+            self.abs_iy[0].next = bit_cast::<8, 9>(self.neg_iy[0].val());
+        }
+        self.abs_ix[1].next = bit_cast::<8, 9>(self.ix[1].val());
+        if self.ix[1].val().get_bit(8) {
+            self.abs_ix[1].next = bit_cast::<8, 9>(self.neg_ix[1].val());
+        }
+        self.abs_iy[1].next = bit_cast::<8, 9>(self.iy[1].val());
+        if self.iy[1].val().get_bit(8) {
+            self.abs_iy[1].next = bit_cast::<8, 9>(self.neg_iy[1].val());
+        }
+        self.abs_ix[2].next = bit_cast::<8, 9>(self.ix[2].val());
+        if self.ix[2].val().get_bit(8) {
+            self.abs_ix[2].next = bit_cast::<8, 9>(self.neg_ix[2].val());
+        }
+        self.abs_iy[2].next = bit_cast::<8, 9>(self.iy[2].val());
+        if self.iy[2].val().get_bit(8) {
+            self.abs_iy[2].next = bit_cast::<8, 9>(self.neg_iy[2].val());
         }
         // q of the centre (x-2, y-2) of this arrival, and t.
         self.sum_x.next = bit_cast::<10, 8>(self.abs_ix[0].val())
@@ -302,6 +325,8 @@ impl Logic for Ncdzp {
             + bit_cast::<10, 8>(self.abs_iy[2].val());
         // Clock 1 registers the column with its sums.
         self.s1_tag.d.next = self.tag_in.val();
+        self.s1_xy.tag.next = self.s1_tag.q.val();
+        self.s2_xy.tag.next = self.s2_tag.q.val();
         self.s1_sx.d.next = self.sum_x.val();
         self.s1_sy.d.next = self.sum_y.val();
         for k in 0..3 {
@@ -317,8 +342,7 @@ impl Logic for Ncdzp {
             + bit_cast::<12, 10>(self.s1_sy.q.val());
         self.mul_q.a.next = bit_cast::<13, 12>(self.a1.val());
         self.mul_q.b.next = bit_cast::<13, 12>(self.c1.val());
-        if self.s1_tag.q.val().get_bit(0) & (self.s1_tag.q.val().get_bits::<10>(1) >= self.c2.val())
-        {
+        if self.s1_tag.q.val().get_bit(0) & (self.s1_xy.x.val() >= self.c2.val()) {
             self.sum_x_w[1].d.next = self.sum_x_w[0].q.val();
             self.sum_y_w[1].d.next = self.sum_y_w[0].q.val();
             self.sum_x_w[0].d.next = self.s1_sx.q.val();
@@ -335,15 +359,17 @@ impl Logic for Ncdzp {
         self.mul_t.b.next = self.num.val();
         // t changes only when a frame ends; registered, it is ready long
         // before the next frame's first centre.
-        self.t_r.d.next = self.mul_t.p.val() >> self.shift.val();
+        self.shift_t.x.next = self.mul_t.p.val();
+        self.shift_t.amount.next = self.shift.val();
+        self.t_r.d.next = self.shift_t.y.val();
         self.t.next = self.t_r.q.val();
-        self.centre.next = (self.s2_tag.q.val().get_bits::<10>(1) >= self.c4.val())
-            & (self.s2_tag.q.val().get_bits::<10>(11) >= self.c4.val());
+        self.centre.next =
+            (self.s2_xy.x.val() >= self.c4.val()) & (self.s2_xy.y.val() >= self.c4.val());
         self.nc_cur.next =
             !self.centre.val() | (bit_cast::<32, 23>(self.q2.q.val()) <= self.t.val());
         // An arrival step: a pixel that starts a column of some centre (x >= 2).
         self.arrival.next = self.s2_tag.q.val().get_bit(0)
-            & (self.s2_tag.q.val().get_bits::<10>(1) >= self.c2.val())
+            & (self.s2_xy.x.val() >= self.c2.val())
             & (self.flush.q.val() == self.zero2.val());
         self.step.next = self.arrival.val() | (self.flush.q.val() != self.zero2.val());
         if !self.arrival.val() {
@@ -354,9 +380,9 @@ impl Logic for Ncdzp {
         self.emit.next = self.step.val() & !self.arrival.val();
         if self.arrival.val() {
             if self.exact.val() {
-                self.emit.next = self.s2_tag.q.val().get_bits::<10>(1) >= self.c4.val();
+                self.emit.next = self.s2_xy.x.val() >= self.c4.val();
             } else {
-                self.emit.next = self.s2_tag.q.val().get_bits::<10>(1) >= self.c3.val();
+                self.emit.next = self.s2_xy.x.val() >= self.c3.val();
             }
         }
         self.out_tag.d.next = self.none.val();
@@ -418,7 +444,7 @@ impl Logic for Ncdzp {
         if self.flush.q.val() != self.zero2.val() {
             self.flush.d.next = self.flush.q.val() - self.one2.val();
         }
-        if self.arrival.val() & (self.s2_tag.q.val().get_bits::<10>(1) == self.last_x.val()) {
+        if self.arrival.val() & (self.s2_xy.x.val() == self.last_x.val()) {
             self.flush.d.next = self.flush_len.val();
         }
         // Frame statistics: maximum q and pruned count over the centres.

@@ -16,7 +16,7 @@
 //!   the centre domain only, written in this frame.
 
 use super::response::Score;
-use super::tag::{Coord, Tag, TagPipe};
+use super::tag::{Coord, Tag, TagFields, TagPipe};
 use crate::params::ADDR_BITS;
 use rust_hdl::prelude::*;
 
@@ -45,6 +45,10 @@ pub struct Nms {
     y_r: DFF<Coord>,
     score_r: DFF<Score>,
     tags: TagPipe<LATENCY>,
+    /// Fields of the entering slot's tag and of taps 0 and 1.
+    in_xy: TagFields,
+    tap0_xy: TagFields,
+    tap1_xy: TagFields,
     three: Constant<Coord>,
     six: Constant<Coord>,
     zero: Constant<Score>,
@@ -72,6 +76,9 @@ impl Default for Nms {
             y_r: Default::default(),
             score_r: Default::default(),
             tags: Default::default(),
+            in_xy: Default::default(),
+            tap0_xy: Default::default(),
+            tap1_xy: Default::default(),
             three: Constant::new(3.into()),
             six: Constant::new(6.into()),
             zero: Constant::new(0.into()),
@@ -86,13 +93,16 @@ impl Logic for Nms {
         self.tags.clock.next = self.clock.val();
         self.tags.reset.next = self.reset.val();
         self.tags.tag_in.next = self.tag_in.val();
+        self.in_xy.tag.next = self.tag_in.val();
+        self.tap0_xy.tag.next = self.tags.taps[0].val();
+        self.tap1_xy.tag.next = self.tags.taps[1].val();
         self.score_d.d.next = self.score.val();
         // Clock 1: read the scores of the two rows above.
         for k in 0..2 {
             self.rows[k].read_clock.next = self.clock.val();
             self.rows[k].write_clock.next = self.clock.val();
-            self.rows[k].read_address.next = self.tag_in.val().get_bits::<10>(1);
-            self.rows[k].write_address.next = self.tags.taps[0].val().get_bits::<10>(1);
+            self.rows[k].read_address.next = self.in_xy.x.val();
+            self.rows[k].write_address.next = self.tap0_xy.x.val();
             self.rows[k].write_enable.next = self.tags.taps[0].val().get_bit(0);
         }
         self.rows[0].write_data.next = self.score_d.q.val();
@@ -122,11 +132,11 @@ impl Logic for Nms {
             & (self.win[4].q.val() > self.win[7].q.val())
             & (self.win[4].q.val() > self.win[8].q.val());
         self.decide.next = self.tags.taps[1].val().get_bit(0)
-            & (self.tags.taps[1].val().get_bits::<10>(1) >= self.six.val())
-            & (self.tags.taps[1].val().get_bits::<10>(11) >= self.six.val());
+            & (self.tap1_xy.x.val() >= self.six.val())
+            & (self.tap1_xy.y.val() >= self.six.val());
         self.valid_r.d.next = self.decide.val() & self.is_max.val() & !self.reset.val();
-        self.x_r.d.next = self.tags.taps[1].val().get_bits::<10>(1) - self.three.val();
-        self.y_r.d.next = self.tags.taps[1].val().get_bits::<10>(11) - self.three.val();
+        self.x_r.d.next = self.tap1_xy.x.val() - self.three.val();
+        self.y_r.d.next = self.tap1_xy.y.val() - self.three.val();
         self.score_r.d.next = self.win[4].q.val();
         self.corner_valid.next = self.valid_r.q.val();
         self.corner_x.next = self.x_r.q.val();

@@ -8,7 +8,7 @@
 //!   after `(W-1, H-1)`, so back-to-back frames need no `sof`.
 //! - Latency 0; `reset` returns the count to `(0, 0)`.
 
-use super::tag::{Coord, Tag};
+use super::tag::{Coord, Tag, TagJoin};
 use crate::params::COORD_BITS;
 use rust_hdl::prelude::*;
 
@@ -30,6 +30,7 @@ pub struct PositionCounter {
     last_y: Constant<Coord>,
     zero: Constant<Coord>,
     one: Constant<Coord>,
+    tag_join: TagJoin,
 }
 
 impl PositionCounter {
@@ -37,6 +38,7 @@ impl PositionCounter {
     pub fn new(width: usize, height: usize) -> Self {
         Self {
             clock: Default::default(),
+            tag_join: Default::default(),
             reset: Default::default(),
             valid: Default::default(),
             sof: Default::default(),
@@ -80,9 +82,10 @@ impl Logic for PositionCounter {
             self.next_x.d.next = self.zero.val();
             self.next_y.d.next = self.zero.val();
         }
-        self.tag.next = (bit_cast::<21, 10>(self.y.val()) << 11)
-            | (bit_cast::<21, 10>(self.x.val()) << 1)
-            | bit_cast::<21, 1>(self.valid.val().into());
+        self.tag_join.valid.next = self.valid.val();
+        self.tag_join.x.next = self.x.val();
+        self.tag_join.y.next = self.y.val();
+        self.tag.next = self.tag_join.tag.val();
     }
 }
 

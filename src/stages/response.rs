@@ -9,13 +9,15 @@
 //!   [`crate::params`]). A positive `R` is below 2^32.
 //! - Output: `score` = `S`, 32-bit unsigned.
 //! - Latency 2: the three products (DSPs), then `R`, compare and mask.
+//!   `R` and its compare live in [`Threshold`], a block that simulates with
+//!   native integers (rust-hdl's `Bits` wider than 32 go through BigUint).
 //! - Border rule: the trigger `(x, y)` of the slot belongs to the centre
 //!   `(x-2, y-2)`, which is in the centre domain iff `x >= 4` and `y >= 4`
 //!   (the upper bounds hold for every pixel of the frame).
 
 use super::arith::Mul;
 use super::smoothing::{Ac, B};
-use super::tag::{Coord, Tag, TagPipe};
+use super::tag::{Coord, Tag, TagFields, TagPipe};
 use crate::params::{
     AC_BITS, B_BITS, K_SHIFT, KTERM_BITS, PROD_BITS, R_BITS, SCORE_BITS, TRACE_BITS,
 };
@@ -26,6 +28,40 @@ pub type Score = Bits<SCORE_BITS>;
 
 /// Clocks from smoothed values to score.
 pub const LATENCY: usize = 2;
+
+/// `score = R` where `R = ac - bb - kk > T`, else 0; combinational. Since
+/// `T >= 0`, `R > T` iff `ac > bb + kk + T` in 34 bits without overflow,
+/// and then `0 < R < 2^32`: no 34-bit signal is needed.
+#[derive(LogicBlock, Default)]
+pub struct Threshold {
+    pub ac: Signal<In, Bits<PROD_BITS>>,
+    pub bb: Signal<In, Bits<PROD_BITS>>,
+    pub kk: Signal<In, Bits<KTERM_BITS>>,
+    pub threshold: Signal<In, Score>,
+    pub score: Signal<Out, Score>,
+}
+
+impl Logic for Threshold {
+    fn update(&mut self) {
+        let r = self.ac.val().to_u64() as i64
+            - self.bb.val().to_u64() as i64
+            - self.kk.val().to_u64() as i64;
+        let t = self.threshold.val().to_u64() as i64;
+        self.score.next = (if r > t { r as u64 } else { 0 }).into();
+    }
+    fn connect(&mut self) {
+        self.score.connect();
+    }
+    fn hdl(&self) -> Verilog {
+        // No named intermediate: the block's signals are its ports alone,
+        // in Verilog as in native simulation.
+        Verilog::Custom(format!(
+            "always @(*) score = ({{2'b00, ac}} > {{2'b00, bb}} + {{{pad}'d0, kk}} + {{2'b00, threshold}}) \
+             ? (ac - bb - {{2'b00, kk}}) : {SCORE_BITS}'d0;",
+            pad = R_BITS - KTERM_BITS
+        ))
+    }
+}
 
 #[derive(LogicBlock)]
 pub struct Response {
@@ -48,9 +84,10 @@ pub struct Response {
     ac_r: DFF<Bits<PROD_BITS>>,
     bb_r: DFF<Bits<PROD_BITS>>,
     kk_r: DFF<Bits<KTERM_BITS>>,
-    r: Signal<Local, Bits<R_BITS>>,
+    threshold_r: Threshold,
     score_r: DFF<Score>,
     tags: TagPipe<LATENCY>,
+    tap0_xy: TagFields,
     four: Constant<Coord>,
     zero: Constant<Score>,
 }
@@ -74,9 +111,10 @@ impl Default for Response {
             ac_r: Default::default(),
             bb_r: Default::default(),
             kk_r: Default::default(),
-            r: Default::default(),
+            threshold_r: Default::default(),
             score_r: Default::default(),
             tags: Default::default(),
+            tap0_xy: Default::default(),
             four: Constant::new(4.into()),
             zero: Constant::new(0.into()),
         }
@@ -90,6 +128,7 @@ impl Logic for Response {
         self.tags.clock.next = self.clock.val();
         self.tags.reset.next = self.reset.val();
         self.tags.tag_in.next = self.tag_in.val();
+        self.tap0_xy.tag.next = self.tags.taps[0].val();
         // Clock 1: a*c, b*b and (a+c)^2 >> 4.
         self.mul_ac.a.next = bit_cast::<17, 16>(self.a.val());
         self.mul_ac.b.next = bit_cast::<17, 16>(self.c.val());
@@ -101,17 +140,14 @@ impl Logic for Response {
         self.ac_r.d.next = self.mul_ac.p.val();
         self.bb_r.d.next = self.mul_bb.p.val();
         self.kk_r.d.next = self.mul_kk.p.val();
-        // Clock 2: R in 34-bit two's complement, threshold, centre mask.
-        self.r.next = bit_cast::<34, 32>(self.ac_r.q.val())
-            - bit_cast::<34, 32>(self.bb_r.q.val())
-            - bit_cast::<34, 30>(self.kk_r.q.val());
+        // Clock 2: R, threshold, centre mask.
+        self.threshold_r.ac.next = self.ac_r.q.val();
+        self.threshold_r.bb.next = self.bb_r.q.val();
+        self.threshold_r.kk.next = self.kk_r.q.val();
+        self.threshold_r.threshold.next = self.threshold.val();
         self.score_r.d.next = self.zero.val();
-        if (self.tags.taps[0].val().get_bits::<10>(1) >= self.four.val())
-            & (self.tags.taps[0].val().get_bits::<10>(11) >= self.four.val())
-            & !self.r.val().get_bit(33)
-            & (self.r.val() > bit_cast::<34, 32>(self.threshold.val()))
-        {
-            self.score_r.d.next = self.r.val().get_bits::<32>(0);
+        if (self.tap0_xy.x.val() >= self.four.val()) & (self.tap0_xy.y.val() >= self.four.val()) {
+            self.score_r.d.next = self.threshold_r.score.val();
         }
         self.score.next = self.score_r.q.val();
         self.tag_out.next = self.tags.taps[1].val();

@@ -16,7 +16,7 @@
 //!   whose windows hold gradients of the gradient domain only; elsewhere the
 //!   outputs are masked downstream.
 
-use super::arith::SignExtend;
+use super::arith::Gauss3x3;
 use super::product::{Cross, Square};
 use super::tag::{Tag, TagPipe};
 use crate::params::{
@@ -48,13 +48,10 @@ pub struct Smoothing {
     xx_w: [DFF<Square>; 9],
     yy_w: [DFF<Square>; 9],
     xy_w: [DFF<Cross>; 9],
-    xx_z: [Signal<Local, Bits<SUM_SQ_BITS>>; 9],
-    yy_z: [Signal<Local, Bits<SUM_SQ_BITS>>; 9],
-    xy_ext: [SignExtend<CROSS_BITS, SUM_CROSS_BITS>; 9],
-    xy_z: [Signal<Local, Bits<SUM_CROSS_BITS>>; 9],
-    sum_xx: Signal<Local, Bits<SUM_SQ_BITS>>,
-    sum_yy: Signal<Local, Bits<SUM_SQ_BITS>>,
-    sum_xy: Signal<Local, Bits<SUM_CROSS_BITS>>,
+    /// The weighted sums, `>> 4` (unsigned for a and c, signed for b).
+    gauss_xx: Gauss3x3<SQ_BITS, SUM_SQ_BITS, AC_BITS, GAUSS_SHIFT, false>,
+    gauss_yy: Gauss3x3<SQ_BITS, SUM_SQ_BITS, AC_BITS, GAUSS_SHIFT, false>,
+    gauss_xy: Gauss3x3<CROSS_BITS, SUM_CROSS_BITS, B_BITS, GAUSS_SHIFT, true>,
     a_r: DFF<Ac>,
     b_r: DFF<B>,
     c_r: DFF<Ac>,
@@ -90,65 +87,16 @@ impl Logic for Smoothing {
             }
         }
         for i in 0..9 {
-            self.xy_ext[i].x.next = self.xy_w[i].q.val();
-            self.xy_z[i].next = self.xy_ext[i].y.val();
+            self.gauss_xx.w[i].next = self.xx_w[i].q.val();
+            self.gauss_yy.w[i].next = self.yy_w[i].q.val();
+            self.gauss_xy.w[i].next = self.xy_w[i].q.val();
         }
-        // Widen to the sum widths (`bit_cast` zero-extends; it cannot take a
-        // loop index in hdl_gen, hence written out), then weight by shifts.
-        self.xx_z[0].next = bit_cast::<SUM_SQ_BITS, SQ_BITS>(self.xx_w[0].q.val());
-        self.xx_z[1].next = bit_cast::<SUM_SQ_BITS, SQ_BITS>(self.xx_w[1].q.val());
-        self.xx_z[2].next = bit_cast::<SUM_SQ_BITS, SQ_BITS>(self.xx_w[2].q.val());
-        self.xx_z[3].next = bit_cast::<SUM_SQ_BITS, SQ_BITS>(self.xx_w[3].q.val());
-        self.xx_z[4].next = bit_cast::<SUM_SQ_BITS, SQ_BITS>(self.xx_w[4].q.val());
-        self.xx_z[5].next = bit_cast::<SUM_SQ_BITS, SQ_BITS>(self.xx_w[5].q.val());
-        self.xx_z[6].next = bit_cast::<SUM_SQ_BITS, SQ_BITS>(self.xx_w[6].q.val());
-        self.xx_z[7].next = bit_cast::<SUM_SQ_BITS, SQ_BITS>(self.xx_w[7].q.val());
-        self.xx_z[8].next = bit_cast::<SUM_SQ_BITS, SQ_BITS>(self.xx_w[8].q.val());
-        self.yy_z[0].next = bit_cast::<SUM_SQ_BITS, SQ_BITS>(self.yy_w[0].q.val());
-        self.yy_z[1].next = bit_cast::<SUM_SQ_BITS, SQ_BITS>(self.yy_w[1].q.val());
-        self.yy_z[2].next = bit_cast::<SUM_SQ_BITS, SQ_BITS>(self.yy_w[2].q.val());
-        self.yy_z[3].next = bit_cast::<SUM_SQ_BITS, SQ_BITS>(self.yy_w[3].q.val());
-        self.yy_z[4].next = bit_cast::<SUM_SQ_BITS, SQ_BITS>(self.yy_w[4].q.val());
-        self.yy_z[5].next = bit_cast::<SUM_SQ_BITS, SQ_BITS>(self.yy_w[5].q.val());
-        self.yy_z[6].next = bit_cast::<SUM_SQ_BITS, SQ_BITS>(self.yy_w[6].q.val());
-        self.yy_z[7].next = bit_cast::<SUM_SQ_BITS, SQ_BITS>(self.yy_w[7].q.val());
-        self.yy_z[8].next = bit_cast::<SUM_SQ_BITS, SQ_BITS>(self.yy_w[8].q.val());
-        self.sum_xx.next = self.xx_z[0].val()
-            + (self.xx_z[1].val() << 1)
-            + self.xx_z[2].val()
-            + (self.xx_z[3].val() << 1)
-            + (self.xx_z[4].val() << 2)
-            + (self.xx_z[5].val() << 1)
-            + self.xx_z[6].val()
-            + (self.xx_z[7].val() << 1)
-            + self.xx_z[8].val();
-        self.sum_yy.next = self.yy_z[0].val()
-            + (self.yy_z[1].val() << 1)
-            + self.yy_z[2].val()
-            + (self.yy_z[3].val() << 1)
-            + (self.yy_z[4].val() << 2)
-            + (self.yy_z[5].val() << 1)
-            + self.yy_z[6].val()
-            + (self.yy_z[7].val() << 1)
-            + self.yy_z[8].val();
-        self.sum_xy.next = self.xy_z[0].val()
-            + (self.xy_z[1].val() << 1)
-            + self.xy_z[2].val()
-            + (self.xy_z[3].val() << 1)
-            + (self.xy_z[4].val() << 2)
-            + (self.xy_z[5].val() << 1)
-            + self.xy_z[6].val()
-            + (self.xy_z[7].val() << 1)
-            + self.xy_z[8].val();
-        self.a_r.d.next = self.sum_xx.val().get_bits::<AC_BITS>(4);
-        self.c_r.d.next = self.sum_yy.val().get_bits::<AC_BITS>(4);
-        self.b_r.d.next = self.sum_xy.val().get_bits::<B_BITS>(4);
+        self.a_r.d.next = self.gauss_xx.out.val();
+        self.c_r.d.next = self.gauss_yy.out.val();
+        self.b_r.d.next = self.gauss_xy.out.val();
         self.a.next = self.a_r.q.val();
         self.b.next = self.b_r.q.val();
         self.c.next = self.c_r.q.val();
         self.tag_out.next = self.tags.taps[1].val();
     }
 }
-
-// hdl_gen needs literal bit offsets: the `4` above is `GAUSS_SHIFT`.
-const _: () = assert!(GAUSS_SHIFT == 4);

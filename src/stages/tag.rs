@@ -77,3 +77,53 @@ impl<const L: usize> Logic for TagPipe<L> {
         }
     }
 }
+
+/// The column and row of a tag (wiring; native simulation without the
+/// BigUint shifts of rust-hdl's `get_bits`).
+#[derive(LogicBlock, Default)]
+pub struct TagFields {
+    pub tag: Signal<In, Tag>,
+    pub x: Signal<Out, Coord>,
+    pub y: Signal<Out, Coord>,
+}
+
+impl Logic for TagFields {
+    fn update(&mut self) {
+        let (_, x, y) = untag(self.tag.val());
+        self.x.next = (x as u64).into();
+        self.y.next = (y as u64).into();
+    }
+    fn connect(&mut self) {
+        self.x.connect();
+        self.y.connect();
+    }
+    fn hdl(&self) -> Verilog {
+        Verilog::Custom(format!(
+            "always @(*) begin x = tag[{COORD_BITS}:1]; y = tag[{}:{}]; end",
+            TAG_BITS - 1,
+            COORD_BITS + 1
+        ))
+    }
+}
+
+/// A tag from its fields (wiring).
+#[derive(LogicBlock, Default)]
+pub struct TagJoin {
+    pub valid: Signal<In, bool>,
+    pub x: Signal<In, Coord>,
+    pub y: Signal<In, Coord>,
+    pub tag: Signal<Out, Tag>,
+}
+
+impl Logic for TagJoin {
+    fn update(&mut self) {
+        let (x, y) = (self.x.val().to_u64(), self.y.val().to_u64());
+        self.tag.next = tag(self.valid.val(), x as usize, y as usize);
+    }
+    fn connect(&mut self) {
+        self.tag.connect();
+    }
+    fn hdl(&self) -> Verilog {
+        Verilog::Custom("always @(*) tag = {y, x, valid};".into())
+    }
+}

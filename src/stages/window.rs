@@ -16,7 +16,7 @@
 //!   unwritten words; every result computed from those lies outside the
 //!   centre domain and is masked downstream, so no decision reads them.
 
-use super::tag::{Tag, TagPipe};
+use super::tag::{Tag, TagFields, TagPipe};
 use crate::params::{ADDR_BITS, PIXEL_BITS};
 use rust_hdl::prelude::*;
 
@@ -42,6 +42,9 @@ pub struct RowWindow {
     pixel_d: DFF<Pixel>,
     win: [DFF<Pixel>; 15],
     tags: TagPipe<LATENCY>,
+    /// Columns of the entering and the written slot.
+    in_xy: TagFields,
+    tap0_xy: TagFields,
 }
 
 impl Default for RowWindow {
@@ -58,6 +61,8 @@ impl Default for RowWindow {
             pixel_d: Default::default(),
             win: std::array::from_fn(|_| Default::default()),
             tags: Default::default(),
+            in_xy: Default::default(),
+            tap0_xy: Default::default(),
         }
     }
 }
@@ -69,13 +74,15 @@ impl Logic for RowWindow {
         self.tags.clock.next = self.clock.val();
         self.tags.reset.next = self.reset.val();
         self.tags.tag_in.next = self.tag_in.val();
+        self.in_xy.tag.next = self.tag_in.val();
+        self.tap0_xy.tag.next = self.tags.taps[0].val();
         self.pixel_d.d.next = self.pixel.val();
         // Clock 1: read column x of the rows above; write one clock later.
         for k in 0..4 {
             self.rows[k].read_clock.next = self.clock.val();
             self.rows[k].write_clock.next = self.clock.val();
-            self.rows[k].read_address.next = self.tag_in.val().get_bits::<10>(1);
-            self.rows[k].write_address.next = self.tags.taps[0].val().get_bits::<10>(1);
+            self.rows[k].read_address.next = self.in_xy.x.val();
+            self.rows[k].write_address.next = self.tap0_xy.x.val();
             self.rows[k].write_enable.next = self.tags.taps[0].val().get_bit(0);
         }
         self.rows[0].write_data.next = self.pixel_d.q.val();
