@@ -276,7 +276,7 @@ fn bars(
         .copied()
         .fold(0.0, f64::max)
         .max(1e-9)
-        * 1.15;
+        * 1.45; // headroom for the legend above the bars
     let n = groups.len() as f64;
     let mut chart = ChartBuilder::on(area)
         .caption(title, ("sans-serif", 18))

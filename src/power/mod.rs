@@ -119,6 +119,13 @@ pub fn stage_of(path: &[&str]) -> &'static str {
     }
 }
 
+/// The blocks that carry or split the stream tags (`tags` pipes, the
+/// `tag_join` of the position counter, the `*_xy` field splitters): their
+/// toggles are control, not data.
+fn is_tag_block(instance: &str) -> bool {
+    instance.starts_with("tag") || instance.ends_with("_xy")
+}
+
 /// Groups toggle points by stage, each net bit once (see the module doc),
 /// over `clocks` measured clocks at `clock_mhz`.
 pub fn activity(
@@ -164,7 +171,7 @@ pub fn activity(
         }
         if matches!(base, "clock" | "read_clock" | "write_clock") {
             // The clock is counted per flip-flop below, not as a net.
-        } else if below.iter().any(|c| c.starts_with("tags")) || base.starts_with("tag") {
+        } else if below.iter().any(|c| is_tag_block(c)) || base.starts_with("tag") {
             a.control_toggles += p.count;
         } else if leaf.starts_with("mul_") {
             a.dsp_toggles += p.count;
