@@ -86,7 +86,6 @@ pub fn build_flavour(arch: Arch, width: usize, height: usize, flavour: Flavour) 
             "-Wno-fatal",
             "-Wno-lint",
             "-Wno-style",
-            "-Wno-UNOPTFLAT",
             "--Mdir",
             "obj",
             "-o",

@@ -1,13 +1,16 @@
 //! Dynamic power from switching activity (the paper's Table IV), estimated.
 //!
-//! The exported Verilog runs in Verilator with toggle coverage on two
-//! identical frames; the counts are zeroed at the first `frame_done`, so
-//! they cover the second frame (steady state). Every bit toggle of every
-//! net is counted once: at the deepest module where the net is a port or a
-//! local signal (a parent's stub wire `child$port` is the child's port
-//! again and is skipped). Toggles are grouped by pipeline stage, and turned
-//! into energy with the coefficients below, for Cyclone V's 28 nm fabric at
-//! its 1.1 V core (`E = C V^2 / 2` per transition):
+//! This module is the RTL estimate; [`gate`] is the gate-level one. The
+//! design runs on two identical frames, either as the exported Verilog in
+//! Verilator with toggle coverage or natively with the counting probe of
+//! [`native`] (the same points, the same names); the counts are zeroed at
+//! the first `frame_done`, so they cover the second frame (steady state).
+//! Every bit toggle of every net is counted once: at the deepest module
+//! where the net is a port or a local signal (a parent's stub wire
+//! `child$port` is the child's port again and is skipped). Toggles are
+//! grouped by pipeline stage, and turned into energy with the coefficients
+//! below, for Cyclone V's 28 nm fabric at its 1.1 V core (`E = C V^2 / 2`
+//! per transition):
 //!
 //! | kind | energy | reasoning |
 //! |---|---|---|

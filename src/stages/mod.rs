@@ -12,6 +12,7 @@ pub mod ncdzp;
 pub mod nms;
 pub mod position;
 pub mod product;
+pub mod reg;
 pub mod response;
 pub mod rpg;
 pub mod smoothing;

@@ -33,6 +33,7 @@
 
 use super::arith::{Mul, ShiftRight};
 use super::gradient::Grad;
+use super::reg::ClearDff;
 use super::tag::{Coord, Tag, TagFields};
 use crate::model::proposed::{Fraction, Mode};
 use crate::params::{ABSSUM_BITS, COUNT_BITS, FRAC_NUM_BITS, PRUNE_T_BITS, Q_BITS};
@@ -72,14 +73,14 @@ pub struct Ncdzp {
     /// Clock 1: the arriving column, its tag and its sums.
     s1_ix: [DFF<Grad>; 3],
     s1_iy: [DFF<Grad>; 3],
-    s1_tag: DFF<Tag>,
+    s1_tag: ClearDff<Tag>,
     s1_xy: TagFields,
     s1_sx: DFF<Bits<10>>,
     s1_sy: DFF<Bits<10>>,
     /// Clock 2: the column, its tag and its centre's q.
     s2_ix: [DFF<Grad>; 3],
     s2_iy: [DFF<Grad>; 3],
-    s2_tag: DFF<Tag>,
+    s2_tag: ClearDff<Tag>,
     s2_xy: TagFields,
     q2: DFF<Q>,
     /// Column sums of the previous two arrivals.
@@ -91,7 +92,7 @@ pub struct Ncdzp {
     mul_t: Mul<{ Q_BITS + 1 }, { FRAC_NUM_BITS + 1 }, PRUNE_T_BITS, 0>,
     shift_t: ShiftRight<PRUNE_T_BITS, 5>,
     t: Signal<Local, PruneT>,
-    t_r: DFF<PruneT>,
+    t_r: ClearDff<PruneT>,
     /// This clock moves the column buffer: an arrival at x >= 2 or a flush.
     step: Signal<Local, bool>,
     arrival: Signal<Local, bool>,
@@ -106,22 +107,22 @@ pub struct Ncdzp {
     buf_iy0: [DFF<Grad>; 2],
     buf_iy1: [DFF<Grad>; 2],
     buf_iy2: [DFF<Grad>; 2],
-    buf_tag: [DFF<Tag>; 2],
+    buf_tag: [ClearDff<Tag>; 2],
     buf_nc: [DFF<bool>; 2],
     /// Flush steps still to make at the end of a row.
-    flush: DFF<Bits<2>>,
+    flush: ClearDff<Bits<2>>,
     out_ix: [DFF<Grad>; 3],
     out_iy: [DFF<Grad>; 3],
-    out_tag: DFF<Tag>,
+    out_tag: ClearDff<Tag>,
     out_nc: DFF<bool>,
-    m_cur: DFF<Q>,
-    m_prev: DFF<Q>,
+    m_cur: ClearDff<Q>,
+    m_prev: ClearDff<Q>,
     m_next: Signal<Local, Q>,
-    count: DFF<Bits<COUNT_BITS>>,
+    count: ClearDff<Bits<COUNT_BITS>>,
     count_next: Signal<Local, Bits<COUNT_BITS>>,
-    stat_pruned_r: DFF<Bits<COUNT_BITS>>,
-    stat_max_r: DFF<Q>,
-    stat_t_r: DFF<PruneT>,
+    stat_pruned_r: ClearDff<Bits<COUNT_BITS>>,
+    stat_max_r: ClearDff<Q>,
+    stat_t_r: ClearDff<PruneT>,
     exact: Constant<bool>,
     flush_len: Constant<Bits<2>>,
     num: Constant<Bits<{ FRAC_NUM_BITS + 1 }>>,
@@ -136,8 +137,6 @@ pub struct Ncdzp {
     none: Constant<Tag>,
     one_count: Constant<Bits<COUNT_BITS>>,
     zero_count: Constant<Bits<COUNT_BITS>>,
-    zero_q: Constant<Q>,
-    zero_t: Constant<PruneT>,
     one2: Constant<Bits<2>>,
     zero2: Constant<Bits<2>>,
 }
@@ -226,8 +225,6 @@ impl Ncdzp {
             none: Constant::new(0.into()),
             one_count: Constant::new(1.into()),
             zero_count: Constant::new(0.into()),
-            zero_q: Constant::new(0.into()),
-            zero_t: Constant::new(0.into()),
             one2: Constant::new(1.into()),
             zero2: Constant::new(0.into()),
         }
@@ -256,6 +253,19 @@ impl Logic for Ncdzp {
             stat_max_r,
             stat_t_r
         );
+        // `reset` clears the tags in flight, the flush, the statistics and
+        // t (see `ClearDff`).
+        self.s1_tag.clear.next = self.reset.val();
+        self.s2_tag.clear.next = self.reset.val();
+        self.t_r.clear.next = self.reset.val();
+        self.flush.clear.next = self.reset.val();
+        self.out_tag.clear.next = self.reset.val();
+        self.m_cur.clear.next = self.reset.val();
+        self.m_prev.clear.next = self.reset.val();
+        self.count.clear.next = self.reset.val();
+        self.stat_pruned_r.clear.next = self.reset.val();
+        self.stat_max_r.clear.next = self.reset.val();
+        self.stat_t_r.clear.next = self.reset.val();
         for i in 0..2 {
             self.sum_x_w[i].clock.next = self.clock.val();
             self.sum_y_w[i].clock.next = self.clock.val();
@@ -268,6 +278,7 @@ impl Logic for Ncdzp {
             self.buf_iy1[i].clock.next = self.clock.val();
             self.buf_iy2[i].clock.next = self.clock.val();
             self.buf_tag[i].clock.next = self.clock.val();
+            self.buf_tag[i].clear.next = self.reset.val();
             self.buf_nc[i].clock.next = self.clock.val();
             self.buf_ix0[i].d.next = self.buf_ix0[i].q.val();
             self.buf_ix1[i].d.next = self.buf_ix1[i].q.val();
@@ -473,22 +484,6 @@ impl Logic for Ncdzp {
                 self.stat_pruned_r.d.next = self.count_next.val();
                 self.stat_t_r.d.next = self.t.val();
             }
-        }
-        if self.reset.val() {
-            self.flush.d.next = self.zero2.val();
-            self.out_tag.d.next = self.none.val();
-            self.m_cur.d.next = self.zero_q.val();
-            self.m_prev.d.next = self.zero_q.val();
-            self.count.d.next = self.zero_count.val();
-            self.stat_pruned_r.d.next = self.zero_count.val();
-            self.stat_max_r.d.next = self.zero_q.val();
-            self.stat_t_r.d.next = self.zero_t.val();
-            self.t_r.d.next = self.zero_t.val();
-            for i in 0..2 {
-                self.buf_tag[i].d.next = self.none.val();
-            }
-            self.s1_tag.d.next = self.none.val();
-            self.s2_tag.d.next = self.none.val();
         }
         for k in 0..3 {
             self.ix_out[k].next = self.out_ix[k].q.val();

@@ -15,6 +15,7 @@
 //!   for triggers with `x >= 6` and `y >= 6`; their windows hold scores of
 //!   the centre domain only, written in this frame.
 
+use super::reg::ClearDff;
 use super::response::Score;
 use super::tag::{Coord, Tag, TagFields, TagPipe};
 use crate::params::ADDR_BITS;
@@ -40,7 +41,7 @@ pub struct Nms {
     win: [DFF<Score>; 9],
     is_max: Signal<Local, bool>,
     decide: Signal<Local, bool>,
-    valid_r: DFF<bool>,
+    valid_r: ClearDff<bool>,
     x_r: DFF<Coord>,
     y_r: DFF<Coord>,
     score_r: DFF<Score>,
@@ -134,7 +135,8 @@ impl Logic for Nms {
         self.decide.next = self.tags.taps[1].val().get_bit(0)
             & (self.tap1_xy.x.val() >= self.six.val())
             & (self.tap1_xy.y.val() >= self.six.val());
-        self.valid_r.d.next = self.decide.val() & self.is_max.val() & !self.reset.val();
+        self.valid_r.d.next = self.decide.val() & self.is_max.val();
+        self.valid_r.clear.next = self.reset.val();
         self.x_r.d.next = self.tap1_xy.x.val() - self.three.val();
         self.y_r.d.next = self.tap1_xy.y.val() - self.three.val();
         self.score_r.d.next = self.win[4].q.val();

@@ -6,6 +6,7 @@
 //! stage output always says whose result it is; `reset` clears the tags in
 //! flight, so nothing of an interrupted frame comes out after it.
 
+use super::reg::ClearDff;
 use crate::params::{COORD_BITS, TAG_BITS};
 use rust_hdl::prelude::*;
 
@@ -40,8 +41,7 @@ pub struct TagPipe<const L: usize> {
     pub tag_in: Signal<In, Tag>,
     /// The tag delayed by 1 ..= L clocks.
     pub taps: [Signal<Out, Tag>; L],
-    regs: [DFF<Tag>; L],
-    none: Constant<Tag>,
+    regs: [ClearDff<Tag>; L],
 }
 
 impl<const L: usize> Default for TagPipe<L> {
@@ -52,7 +52,6 @@ impl<const L: usize> Default for TagPipe<L> {
             tag_in: Default::default(),
             taps: std::array::from_fn(|_| Default::default()),
             regs: std::array::from_fn(|_| Default::default()),
-            none: Constant::new(0.into()),
         }
     }
 }
@@ -62,15 +61,11 @@ impl<const L: usize> Logic for TagPipe<L> {
     fn update(&mut self) {
         for i in 0..L {
             self.regs[i].clock.next = self.clock.val();
+            self.regs[i].clear.next = self.reset.val();
         }
         self.regs[0].d.next = self.tag_in.val();
         for i in 1..L {
             self.regs[i].d.next = self.regs[i - 1].q.val();
-        }
-        if self.reset.val() {
-            for i in 0..L {
-                self.regs[i].d.next = self.none.val();
-            }
         }
         for i in 0..L {
             self.taps[i].next = self.regs[i].q.val();

@@ -34,6 +34,7 @@ use crate::stages::{
     nms::{self, Nms},
     position::PositionCounter,
     product::{self, Product},
+    reg::ClearDff,
     response::{self, Response, Score},
     smoothing::{self, Smoothing},
     tag::{self, Coord, Tag},
@@ -69,7 +70,7 @@ pub struct HarrisConventional {
     smoothing: Smoothing,
     response: Response,
     nms: Nms,
-    done: DFF<bool>,
+    done: ClearDff<bool>,
     /// The tag of a frame's last pixel, `(W-1, H-1)`.
     last: Constant<Tag>,
 }
@@ -160,7 +161,8 @@ impl Logic for HarrisConventional {
         self.corner_y.next = self.nms.corner_y.val();
         self.corner_score.next = self.nms.corner_score.val();
         // End of frame.
-        self.done.d.next = (self.nms.tag_out.val() == self.last.val()) & !self.reset.val();
+        self.done.d.next = self.nms.tag_out.val() == self.last.val();
+        self.done.clear.next = self.reset.val();
         self.frame_done.next = self.done.q.val();
     }
 }

@@ -28,6 +28,7 @@ use crate::stages::{
     nms::Nms,
     position::PositionCounter,
     product::Product,
+    reg::ClearDff,
     response::{Response, Score},
     rpg::Rpg,
     smoothing::Smoothing,
@@ -63,7 +64,7 @@ pub struct HarrisProposed {
     rpg: Rpg,
     response: Response,
     nms: Nms,
-    done: DFF<bool>,
+    done: ClearDff<bool>,
     last: Constant<Tag>,
 }
 
@@ -191,7 +192,8 @@ impl Logic for HarrisProposed {
         self.corner_y.next = self.nms.corner_y.val();
         self.corner_score.next = self.nms.corner_score.val();
         // End of frame, and (PROPOSED) its pruning statistics.
-        self.done.d.next = (self.nms.tag_out.val() == self.last.val()) & !self.reset.val();
+        self.done.d.next = self.nms.tag_out.val() == self.last.val();
+        self.done.clear.next = self.reset.val();
         self.frame_done.next = self.done.q.val();
         self.stat_pruned.next = self.ncdzp.stat_pruned.val();
         self.stat_frame_max.next = self.ncdzp.stat_frame_max.val();
