@@ -60,18 +60,39 @@ pub fn build_flavour(arch: Arch, width: usize, height: usize, flavour: Flavour) 
         format!("`timescale 1ns/1ps\n{verilog}"),
     )?;
     std::fs::write(dir.join("harness.cpp"), HARNESS)?;
-    let stats = if arch.mode().is_some() {
-        " -DHAS_STATS"
-    } else {
-        ""
-    };
     let (cov_flag, cov_define): (&[&str], &str) = match flavour {
         Flavour::Plain => (&[], ""),
         Flavour::Coverage => (&["--coverage-toggle"], " -DCOVERAGE"),
         Flavour::CoverageTrace => (&["--coverage-toggle", "--trace"], " -DCOVERAGE -DTRACE"),
     };
-    let out = Command::new("verilator")
-        .current_dir(&dir)
+    let out = harness_build(&dir, arch, &format!("-O2{cov_define}"))
+        .args(cov_flag)
+        .arg(format!("{top}.v"))
+        .arg("harness.cpp")
+        .output()
+        .context("cannot run verilator")?;
+    if !out.status.success() || !binary.exists() {
+        bail!(
+            "verilator could not build {top}: {}",
+            first_error(&out.stderr)
+        );
+    }
+    Ok(binary)
+}
+
+/// A `verilator` command that builds `obj/sim` in `dir` around
+/// `synth/harness.cpp` for the top level of `arch`, with the flags every
+/// build here shares and `cflags` for the C++ compiler; the caller adds its
+/// own flags and sources.
+pub(crate) fn harness_build(dir: &Path, arch: Arch, cflags: &str) -> Command {
+    let top = export::top_name(arch);
+    let stats = if arch.mode().is_some() {
+        " -DHAS_STATS"
+    } else {
+        ""
+    };
+    let mut cmd = Command::new("verilator");
+    cmd.current_dir(dir)
         .args([
             "--cc",
             "--exe",
@@ -91,24 +112,20 @@ pub fn build_flavour(arch: Arch, width: usize, height: usize, flavour: Flavour) 
             "-o",
             "sim",
         ])
-        .args(cov_flag)
         .arg("-CFLAGS")
         .arg(format!(
-            "-O2 -DTOP_HEADER='\"V{top}.h\"' -DTOP_CLASS=V{top}{stats}{cov_define}"
-        ))
-        .arg(format!("{top}.v"))
-        .arg("harness.cpp")
-        .output()
-        .context("cannot run verilator")?;
-    if !out.status.success() || !binary.exists() {
-        let log = String::from_utf8_lossy(&out.stderr);
-        let first = log
-            .lines()
-            .find(|l| l.contains("Error") || l.contains("error"))
-            .unwrap_or("no message");
-        bail!("verilator could not build {top}: {first}");
-    }
-    Ok(binary)
+            "{cflags} -DTOP_HEADER='\"V{top}.h\"' -DTOP_CLASS=V{top}{stats}"
+        ));
+    cmd
+}
+
+/// The first line of a tool's error output that names an error.
+pub(crate) fn first_error(stderr: &[u8]) -> String {
+    String::from_utf8_lossy(stderr)
+        .lines()
+        .find(|l| l.contains("Error") || l.contains("error"))
+        .unwrap_or("no message")
+        .to_string()
 }
 
 /// Runs `inputs` (one per clock, constant threshold `t`) through the

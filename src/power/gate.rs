@@ -182,48 +182,18 @@ pub fn build(arch: Arch, width: usize, height: usize) -> Result<(PathBuf, PathBu
     }
     vlt += "coverage_off -file \"*m10k_sim.v\"\n";
     std::fs::write(dir.join("cells.vlt"), vlt)?;
-    let stats = if arch.mode().is_some() {
-        " -DHAS_STATS"
-    } else {
-        ""
-    };
-    let out = Command::new("verilator")
-        .current_dir(&dir)
-        .args([
-            "--cc",
-            "--exe",
-            "--build",
-            "-O3",
-            "-j",
-            "2",
-            "--top-module",
-            top,
-        ])
-        .args(["-Wno-fatal", "-Wno-lint", "-Wno-style", "-Wno-UNOPTFLAT"])
-        .args([
-            "-Wno-MULTIDRIVEN",
-            "--coverage-toggle",
-            "--Mdir",
-            "obj",
-            "-o",
-            "sim",
-        ])
-        .arg("-CFLAGS")
-        .arg(format!(
-            "-O1 -DTOP_HEADER='\"V{top}.h\"' -DTOP_CLASS=V{top}{stats} -DCOVERAGE"
-        ))
+    // -O1 keeps the C++ of the flat netlist quick to compile.
+    let out = crate::verilator::harness_build(&dir, arch, "-O1 -DCOVERAGE")
+        .args(["-Wno-UNOPTFLAT", "-Wno-MULTIDRIVEN", "--coverage-toggle"])
         .args(["cells.vlt", "net.v"])
         .args(CELL_MODELS.map(|m| cells.join(m)))
         .args(["m10k_sim.v", "harness.cpp"])
         .output()
         .context("cannot run verilator")?;
     if !out.status.success() || !binary.exists() {
-        let log = String::from_utf8_lossy(&out.stderr);
         bail!(
             "verilator could not build the netlist of {top}: {}",
-            log.lines()
-                .find(|l| l.contains("Error") || l.contains("error"))
-                .unwrap_or("no message")
+            crate::verilator::first_error(&out.stderr)
         );
     }
     Ok((binary, json))
