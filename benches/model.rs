@@ -4,7 +4,7 @@
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use harris_hdl::bench::bench_image;
-use harris_hdl::model::proposed::{Fraction, Mode};
+use harris_hdl::design::{Fraction, Mode};
 use harris_hdl::model::{self, fast};
 use std::hint::black_box;
 

@@ -8,8 +8,7 @@
 //! It is a lower bound of what Quartus reports; Quartus packs differently
 //! and is the authority.
 
-use crate::detect::Arch;
-use crate::export;
+use crate::design::Design;
 use anyhow::{Context, Result, bail};
 use serde::Serialize;
 use std::collections::BTreeMap;
@@ -57,17 +56,18 @@ pub fn parse_stat(arch: &'static str, stat: &str) -> Area {
 }
 
 /// Synthesises one architecture at one frame size.
-pub fn synthesise(arch: Arch, width: usize, height: usize) -> Result<Area> {
+pub fn synthesise(design: &Design) -> Result<Area> {
     if Command::new("yosys").arg("-V").output().is_err() {
         bail!("yosys is not installed (Debian: apt-get install yosys)");
     }
-    let top = export::top_name(arch);
+    let top = design.module_name();
+    let (width, height) = design.size();
     let dir = std::env::temp_dir().join(format!(
         "harris-hdl-area-{}-{top}-{width}x{height}",
         std::process::id()
     ));
     std::fs::create_dir_all(&dir).with_context(|| format!("cannot create {}", dir.display()))?;
-    std::fs::write(dir.join("top.v"), export::verilog(arch, width, height)?)?;
+    std::fs::write(dir.join("top.v"), crate::export::verilog::verilog(design))?;
     let script = format!(
         "read_verilog top.v; synth_intel_alm -family cyclonev -top {top}; tee -q -o stat.txt stat"
     );
@@ -87,5 +87,5 @@ pub fn synthesise(arch: Arch, width: usize, height: usize) -> Result<Area> {
                 .unwrap_or("no message")
         );
     }
-    Ok(parse_stat(arch.name(), &stat))
+    Ok(parse_stat(design.arch().name(), &stat))
 }

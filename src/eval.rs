@@ -10,9 +10,9 @@
 //! mapped img1 corners and the kept imgN corners, and
 //! `r = repeated / min(n1, nN)`.
 
-use crate::detect::Arch;
-use crate::model::proposed::Fraction;
-use crate::model::{self, Corner, Image, fast};
+use crate::design::{Arch, Design, Fraction, Pruning};
+use crate::engine::{self, Engine};
+use crate::model::{self, Corner, Image};
 use anyhow::{Context, Result, bail};
 use image::imageops::FilterType;
 use serde::Serialize;
@@ -274,20 +274,18 @@ pub fn threshold_for(img: &Image, policy: Policy) -> u32 {
     }
 }
 
-/// Corners of `img` through `arch` in steady state (two identical frames).
+/// Corners of `img` through `arch` in steady state (two identical frames),
+/// on the model.
 pub fn corners(
     img: &Image,
     arch: Arch,
+    fraction: Fraction,
     t: u32,
-) -> (Vec<Corner>, Option<crate::model::proposed::Pruning>) {
-    match arch.mode() {
-        None => (fast::detect(img, t), None),
-        Some(mode) => {
-            let mut f = fast::detect_stream(&[img, img], t, mode, Fraction::default());
-            let last = f.pop().expect("two frames");
-            (last.corners, last.pruning)
-        }
-    }
+) -> (Vec<Corner>, Option<Pruning>) {
+    let design = Design::new(arch, img.width, img.height, fraction).expect("a loaded image");
+    let f = engine::detect(Engine::Model, &design, img, t, false, &mut |_| {})
+        .expect("the model takes any image of the design's size");
+    (f.corners, f.pruning)
 }
 
 /// Table I and II figures of one set under one policy.
@@ -313,7 +311,13 @@ fn stats(d: &[f64]) -> [f64; 3] {
 }
 
 /// Evaluates one set; the images run on `threads` threads.
-pub fn evaluate(set: &Set, policy: Policy, epsilon: f64, threads: usize) -> SetResult {
+pub fn evaluate(
+    set: &Set,
+    policy: Policy,
+    epsilon: f64,
+    fraction: Fraction,
+    threads: usize,
+) -> SetResult {
     // Corners of every image and architecture, the images split over threads.
     let work: Vec<usize> = (0..set.images.len()).collect();
     let chunks: Vec<&[usize]> = work
@@ -330,7 +334,7 @@ pub fn evaluate(set: &Set, policy: Policy, epsilon: f64, threads: usize) -> SetR
                         .map(|&i| {
                             let img = &set.images[i];
                             let t = threshold_for(img, policy);
-                            (i, Arch::ALL.map(|a| corners(img, a, t)))
+                            (i, Arch::ALL.map(|a| corners(img, a, fraction, t)))
                         })
                         .collect::<Vec<_>>()
                 })

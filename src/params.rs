@@ -134,9 +134,12 @@ pub const COLSUM_BITS: usize = 10;
 pub const ABSSUM_BITS: usize = 12;
 /// Bits of `q = a' * c'` (`2295^2 = 5 267 025 < 2^23`).
 pub const Q_BITS: usize = 23;
-/// Bits of the pruning numerator (`num < 512`).
-pub const FRAC_NUM_BITS: usize = 9;
-/// Bits of `M * num` and of `t` (`5 267 025 * 511 < 2^32`).
+/// Bits of the pruning numerator (`num < 4096`).
+pub const FRAC_NUM_BITS: usize = 12;
+/// The pruning fraction is `num / 2^FRAC_SHIFT`; `t = (M * num) >> FRAC_SHIFT`
+/// is below `M` (`num < 2^FRAC_SHIFT`), so it fits `Q_BITS`.
+pub const FRAC_SHIFT: usize = 12;
+/// Bits of the `stat_prune_threshold` port (`t`, zero-extended).
 pub const PRUNE_T_BITS: usize = 32;
 /// Bits of the per-frame count of pruned centres (`1020^2 < 2^20`).
 pub const COUNT_BITS: usize = 20;
@@ -147,6 +150,8 @@ const _: () = {
     let abssum = 3 * colsum;
     assert!(abssum < 1 << ABSSUM_BITS);
     assert!(abssum * abssum < 1 << Q_BITS);
-    assert!(((1i64 << Q_BITS) - 1) * ((1 << FRAC_NUM_BITS) - 1) < 1 << PRUNE_T_BITS);
+    assert!(FRAC_NUM_BITS <= FRAC_SHIFT);
+    assert!((((1i64 << Q_BITS) - 1) * ((1 << FRAC_NUM_BITS) - 1)) >> FRAC_SHIFT < 1 << Q_BITS);
+    assert!(Q_BITS <= PRUNE_T_BITS);
     assert!(((MAX_WIDTH - 4) * (MAX_HEIGHT - 4)) < 1 << COUNT_BITS);
 };

@@ -4,8 +4,8 @@
 //! Plots are drawn with plotters into memory and labelled with the bundled
 //! DejaVu Sans subset (`assets/`), so they need no font on the machine.
 
+use crate::design::{Fraction, Mode};
 use crate::eval::{Policy, Set, SetResult};
-use crate::model::proposed::{Fraction, Mode};
 use crate::power::ArchPower;
 use anyhow::{Context, Result};
 use plotters::prelude::*;
@@ -70,6 +70,8 @@ pub struct Inputs<'a> {
     /// Power of img1 per set (under the first policy), when measured.
     pub power: &'a [(String, Vec<ArchPower>)],
     pub clock_mhz: f64,
+    /// The pruning fraction of the proposed architectures.
+    pub fraction: Fraction,
 }
 
 pub fn policy_label(p: Policy) -> String {
@@ -238,10 +240,9 @@ pub fn repeatability_plot(results: &[SetResult], policy: Policy) -> Result<Vec<u
 
 /// img1 of a set with its pruned centres (steady state, paper mode) tinted
 /// blue; the centres that go on to the later stages keep their gray.
-pub fn pruning_map(set: &Set, t: u32) -> Result<Vec<u8>> {
+pub fn pruning_map(set: &Set, t: u32, fraction: Fraction) -> Result<Vec<u8>> {
     let img = &set.images[0];
-    let frames =
-        crate::model::proposed::detect_stream(&[img, img], t, Mode::Paper, Fraction::default());
+    let frames = crate::model::proposed::detect_stream(&[img, img], t, Mode::Paper, fraction);
     let nc = &frames[1].nc;
     let rgb = image::RgbImage::from_fn(img.width as u32, img.height as u32, |x, y| {
         let (x, y) = (x as usize, y as usize);
@@ -469,7 +470,7 @@ pub fn write(dir: &Path, inp: &Inputs, force: bool) -> Result<Vec<PathBuf>> {
         let t = crate::eval::threshold_for(&set.images[0], policies[0]);
         let name = format!("pruning-{}.png", set.name);
         let _ = writeln!(md, "![{} pruning]({name})", set.name);
-        files.push((name, pruning_map(set, t)?));
+        files.push((name, pruning_map(set, t, inp.fraction)?));
     }
     md += "\n";
     if !inp.power.is_empty() {

@@ -3,8 +3,8 @@
 //! The loop sets the inputs with the clock low, lets the logic settle, raises
 //! the clock, settles again and reads the outputs: no testbench threads.
 
-use crate::model::proposed::Pruning;
-use crate::model::{Corner, Image};
+use crate::design::Pruning;
+use crate::model::{Corner, Frame, Image};
 use crate::top::{StreamIn, StreamOut, StreamTop};
 use anyhow::{Result, bail};
 use rust_hdl::prelude::*;
@@ -125,22 +125,15 @@ pub fn run<T: StreamTop>(
     events
 }
 
-/// One finished frame: its corners, and its pruning where the architecture has it.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct FrameResult {
-    pub corners: Vec<Corner>,
-    pub pruning: Option<Pruning>,
-}
-
 /// Splits events into frames at each `frame_done`; a trailing unfinished
 /// frame is dropped.
-pub fn frame_results(events: &[Event]) -> Vec<FrameResult> {
+pub fn frame_results(events: &[Event]) -> Vec<Frame> {
     let mut frames = Vec::new();
     let mut current = Vec::new();
     for e in events {
         match e {
             Event::Corner { corner, .. } => current.push(*corner),
-            Event::FrameDone { pruning, .. } => frames.push(FrameResult {
+            Event::FrameDone { pruning, .. } => frames.push(Frame {
                 corners: std::mem::take(&mut current),
                 pruning: *pruning,
             }),
@@ -206,9 +199,6 @@ pub fn frame_inputs(
     out
 }
 
-/// Clocks a top level may take after its last input to finish a frame.
-pub const DRAIN_CLOCKS: usize = crate::top::conventional::LATENCY + 8;
-
 /// Streams `frames` through a fresh top level with one pixel per clock and
 /// returns the corners of each frame.
 pub fn detect_frames<T: StreamTop>(
@@ -230,7 +220,7 @@ pub fn run_frames<T: StreamTop>(
     frames: &[&Image],
     threshold: u32,
     progress: impl FnMut(u64),
-) -> Result<Vec<FrameResult>> {
+) -> Result<Vec<Frame>> {
     let (w, h) = uut.frame_size();
     if let Some(img) = frames.iter().find(|i| (i.width, i.height) != (w, h)) {
         bail!(
@@ -239,12 +229,13 @@ pub fn run_frames<T: StreamTop>(
             img.height
         );
     }
+    let drain = uut.drain_clocks();
     let mut driver = Driver::new(uut);
     let events = run(
         &mut driver,
         frame_inputs(frames, threshold, || false),
         frames.len(),
-        DRAIN_CLOCKS,
+        drain,
         progress,
     );
     let result = frame_results(&events);

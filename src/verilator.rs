@@ -1,11 +1,9 @@
 //! The Verilator engine: the exported Verilog compiled with Verilator and
 //! driven by `synth/harness.cpp`, cached per design.
 
-use crate::detect::Arch;
-use crate::export::{self, stimulus_hex};
-use crate::model::Corner;
-use crate::model::proposed::Pruning;
-use crate::sim::FrameResult;
+use crate::design::{Design, Pruning};
+use crate::export::{self, testbench::stimulus_hex};
+use crate::model::{Corner, Frame};
 use crate::top::StreamIn;
 use anyhow::{Context, Result, bail};
 use std::hash::{Hash, Hasher};
@@ -14,21 +12,24 @@ use std::process::Command;
 
 const HARNESS: &str = include_str!("../synth/harness.cpp");
 
+/// Where built simulators are kept: `$HARRIS_HDL_CACHE`, by default
+/// `$TMPDIR/harris-hdl-verilator`.
 pub fn cache_root() -> PathBuf {
     std::env::var_os("HARRIS_HDL_CACHE")
         .map(PathBuf::from)
         .unwrap_or_else(|| std::env::temp_dir().join("harris-hdl-verilator"))
 }
 
-/// Builds (or finds in the cache) the Verilator model of a top level;
-/// returns the simulator binary.
-pub fn build(arch: Arch, width: usize, height: usize) -> Result<PathBuf> {
-    build_flavour(arch, width, height, Flavour::Plain)
+/// Builds (or finds in the cache) the Verilator model of a design's top
+/// level; returns the simulator binary.
+pub fn build(design: &Design) -> Result<PathBuf> {
+    build_flavour(design, Flavour::Plain)
 }
 
 /// What a Verilator build records besides the events.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Flavour {
+    /// Events only.
     Plain,
     /// Toggle coverage of the frames after the first.
     Coverage,
@@ -37,15 +38,16 @@ pub enum Flavour {
 }
 
 /// [`build`] in a flavour (see `synth/harness.cpp`).
-pub fn build_flavour(arch: Arch, width: usize, height: usize, flavour: Flavour) -> Result<PathBuf> {
+pub fn build_flavour(design: &Design, flavour: Flavour) -> Result<PathBuf> {
     let version = Command::new("verilator")
         .arg("--version")
         .output()
         .map_err(|_| {
             anyhow::anyhow!("verilator is not installed (Debian: apt-get install verilator)")
         })?;
-    let top = export::top_name(arch);
-    let verilog = export::verilog(arch, width, height)?;
+    let top = design.module_name();
+    let (width, height) = design.size();
+    let verilog = export::verilog::verilog(design);
     let mut h = std::collections::hash_map::DefaultHasher::new();
     (&verilog, HARNESS, &version.stdout, flavour).hash(&mut h);
     let dir = cache_root().join(format!("{top}-{width}x{height}-{:016x}", h.finish()));
@@ -65,7 +67,7 @@ pub fn build_flavour(arch: Arch, width: usize, height: usize, flavour: Flavour) 
         Flavour::Coverage => (&["--coverage-toggle"], " -DCOVERAGE"),
         Flavour::CoverageTrace => (&["--coverage-toggle", "--trace"], " -DCOVERAGE -DTRACE"),
     };
-    let out = harness_build(&dir, arch, &format!("-O2{cov_define}"))
+    let out = harness_build(&dir, design, &format!("-O2{cov_define}"))
         .args(cov_flag)
         .arg(format!("{top}.v"))
         .arg("harness.cpp")
@@ -81,12 +83,12 @@ pub fn build_flavour(arch: Arch, width: usize, height: usize, flavour: Flavour) 
 }
 
 /// A `verilator` command that builds `obj/sim` in `dir` around
-/// `synth/harness.cpp` for the top level of `arch`, with the flags every
+/// `synth/harness.cpp` for the top level of `design`, with the flags every
 /// build here shares and `cflags` for the C++ compiler; the caller adds its
 /// own flags and sources.
-pub(crate) fn harness_build(dir: &Path, arch: Arch, cflags: &str) -> Command {
-    let top = export::top_name(arch);
-    let stats = if arch.mode().is_some() {
+pub(crate) fn harness_build(dir: &Path, design: &Design, cflags: &str) -> Command {
+    let top = design.module_name();
+    let stats = if design.mode().is_some() {
         " -DHAS_STATS"
     } else {
         ""
@@ -128,23 +130,26 @@ pub(crate) fn first_error(stderr: &[u8]) -> String {
         .to_string()
 }
 
+/// What a Verilator run returned.
+pub struct Output {
+    /// The finished frames.
+    pub frames: Vec<Frame>,
+    /// Clocks run, the drain included.
+    pub clocks: u64,
+    /// Seconds the clock loop took.
+    pub seconds: f64,
+}
+
 /// Runs `inputs` (one per clock, constant threshold `t`) through the
-/// Verilator model and returns the finished frames, the clocks run and the
-/// seconds the clock loop took.
-pub fn run(
-    binary: &Path,
-    inputs: &[StreamIn],
-    t: u32,
-    drain: usize,
-    stats: bool,
-) -> Result<(Vec<FrameResult>, u64, f64)> {
+/// Verilator model of `design` and drains it.
+pub fn run(binary: &Path, design: &Design, inputs: &[StreamIn], t: u32) -> Result<Output> {
     let dir = tempfile_dir()?;
     let stim = dir.join("stimulus.hex");
     std::fs::write(&stim, stimulus_hex(inputs))?;
     let out = Command::new(binary)
         .arg(&stim)
         .arg(t.to_string())
-        .arg(drain.to_string())
+        .arg(design.drain_clocks().to_string())
         .output()
         .with_context(|| format!("cannot run {}", binary.display()))?;
     let _ = std::fs::remove_dir_all(&dir);
@@ -154,24 +159,27 @@ pub fn run(
             String::from_utf8_lossy(&out.stderr).trim()
         );
     }
-    parse_events(&String::from_utf8_lossy(&out.stdout), stats)
+    parse_events(&String::from_utf8_lossy(&out.stdout), design)
 }
 
 /// What a coverage build measured: the toggle coverage file's text, the
 /// clocks it covers (those after the first `frame_done`) and the frames.
 pub struct Coverage {
+    /// The coverage file's text.
     pub text: String,
+    /// Clocks the counts cover.
     pub measured: u64,
-    pub frames: Vec<FrameResult>,
+    /// The finished frames.
+    pub frames: Vec<Frame>,
 }
 
 /// Streams `frames` back to back (threshold `t`) through a coverage build
 /// (`extra`: the harness's VCD arguments, or none) and reads the coverage.
 pub fn run_coverage(
     binary: &Path,
+    design: &Design,
     frames: &[&crate::model::Image],
     t: u32,
-    stats: bool,
     extra: &[std::ffi::OsString],
 ) -> Result<Coverage> {
     let dir = tempfile_dir()?;
@@ -182,7 +190,7 @@ pub fn run_coverage(
     let out = Command::new(binary)
         .arg(&stim)
         .arg(t.to_string())
-        .arg(crate::sim::DRAIN_CLOCKS.to_string())
+        .arg(design.drain_clocks().to_string())
         .arg(&cov)
         .args(extra)
         .output()
@@ -203,7 +211,7 @@ pub fn run_coverage(
                 .and_then(|n| n.trim().parse().ok())
         })
         .context("the harness did not say how many clocks it measured")?;
-    let (frames, _, _) = parse_events(&stdout, stats)?;
+    let frames = parse_events(&stdout, design)?.frames;
     Ok(Coverage {
         text,
         measured,
@@ -224,7 +232,8 @@ fn tempfile_dir() -> Result<PathBuf> {
     Ok(dir)
 }
 
-fn parse_events(text: &str, stats: bool) -> Result<(Vec<FrameResult>, u64, f64)> {
+fn parse_events(text: &str, design: &Design) -> Result<Output> {
+    let stats = design.mode().is_some();
     let mut frames = Vec::new();
     let mut corners = Vec::new();
     let (mut clocks, mut seconds) = (0, 0.0);
@@ -241,11 +250,11 @@ fn parse_events(text: &str, stats: bool) -> Result<(Vec<FrameResult>, u64, f64)>
                 y: n(2)? as usize,
                 score: n(3)? as u32,
             }),
-            Some(&"F") => frames.push(FrameResult {
+            Some(&"F") => frames.push(Frame {
                 corners: std::mem::take(&mut corners),
                 pruning: if stats {
                     Some(Pruning {
-                        centres: 0,
+                        centres: design.centres(),
                         pruned: n(1)?,
                         frame_max: n(2)? as u32,
                         prune_threshold: n(3)? as u32,
@@ -265,5 +274,9 @@ fn parse_events(text: &str, stats: bool) -> Result<(Vec<FrameResult>, u64, f64)>
             _ => bail!("bad harness line {line:?}"),
         }
     }
-    Ok((frames, clocks, seconds))
+    Ok(Output {
+        frames,
+        clocks,
+        seconds,
+    })
 }

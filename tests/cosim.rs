@@ -5,10 +5,10 @@
 
 mod common;
 
-use harris_hdl::detect::Arch;
-use harris_hdl::export::{self, Expected};
+use harris_hdl::design::{Arch, Design};
+use harris_hdl::export::testbench::{Expected, model_events, stream_inputs};
+use harris_hdl::export::verilog::{ports, verilog};
 use harris_hdl::model::Image;
-use harris_hdl::sim;
 use std::path::Path;
 use std::process::{Command, Output};
 
@@ -72,7 +72,7 @@ fn icarus_runs_every_exported_testbench_to_pass() {
     for arch in Arch::ALL {
         let dir = tempfile::tempdir().unwrap();
         export_noise(arch, dir.path(), "0.3");
-        let top = export::top_name(arch);
+        let top = arch.module_name();
         let log = run_ok(
             tool("iverilog")
                 .current_dir(dir.path())
@@ -108,9 +108,9 @@ fn verilator_lints_every_top_with_only_the_stated_waivers() {
     let waivers = Path::new(env!("CARGO_MANIFEST_DIR")).join("synth/verilator.vlt");
     for arch in Arch::ALL {
         let dir = tempfile::tempdir().unwrap();
-        let top = export::top_name(arch);
+        let top = arch.module_name();
         let v = dir.path().join(format!("{top}.v"));
-        std::fs::write(&v, export::verilog(arch, 64, 48).unwrap()).unwrap();
+        std::fs::write(&v, verilog(&Design::with_size(arch, 64, 48).unwrap())).unwrap();
         let log = run_ok(
             tool("verilator")
                 .args(["--lint-only", "-Wall", "--top-module", top])
@@ -127,31 +127,20 @@ fn verilator_matches_the_model_with_gaps_and_two_frames() {
     let camera = common::fixture("camera-160x120.png");
     for img in [&noise, &camera] {
         for arch in Arch::ALL {
-            let binary = harris_hdl::verilator::build(arch, img.width, img.height).unwrap();
+            let design = Design::with_size(arch, img.width, img.height).unwrap();
+            let binary = harris_hdl::verilator::build(&design).unwrap();
             let frames: Vec<&Image> = vec![img, img];
-            let inputs = export::stream_inputs(&frames, 1_000_000, 0.25, 7);
-            let (got, clocks, _) = harris_hdl::verilator::run(
-                &binary,
-                &inputs,
-                1_000_000,
-                sim::DRAIN_CLOCKS,
-                arch.mode().is_some(),
-            )
-            .unwrap();
-            assert!(clocks as usize >= inputs.len());
+            let inputs = stream_inputs(&frames, 1_000_000, 0.25, 7);
+            let got = harris_hdl::verilator::run(&binary, &design, &inputs, 1_000_000).unwrap();
+            assert_eq!(got.clocks as usize, inputs.len() + design.drain_clocks());
             let mut events = Vec::new();
-            for f in got {
+            for f in got.frames {
                 events.extend(f.corners.into_iter().map(Expected::Corner));
-                events.push(Expected::FrameDone(f.pruning.map(|p| {
-                    harris_hdl::model::proposed::Pruning {
-                        centres: ((img.width - 4) * (img.height - 4)) as u64,
-                        ..p
-                    }
-                })));
+                events.push(Expected::FrameDone(f.pruning));
             }
             assert_eq!(
                 events,
-                export::model_events(arch, &frames, 1_000_000),
+                model_events(&design, &frames, 1_000_000),
                 "{arch:?} {} x {}",
                 img.width,
                 img.height
@@ -184,9 +173,9 @@ fn quartus_files_evaluate_in_tclsh() {
             "{}",
             String::from_utf8_lossy(&out.stderr)
         );
-        let top = export::top_name(arch);
+        let top = arch.module_name();
         let v = std::fs::read_to_string(dir.path().join(format!("{top}.v"))).unwrap();
-        let ports = export::ports(&v, top);
+        let ports = ports(&v, top);
         let names: Vec<&str> = ports.iter().map(|p| p.name.as_str()).collect();
         assert!(
             names.starts_with(&[

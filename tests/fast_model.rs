@@ -2,14 +2,19 @@
 
 mod common;
 
-use harris_hdl::model::proposed::{self, Fraction, Mode};
+use harris_hdl::design::{Fraction, Mode};
+use harris_hdl::model::proposed;
 use harris_hdl::model::{self, Image, fast};
 use proptest::prelude::*;
 
 fn check(a: &Image, b: &Image, t: u32) {
     assert_eq!(fast::detect(a, t), model::detect(a, t));
     for mode in [Mode::Paper, Mode::Exact] {
-        for f in [Fraction::default(), Fraction::new(511, 9).unwrap()] {
+        for f in [
+            Fraction::default(),
+            Fraction::new(4095).unwrap(),
+            Fraction::new(1).unwrap(),
+        ] {
             let want = proposed::detect_stream(&[a, b, a], t, mode, f);
             let got = fast::detect_stream(&[a, b, a], t, mode, f);
             for (g, w) in got.iter().zip(&want) {

@@ -71,7 +71,9 @@ fn detect_json_on_every_fixture() {
         for arch in ARCHS {
             let mut out = run(&args(&["detect", &path, "--arch", arch, "--json"]));
             if arch != "conventional" {
-                out += &run(&args(&["detect", &path, "--arch", arch, "--json", "--cold"]));
+                out += &run(&args(&[
+                    "detect", &path, "--arch", arch, "--json", "--cold",
+                ]));
             }
             out += &run(&args(&[
                 "detect",
@@ -174,7 +176,8 @@ fn export_testbench_data() {
 /// the export).
 fn hex_body(path: &Path) -> String {
     let text = std::fs::read_to_string(path).unwrap();
-    text.split_once('\n').map_or(text.clone(), |(_, b)| b.to_string())
+    text.split_once('\n')
+        .map_or(text.clone(), |(_, b)| b.to_string())
 }
 
 #[test]

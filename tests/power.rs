@@ -3,7 +3,7 @@
 
 mod common;
 
-use harris_hdl::detect::Arch;
+use harris_hdl::design::{Arch, Design};
 use harris_hdl::model::Image;
 use harris_hdl::power::gate::{self, E_DSP_PIN, E_PIN, E_WIRE};
 use harris_hdl::power::{self, E_CLOCK, E_DSP, E_NET, E_RAM, Engine, parse_coverage};
@@ -61,18 +61,20 @@ fn an_all_zero_image_is_the_floor() {
     let square = Image::from_fn(16, 12, |x, y| square.at(x + 8, y + 4));
     let floor = power::estimate(
         &zero,
-        Arch::Conventional,
+        &Design::with_size(Arch::Conventional, 16, 12).unwrap(),
         1_000_000,
         65.0,
         Engine::Verilator,
+        None,
     )
     .unwrap();
     let busy = power::estimate(
         &square,
-        Arch::Conventional,
+        &Design::with_size(Arch::Conventional, 16, 12).unwrap(),
         1_000_000,
         65.0,
         Engine::Verilator,
+        None,
     )
     .unwrap();
     // No pixel changes: the arithmetic stages see no data toggle at all,
@@ -156,8 +158,12 @@ fn native_toggles_equal_verilators() {
     // signals the same way, bit for bit, in every stage.
     let img = small_square();
     for arch in [Arch::Conventional, Arch::Proposed] {
-        let native = power::estimate(&img, arch, 1_000_000, 65.0, Engine::Rtl).unwrap();
-        let verilator = power::estimate(&img, arch, 1_000_000, 65.0, Engine::Verilator).unwrap();
+        let d = Design::with_size(arch, img.width, img.height).unwrap();
+        let native = power::estimate(&img, &d, 1_000_000, 65.0, Engine::Rtl, None).unwrap();
+        let verilator =
+            power::estimate(&img, &d, 1_000_000, 65.0, Engine::Verilator, None).unwrap();
+        // One frame period is measured, whatever the architecture's latency.
+        assert_eq!(native.clocks, (img.width * img.height) as u64, "{arch:?}");
         assert_eq!(native.clocks, verilator.clocks, "{arch:?}");
         assert_eq!(native.stages, verilator.stages, "{arch:?}");
         assert!(native.stages["gradient"].net_toggles > 0, "{arch:?}");
@@ -235,8 +241,9 @@ fn gate_level_netlist_of_each_top() {
     let busy = small_square();
     let zero = Image::from_fn(16, 12, |_, _| 0);
     for arch in [Arch::Conventional, Arch::Proposed] {
-        let b = gate::estimate(&busy, arch, 1_000_000, 65.0).unwrap();
-        let z = gate::estimate(&zero, arch, 1_000_000, 65.0).unwrap();
+        let d = Design::with_size(arch, 16, 12).unwrap();
+        let b = gate::estimate(&busy, &d, 1_000_000, 65.0).unwrap();
+        let z = gate::estimate(&zero, &d, 1_000_000, 65.0).unwrap();
         assert_eq!(b.clocks, z.clocks);
         for stage in ["gradient", "product", "smoothing", "response"] {
             assert!(

@@ -4,7 +4,8 @@
 mod common;
 
 use common::{all_fixtures, fixture, twos};
-use harris_hdl::model::proposed::{self, Fraction, Mode, Pruning};
+use harris_hdl::design::{Fraction, Mode, Pruning};
+use harris_hdl::model::proposed;
 use harris_hdl::model::{self, Image};
 use harris_hdl::sim::{self, Driver, Rng, frame_inputs, frame_results};
 use harris_hdl::stages::arith::sign_extend;
@@ -28,7 +29,7 @@ fn model_frames(frames: &[&Image], mode: Mode) -> Vec<(Vec<model::Corner>, Pruni
         .collect()
 }
 
-fn hw_frames(results: Vec<sim::FrameResult>) -> Vec<(Vec<model::Corner>, Pruning)> {
+fn hw_frames(results: Vec<model::Frame>) -> Vec<(Vec<model::Corner>, Pruning)> {
     results
         .into_iter()
         .map(|f| (f.corners, f.pruning.expect("proposed tops report pruning")))
@@ -191,7 +192,13 @@ fn random_gaps_and_different_frames_back_to_back() {
         let mut rng = Rng::new(seed);
         let inputs = frame_inputs(&refs, T, || rng.chance(p));
         let mut driver = Driver::new(top(&imgs[0], mode));
-        let events = sim::run(&mut driver, inputs, refs.len(), sim::DRAIN_CLOCKS, |_| {});
+        let events = sim::run(
+            &mut driver,
+            inputs,
+            refs.len(),
+            harris_hdl::top::latency(Some(mode)) + 1,
+            |_| {},
+        );
         assert_eq!(
             hw_frames(frame_results(&events)),
             model_frames(&refs, mode),
@@ -203,7 +210,13 @@ fn random_gaps_and_different_frames_back_to_back() {
     let mut rng = Rng::new(23);
     let inputs = frame_inputs(&[&camera, &camera], T, || rng.chance(0.25));
     let mut driver = Driver::new(top(&camera, Mode::Paper));
-    let events = sim::run(&mut driver, inputs, 2, sim::DRAIN_CLOCKS, |_| {});
+    let events = sim::run(
+        &mut driver,
+        inputs,
+        2,
+        harris_hdl::top::latency(Some(Mode::Paper)) + 1,
+        |_| {},
+    );
     assert_eq!(
         hw_frames(frame_results(&events)),
         model_frames(&[&camera, &camera], Mode::Paper)
@@ -221,7 +234,7 @@ fn reset_returns_to_a_cold_start() {
                 threshold: T,
                 ..Default::default()
             },
-            sim::DRAIN_CLOCKS,
+            harris_hdl::top::latency(Some(mode)) + 1,
         ));
         inputs.push(StreamIn {
             reset: true,
@@ -230,7 +243,13 @@ fn reset_returns_to_a_cold_start() {
         });
         inputs.extend(frame_inputs(&[&img], T, || false));
         let mut driver = Driver::new(top(&img, mode));
-        let events = sim::run(&mut driver, inputs, 3, sim::DRAIN_CLOCKS, |_| {});
+        let events = sim::run(
+            &mut driver,
+            inputs,
+            3,
+            harris_hdl::top::latency(Some(mode)) + 1,
+            |_| {},
+        );
         let got = hw_frames(frame_results(&events));
         let warm = model_frames(&[&img, &img], mode);
         assert_eq!(got[..2], warm[..]);
@@ -289,7 +308,7 @@ fn zeros_really_reach_the_product_stage() {
                 threshold: T,
                 ..Default::default()
             },
-            sim::DRAIN_CLOCKS,
+            harris_hdl::top::latency(Some(mode)) + 1,
         ));
         let (mut zero_slots, mut slots, mut second) = (0, 0, false);
         for inp in &inputs {

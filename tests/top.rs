@@ -246,3 +246,54 @@ fn the_top_level_generates_checked_verilog() {
     assert_eq!(v.matches("reg[31:0] mem[1023:0]").count(), 2);
     assert!(!v.contains("mem[0] ="), "no RAM initialisation");
 }
+
+/// Every design's latency is exact: `frame_done` comes `latency` clock
+/// edges after the edge that took the frame's last pixel, so the derived
+/// drain is the shortest that finishes a frame, and each corner is on the
+/// outputs during the `latency`-th clock counted from the one that took the
+/// pixel `(x+3, y+3)` completing its decision (edge `k + latency - 1`).
+#[test]
+fn every_design_drains_in_exactly_its_latency() {
+    use harris_hdl::design::{Arch, Design};
+    use harris_hdl::top::{StreamTop, Top};
+    let img = common::fixture("noise.png");
+    for arch in Arch::ALL {
+        let design = Design::with_size(arch, img.width, img.height).unwrap();
+        let inputs = frame_inputs(&[&img], 0, || false);
+        let n = inputs.len() as u64;
+        let mut driver = Driver::new(Top::new(&design));
+        assert_eq!(driver.uut().latency(), design.latency());
+        let events = sim::run(
+            &mut driver,
+            inputs.clone(),
+            1,
+            design.drain_clocks(),
+            |_| {},
+        );
+        let done = events
+            .iter()
+            .find_map(|e| match e {
+                Event::FrameDone { cycle, .. } => Some(*cycle),
+                _ => None,
+            })
+            .unwrap_or_else(|| panic!("{arch:?}: no frame_done within the drain"));
+        assert_eq!(done, n + design.drain_clocks() as u64, "{arch:?}");
+        let mut short = Driver::new(Top::new(&design));
+        let events = sim::run(&mut short, inputs, 1, design.drain_clocks() - 1, |_| {});
+        assert!(
+            corners_by_frame(&events).is_empty(),
+            "{arch:?}: drain is not the shortest"
+        );
+        for e in &events {
+            if let Event::Corner { cycle, corner } = e {
+                let completing = ((corner.y + 3) * img.width + corner.x + 3 + 1) as u64;
+                assert!(corner.x + 3 < img.width && corner.y + 3 < img.height);
+                assert_eq!(
+                    *cycle,
+                    completing + design.latency() as u64 - 1,
+                    "{arch:?} {corner:?}"
+                );
+            }
+        }
+    }
+}

@@ -15,8 +15,9 @@
 //! `tests/fast_model.rs` proves it equal to [`super`] and
 //! [`super::proposed`] on random images and sizes.
 
-use super::proposed::{Fraction, Mode, Pruning, prune_threshold};
-use super::{Corner, Image};
+use super::proposed::prune_threshold;
+use super::{Corner, Frame, Image};
+use crate::design::{Fraction, Mode, Pruning};
 
 /// Reusable buffers, so that a stream of frames allocates once.
 #[derive(Default)]
@@ -31,14 +32,6 @@ pub struct Workspace {
     s: [Vec<u32>; 3],
     /// NC flags of the row's centres, 0 or 1 (1 outside the centre domain).
     nc: Vec<u8>,
-}
-
-/// One frame's result.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct Frame {
-    pub corners: Vec<Corner>,
-    /// Present for the proposed architectures.
-    pub pruning: Option<Pruning>,
 }
 
 /// Pruning of a proposed architecture: its mode, fraction and `M_prev`.
@@ -237,25 +230,28 @@ pub fn detect(img: &Image, t: u32) -> Vec<Corner> {
     detect_frame(img, t, None, &mut Workspace::default()).corners
 }
 
-/// Frames in sequence from reset through a proposed architecture.
-pub fn detect_stream(frames: &[&Image], t: u32, mode: Mode, fraction: Fraction) -> Vec<Frame> {
+/// Frames in sequence from reset through the conventional architecture
+/// (`pruning` `None`) or a proposed one (its mode and fraction): each
+/// frame's `t` comes from the previous frame's maximum `q`.
+pub fn stream(frames: &[&Image], t: u32, pruning: Option<(Mode, Fraction)>) -> Vec<Frame> {
     let mut ws = Workspace::default();
     let mut m_prev = 0;
     frames
         .iter()
         .map(|img| {
-            let f = detect_frame(
-                img,
-                t,
-                Some(Prune {
-                    mode,
-                    fraction,
-                    m_prev,
-                }),
-                &mut ws,
-            );
-            m_prev = f.pruning.expect("pruning").frame_max;
+            let prune = pruning.map(|(mode, fraction)| Prune {
+                mode,
+                fraction,
+                m_prev,
+            });
+            let f = detect_frame(img, t, prune, &mut ws);
+            m_prev = f.pruning.map_or(0, |p| p.frame_max);
             f
         })
         .collect()
+}
+
+/// Frames in sequence from reset through a proposed architecture.
+pub fn detect_stream(frames: &[&Image], t: u32, mode: Mode, fraction: Fraction) -> Vec<Frame> {
+    stream(frames, t, Some((mode, fraction)))
 }

@@ -14,8 +14,18 @@
 pub mod fast;
 pub mod proposed;
 
+use crate::design::Pruning;
 use crate::params::{GAUSS, GAUSS_SHIFT, K_SHIFT, check_frame_size};
 use serde::Serialize;
+
+/// One finished frame, whatever computed it (the model, the native
+/// simulation, Verilator): its corners in raster order, and its pruning
+/// statistics where the architecture has them.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct Frame {
+    pub corners: Vec<Corner>,
+    pub pruning: Option<Pruning>,
+}
 
 /// An 8-bit gray image in raster order.
 #[derive(Clone, Debug, PartialEq, Eq)]

@@ -4,7 +4,7 @@
 //! Same stages as the conventional model, plus:
 //! 1. For each centre `2 <= x <= W-3, 2 <= y <= H-3`: `a' = sum |Ix|`,
 //!    `c' = sum |Iy|` over the unweighted 3x3 gradient window, `q = a' * c'`.
-//! 2. `t = (M_prev * num) >> shift` (default 205/4096, about 0.05), where
+//! 2. `t = (M_prev * num) >> 12` (default 205/4096, about 0.05), where
 //!    `M_prev` is the maximum `q` of the previous frame (0 after reset).
 //! 3. A centre is a non-corner (NC) iff `q <= t`; positions outside the
 //!    centre domain count as NC.
@@ -15,58 +15,8 @@
 //! 6. Threshold and NMS as in the conventional model.
 
 use super::{Corner, Image, Plane, gradients, products, response, scores, smooth, suppress};
-use serde::Serialize;
-
-/// Where zero propagation replaces a gradient column.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
-pub enum Mode {
-    /// The paper's OR gate: the column's own centre and its left neighbour are NC.
-    Paper,
-    /// All three centres that use the column are NC: candidates keep every column.
-    Exact,
-}
-
-/// The pruning fraction `num / 2^shift` (`num < 512`, `shift < 32`).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct Fraction {
-    pub num: u32,
-    pub shift: u32,
-}
-
-impl Default for Fraction {
-    /// 205 / 4096, about 0.05 as in the paper.
-    fn default() -> Self {
-        Self {
-            num: 205,
-            shift: 12,
-        }
-    }
-}
-
-impl Fraction {
-    /// Checks the limits of the hardware's multiplier and shifter.
-    pub fn new(num: u32, shift: u32) -> Result<Self, String> {
-        if num >= 512 || shift >= 32 {
-            return Err(format!(
-                "pruning fraction {num}/2^{shift}: the numerator must be below 512 and the shift below 32"
-            ));
-        }
-        Ok(Self { num, shift })
-    }
-}
-
-/// Per-frame pruning statistics.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
-pub struct Pruning {
-    /// Centre positions of the frame, `(W-4) * (H-4)`.
-    pub centres: u64,
-    /// NC centres among them.
-    pub pruned: u64,
-    /// The frame's maximum `q`.
-    pub frame_max: u32,
-    /// The `t` the frame used.
-    pub prune_threshold: u32,
-}
+use crate::design::{Fraction, Mode, Pruning};
+use crate::params::FRAC_SHIFT;
 
 // ---------------------------------------------------------------- kernels
 
@@ -82,7 +32,7 @@ pub fn q_value(ix: &[[i32; 3]; 3], iy: &[[i32; 3]; 3]) -> u32 {
 
 /// `t = (M_prev * num) >> shift`.
 pub fn prune_threshold(m_prev: u32, f: Fraction) -> u32 {
-    ((u64::from(m_prev) * u64::from(f.num)) >> f.shift) as u32
+    ((u64::from(m_prev) * u64::from(f.num())) >> FRAC_SHIFT) as u32
 }
 
 /// A centre is a non-corner iff `q <= t`.
@@ -162,8 +112,9 @@ pub fn smoothing_pruned(
     out
 }
 
-/// One frame of the proposed architecture.
-pub struct ProposedFrame {
+/// One frame of the proposed architecture with its intermediate planes
+/// (the proposed counterpart of [`super::Trace`]).
+pub struct ProposedTrace {
     pub corners: Vec<Corner>,
     pub pruning: Pruning,
     pub q: Plane<u32>,
@@ -173,7 +124,7 @@ pub struct ProposedFrame {
 }
 
 /// Runs one frame, given the previous frame's maximum `q`.
-pub fn detect_frame(img: &Image, t: u32, m_prev: u32, mode: Mode, f: Fraction) -> ProposedFrame {
+pub fn detect_frame(img: &Image, t: u32, m_prev: u32, mode: Mode, f: Fraction) -> ProposedTrace {
     let prune_t = prune_threshold(m_prev, f);
     let (ix, iy) = gradients(img);
     let (q, nc) = nc_detection(&ix, &iy, prune_t);
@@ -200,7 +151,7 @@ pub fn detect_frame(img: &Image, t: u32, m_prev: u32, mode: Mode, f: Fraction) -
         frame_max,
         prune_threshold: prune_t,
     };
-    ProposedFrame {
+    ProposedTrace {
         corners,
         pruning,
         q,
@@ -212,7 +163,7 @@ pub fn detect_frame(img: &Image, t: u32, m_prev: u32, mode: Mode, f: Fraction) -
 
 /// Runs frames in sequence from reset: each frame's `t` comes from the
 /// previous frame's maximum.
-pub fn detect_stream(frames: &[&Image], t: u32, mode: Mode, f: Fraction) -> Vec<ProposedFrame> {
+pub fn detect_stream(frames: &[&Image], t: u32, mode: Mode, f: Fraction) -> Vec<ProposedTrace> {
     let mut m_prev = 0;
     frames
         .iter()

@@ -31,7 +31,8 @@
 //! yosys made is counted with its real fanout, and it remains an estimate.
 
 use super::stage_of;
-use crate::detect::Arch;
+use crate::design::Design;
+use crate::engine::{self, Engine};
 use crate::model::Image;
 use anyhow::{Context, Result, bail};
 use serde::Serialize;
@@ -120,10 +121,11 @@ fn tool_version(tool: &str) -> Result<Vec<u8>> {
 
 /// The netlist of `arch` and its coverage simulator, built once and cached
 /// beside the Verilator models; returns the simulator and the netlist JSON.
-pub fn build(arch: Arch, width: usize, height: usize) -> Result<(PathBuf, PathBuf)> {
+pub fn build(design: &Design) -> Result<(PathBuf, PathBuf)> {
     let cells = cell_dir()?;
-    let top = crate::export::top_name(arch);
-    let verilog = crate::export::verilog(arch, width, height)?;
+    let top = design.module_name();
+    let (width, height) = design.size();
+    let verilog = crate::export::verilog::verilog(design);
     let mut h = std::collections::hash_map::DefaultHasher::new();
     (
         &verilog,
@@ -183,7 +185,7 @@ pub fn build(arch: Arch, width: usize, height: usize) -> Result<(PathBuf, PathBu
     vlt += "coverage_off -file \"*m10k_sim.v\"\n";
     std::fs::write(dir.join("cells.vlt"), vlt)?;
     // -O1 keeps the C++ of the flat netlist quick to compile.
-    let out = crate::verilator::harness_build(&dir, arch, "-O1 -DCOVERAGE")
+    let out = crate::verilator::harness_build(&dir, design, "-O1 -DCOVERAGE")
         .args(["-Wno-UNOPTFLAT", "-Wno-MULTIDRIVEN", "--coverage-toggle"])
         .args(["cells.vlt", "net.v"])
         .args(CELL_MODELS.map(|m| cells.join(m)))
@@ -202,11 +204,12 @@ pub fn build(arch: Arch, width: usize, height: usize) -> Result<(PathBuf, PathBu
 /// Runs `img` as two identical frames through the netlist of `arch`,
 /// checks the corners against the model and estimates the second frame's
 /// power.
-pub fn estimate(img: &Image, arch: Arch, t: u32, clock_mhz: f64) -> Result<GateReport> {
+pub fn estimate(img: &Image, design: &Design, t: u32, clock_mhz: f64) -> Result<GateReport> {
     super::check_clock(clock_mhz)?;
-    let (binary, json) = build(arch, img.width, img.height)?;
-    let cov = crate::verilator::run_coverage(&binary, &[img, img], t, arch.mode().is_some(), &[])?;
-    let want = crate::detect::detect(img, arch, crate::detect::Engine::Model, t, false, |_| {})?;
+    let arch = design.arch();
+    let (binary, json) = build(design)?;
+    let cov = crate::verilator::run_coverage(&binary, design, &[img, img], t, &[])?;
+    let want = engine::detect(Engine::Model, design, img, t, false, &mut |_| {})?;
     if cov.frames.len() != 2 || cov.frames[1].corners != want.corners {
         bail!(
             "the gate-level netlist of {} disagrees with the model: not estimating its power",
@@ -218,7 +221,7 @@ pub fn estimate(img: &Image, arch: Arch, t: u32, clock_mhz: f64) -> Result<GateR
             .with_context(|| format!("cannot read {}", json.display()))?,
     )
     .with_context(|| format!("{} is not JSON", json.display()))?;
-    let top = crate::export::top_name(arch);
+    let top = design.module_name();
     let points = super::parse_coverage(&cov.text);
     let stages = weigh(&netlist, top, &points, cov.measured, clock_mhz)?;
     Ok(GateReport {

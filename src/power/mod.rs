@@ -25,10 +25,9 @@
 //! is the authority; the comparison between architectures at the same clock
 //! is what the figure is for.
 
-use crate::detect::Arch;
+use crate::design::{Arch, Design};
 use crate::model::Image;
-use crate::model::proposed::Fraction;
-use crate::top::{HarrisConventional, HarrisProposed};
+use crate::top::Top;
 use crate::verilator::Flavour;
 use anyhow::{Result, bail};
 use serde::Serialize;
@@ -239,39 +238,29 @@ fn check_clock(clock_mhz: f64) -> Result<()> {
     Ok(())
 }
 
-/// Runs `img` as two identical frames through `arch` on `engine` and
-/// estimates the second frame's power.
+/// Runs `img` (of the design's size) as two identical frames through
+/// `design` on `engine` and estimates the second frame's power; on
+/// Verilator, `vcd` also receives the measured frame's activity with the
+/// exported Verilog's signal names (for Quartus's Power Analyzer, which the
+/// export's `.qsf` points at `<top>.vcd`).
 pub fn estimate(
     img: &Image,
-    arch: Arch,
+    design: &Design,
     t: u32,
     clock_mhz: f64,
     engine: Engine,
+    vcd: Option<&std::path::Path>,
 ) -> Result<PowerReport> {
     check_clock(clock_mhz)?;
     let (points, clocks) = match engine {
-        Engine::Verilator => verilator_toggles(img, arch, t, clock_mhz, None)?,
-        Engine::Rtl => native_toggles(img, arch, t)?,
+        Engine::Verilator => verilator_toggles(img, design, t, clock_mhz, vcd)?,
+        Engine::Rtl if vcd.is_some() => bail!("a VCD needs the Verilator engine"),
+        Engine::Rtl => native_toggles(img, design, t)?,
     };
-    Ok(report(img, arch, engine, clock_mhz, &points, clocks))
-}
-
-/// [`estimate`] on Verilator, also writing the measured frame's activity as
-/// a VCD whose signal names are those of the exported Verilog (for
-/// Quartus's Power Analyzer, which the export's `.qsf` points at `<top>.vcd`).
-pub fn estimate_with_vcd(
-    img: &Image,
-    arch: Arch,
-    t: u32,
-    clock_mhz: f64,
-    vcd: &std::path::Path,
-) -> Result<PowerReport> {
-    check_clock(clock_mhz)?;
-    let (points, clocks) = verilator_toggles(img, arch, t, clock_mhz, Some(vcd))?;
     Ok(report(
         img,
-        arch,
-        Engine::Verilator,
+        design.arch(),
+        engine,
         clock_mhz,
         &points,
         clocks,
@@ -300,30 +289,14 @@ fn report(
 }
 
 /// The toggle points of the native simulation and the clocks measured.
-pub fn native_toggles(img: &Image, arch: Arch, t: u32) -> Result<(Vec<Point>, u64)> {
-    let frames = [img, img];
-    let top = crate::export::top_name(arch);
-    match arch.mode() {
-        None => native::toggles(
-            HarrisConventional::new(img.width, img.height).map_err(anyhow::Error::msg)?,
-            top,
-            &frames,
-            t,
-        ),
-        Some(mode) => native::toggles(
-            HarrisProposed::new(img.width, img.height, mode, Fraction::default())
-                .map_err(anyhow::Error::msg)?,
-            top,
-            &frames,
-            t,
-        ),
-    }
+pub fn native_toggles(img: &Image, design: &Design, t: u32) -> Result<(Vec<Point>, u64)> {
+    native::toggles(Top::new(design), design.module_name(), &[img, img], t)
 }
 
 /// The toggle points of Verilator's coverage and the clocks measured.
 pub fn verilator_toggles(
     img: &Image,
-    arch: Arch,
+    design: &Design,
     t: u32,
     clock_mhz: f64,
     vcd: Option<&std::path::Path>,
@@ -333,14 +306,13 @@ pub fn verilator_toggles(
     } else {
         Flavour::Coverage
     };
-    let binary = crate::verilator::build_flavour(arch, img.width, img.height, flavour)?;
+    let binary = crate::verilator::build_flavour(design, flavour)?;
     let mut extra = Vec::new();
     if let Some(v) = vcd {
         extra.push(v.as_os_str().to_owned());
         extra.push(((1e6 / clock_mhz).round() as u64).to_string().into());
     }
-    let cov =
-        crate::verilator::run_coverage(&binary, &[img, img], t, arch.mode().is_some(), &extra)?;
+    let cov = crate::verilator::run_coverage(&binary, design, &[img, img], t, &extra)?;
     Ok((parse_coverage(&cov.text), cov.measured))
 }
 
@@ -366,30 +338,46 @@ pub struct ArchPower {
     pub gate_reduction_percent: Option<f64>,
 }
 
-/// Estimates the power of each of `archs` on `img` (two identical frames,
-/// the second measured) at `level`; `step` is told each estimate as it
+/// What [`compare`] measures: the level, the clock, the engine of the
+/// RTL estimate and where its VCD goes (one design only).
+#[derive(Clone, Copy, Debug)]
+pub struct Settings<'a> {
+    /// Which estimates.
+    pub level: Level,
+    /// Clock of the estimate, MHz.
+    pub clock_mhz: f64,
+    /// What counts the RTL estimate's toggles.
+    pub engine: Engine,
+    /// A VCD of the RTL estimate's measured frame.
+    pub vcd: Option<&'a std::path::Path>,
+}
+
+/// Estimates the power of each of `designs` on `img` (two identical
+/// frames, the second measured); `step` is told each estimate as it
 /// starts.
 pub fn compare(
     img: &Image,
-    archs: &[Arch],
+    designs: &[Design],
     t: u32,
-    clock_mhz: f64,
-    engine: Engine,
-    level: Level,
+    s: Settings,
     mut step: impl FnMut(&str),
 ) -> Result<Vec<ArchPower>> {
-    check_clock(clock_mhz)?;
+    check_clock(s.clock_mhz)?;
+    if s.vcd.is_some() && designs.len() != 1 {
+        bail!("a VCD is written for one architecture at a time");
+    }
     let mut out: Vec<ArchPower> = Vec::new();
-    for &arch in archs {
-        let rtl = if level != Level::Gate {
-            step(&format!("{} rtl ({})", arch.name(), engine.name()));
-            Some(estimate(img, arch, t, clock_mhz, engine)?)
+    for design in designs {
+        let arch = design.arch();
+        let rtl = if s.level != Level::Gate {
+            step(&format!("{} rtl ({})", arch.name(), s.engine.name()));
+            Some(estimate(img, design, t, s.clock_mhz, s.engine, s.vcd)?)
         } else {
             None
         };
-        let gate = if level != Level::Rtl {
+        let gate = if s.level != Level::Rtl {
             step(&format!("{} gate level", arch.name()));
-            Some(gate::estimate(img, arch, t, clock_mhz)?)
+            Some(gate::estimate(img, design, t, s.clock_mhz)?)
         } else {
             None
         };

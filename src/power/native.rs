@@ -74,7 +74,8 @@ impl Probe for Counter {
 
 /// Streams `frames` (the same frame twice, say) through `uut`, counting
 /// toggles from the clock after the first `frame_done` to the end of the
-/// drain; returns the points and the clocks measured.
+/// drain, which is the last `frame_done` (one frame period for two frames
+/// at one pixel per clock); returns the points and the clocks measured.
 /// `top` names the top level as the export does.
 pub fn toggles<T: StreamTop>(
     uut: T,
@@ -82,6 +83,7 @@ pub fn toggles<T: StreamTop>(
     frames: &[&Image],
     t: u32,
 ) -> Result<(Vec<Point>, u64)> {
+    let drain = uut.drain_clocks();
     let mut driver = Driver::new(uut);
     let mut counter = Counter::default();
     let mut inputs = sim::frame_inputs(frames, t, || false);
@@ -90,7 +92,7 @@ pub fn toggles<T: StreamTop>(
             threshold: t,
             ..Default::default()
         },
-        sim::DRAIN_CLOCKS,
+        drain,
     ));
     let (mut measured, mut done) = (0u64, 0usize);
     for inp in &inputs {

@@ -140,31 +140,3 @@ impl<const IN: usize, const N: usize, const OUT: usize, const SHIFT: usize, cons
         ))
     }
 }
-
-/// `y = x >> amount`, logical (a barrel shifter; native simulation without
-/// rust-hdl's BigUint shifts). Combinational.
-#[derive(LogicBlock, Default)]
-pub struct ShiftRight<const N: usize, const S: usize> {
-    pub x: Signal<In, Bits<N>>,
-    pub amount: Signal<In, Bits<S>>,
-    pub y: Signal<Out, Bits<N>>,
-}
-
-impl<const N: usize, const S: usize> Logic for ShiftRight<N, S> {
-    fn update(&mut self) {
-        let a = self.amount.val().to_u64();
-        self.y.next = (if a >= 64 {
-            0
-        } else {
-            self.x.val().to_u64() >> a
-        })
-        .into();
-    }
-    fn connect(&mut self) {
-        assert!(N <= 64 && S < 8, "shifter widths");
-        self.y.connect();
-    }
-    fn hdl(&self) -> Verilog {
-        Verilog::Custom("always @(*) y = x >> amount;".into())
-    }
-}

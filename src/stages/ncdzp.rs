@@ -5,7 +5,7 @@
 //! - Formula: for the centre `(x-2, y-2)` of each trigger `(x, y)`:
 //!   `a' = sum |Ix|`, `c' = sum |Iy|` over the unweighted 3x3 gradient window,
 //!   `q = a' * c'`; NC iff `q <= t` or the centre is outside the centre domain
-//!   (`x < 4` or `y < 4`), with `t = (M_prev * num) >> shift` from the
+//!   (`x < 4` or `y < 4`), with `t = (M_prev * num) >> 12` from the
 //!   previous frame's maximum `q` (`M_prev = 0` after `reset`). The current
 //!   frame's maximum is kept with one comparator and register and becomes
 //!   `M_prev` at the frame's last centre.
@@ -31,15 +31,25 @@
 //!   arrival of `x+1` (paper) or `x+2` (exact), or in the flush after the
 //!   row's last pixel.
 
-use super::arith::{Mul, ShiftRight};
+use super::arith::Mul;
 use super::gradient::Grad;
 use super::reg::ClearDff;
 use super::tag::{Coord, Tag, TagFields};
-use crate::model::proposed::{Fraction, Mode};
-use crate::params::{ABSSUM_BITS, COUNT_BITS, FRAC_NUM_BITS, PRUNE_T_BITS, Q_BITS};
+use crate::design::{Fraction, Mode};
+use crate::params::{ABSSUM_BITS, COUNT_BITS, FRAC_NUM_BITS, FRAC_SHIFT, PRUNE_T_BITS, Q_BITS};
 use rust_hdl::prelude::*;
 
-/// The prune threshold `t`.
+/// Clocks from a column's arrival to its departure at one pixel per clock:
+/// three register stages after the arrival that completes its decision,
+/// one (paper) or two (exact) columns later.
+pub const fn latency(mode: Mode) -> usize {
+    3 + match mode {
+        Mode::Paper => 1,
+        Mode::Exact => 2,
+    }
+}
+
+/// The prune threshold `t` on the statistics port.
 pub type PruneT = Bits<PRUNE_T_BITS>;
 /// A value of `q`.
 pub type Q = Bits<Q_BITS>;
@@ -89,10 +99,10 @@ pub struct Ncdzp {
     a1: Signal<Local, Bits<ABSSUM_BITS>>,
     c1: Signal<Local, Bits<ABSSUM_BITS>>,
     mul_q: Mul<{ ABSSUM_BITS + 1 }, { ABSSUM_BITS + 1 }, Q_BITS, 0>,
-    mul_t: Mul<{ Q_BITS + 1 }, { FRAC_NUM_BITS + 1 }, PRUNE_T_BITS, 0>,
-    shift_t: ShiftRight<PRUNE_T_BITS, 5>,
-    t: Signal<Local, PruneT>,
-    t_r: ClearDff<PruneT>,
+    /// `t = (M_prev * num) >> FRAC_SHIFT`: the shift is wiring of the product.
+    mul_t: Mul<{ Q_BITS + 1 }, { FRAC_NUM_BITS + 1 }, Q_BITS, FRAC_SHIFT>,
+    t: Signal<Local, Q>,
+    t_r: ClearDff<Q>,
     /// This clock moves the column buffer: an arrival at x >= 2 or a flush.
     step: Signal<Local, bool>,
     arrival: Signal<Local, bool>,
@@ -126,7 +136,6 @@ pub struct Ncdzp {
     exact: Constant<bool>,
     flush_len: Constant<Bits<2>>,
     num: Constant<Bits<{ FRAC_NUM_BITS + 1 }>>,
-    shift: Constant<Bits<5>>,
     last_x: Constant<Coord>,
     last: Constant<Tag>,
     c2: Constant<Coord>,
@@ -181,7 +190,6 @@ impl Ncdzp {
             c1: Default::default(),
             mul_q: Default::default(),
             mul_t: Default::default(),
-            shift_t: Default::default(),
             t: Default::default(),
             t_r: Default::default(),
             step: Default::default(),
@@ -213,8 +221,7 @@ impl Ncdzp {
             stat_t_r: Default::default(),
             exact: Constant::new(exact),
             flush_len: Constant::new(if exact { 2 } else { 1 }.into()),
-            num: Constant::new(u64::from(fraction.num).into()),
-            shift: Constant::new(u64::from(fraction.shift).into()),
+            num: Constant::new(u64::from(fraction.num()).into()),
             last_x: Constant::new((width as u64 - 1).into()),
             last: Constant::new(super::tag::tag(true, width - 1, height - 1)),
             c2: Constant::new(2.into()),
@@ -227,6 +234,17 @@ impl Ncdzp {
             zero_count: Constant::new(0.into()),
             one2: Constant::new(1.into()),
             zero2: Constant::new(0.into()),
+        }
+    }
+}
+
+impl Ncdzp {
+    /// The zero-propagation mode the stage was built for.
+    pub fn mode(&self) -> Mode {
+        if self.exact.val() {
+            Mode::Exact
+        } else {
+            Mode::Paper
         }
     }
 }
@@ -370,14 +388,11 @@ impl Logic for Ncdzp {
         self.mul_t.b.next = self.num.val();
         // t changes only when a frame ends; registered, it is ready long
         // before the next frame's first centre.
-        self.shift_t.x.next = self.mul_t.p.val();
-        self.shift_t.amount.next = self.shift.val();
-        self.t_r.d.next = self.shift_t.y.val();
+        self.t_r.d.next = self.mul_t.p.val();
         self.t.next = self.t_r.q.val();
         self.centre.next =
             (self.s2_xy.x.val() >= self.c4.val()) & (self.s2_xy.y.val() >= self.c4.val());
-        self.nc_cur.next =
-            !self.centre.val() | (bit_cast::<32, 23>(self.q2.q.val()) <= self.t.val());
+        self.nc_cur.next = !self.centre.val() | (self.q2.q.val() <= self.t.val());
         // An arrival step: a pixel that starts a column of some centre (x >= 2).
         self.arrival.next = self.s2_tag.q.val().get_bit(0)
             & (self.s2_xy.x.val() >= self.c2.val())
@@ -482,7 +497,7 @@ impl Logic for Ncdzp {
                 self.m_prev.d.next = self.m_next.val();
                 self.stat_max_r.d.next = self.m_next.val();
                 self.stat_pruned_r.d.next = self.count_next.val();
-                self.stat_t_r.d.next = self.t.val();
+                self.stat_t_r.d.next = bit_cast::<32, 23>(self.t.val());
             }
         }
         for k in 0..3 {

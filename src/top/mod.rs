@@ -2,16 +2,113 @@
 //!
 //! Every top level has the same stream interface (see [`conventional`]) and
 //! implements [`StreamTop`], through which [`crate::sim`] drives it.
+//! [`Top::new`] is the one place that builds the top level of a
+//! [`Design`]; the latency of each architecture is derived here too.
 
 pub mod conventional;
 pub mod proposed;
 
+use crate::design::{Design, Mode, Pruning};
 use rust_hdl::prelude::*;
 
 pub use conventional::HarrisConventional;
 pub use proposed::HarrisProposed;
 
-/// Inputs of a top level for one clock.
+/// The top level of a design, whichever architecture it has. It is a
+/// [`Block`] that is invisible in the hierarchy (probes, Verilog and
+/// simulation see the architecture's own top level).
+pub enum Top {
+    /// The conventional architecture.
+    Conventional(HarrisConventional),
+    /// A proposed architecture (either mode).
+    Proposed(HarrisProposed),
+}
+
+impl Top {
+    /// Builds the top level of `design`.
+    pub fn new(design: &Design) -> Self {
+        let (w, h) = design.size();
+        match design.mode() {
+            None => Top::Conventional(HarrisConventional::new(w, h).expect("a valid design")),
+            Some(mode) => Top::Proposed(
+                HarrisProposed::new(w, h, mode, design.fraction()).expect("a valid design"),
+            ),
+        }
+    }
+}
+
+/// Dispatches a call to the architecture's own top level.
+macro_rules! each_top {
+    ($top:expr, $t:ident => $e:expr) => {
+        match $top {
+            Top::Conventional($t) => $e,
+            Top::Proposed($t) => $e,
+        }
+    };
+}
+
+impl Logic for Top {
+    fn update(&mut self) {}
+}
+
+impl Block for Top {
+    fn connect_all(&mut self) {
+        each_top!(self, t => t.connect_all())
+    }
+    fn update_all(&mut self) {
+        each_top!(self, t => t.update_all())
+    }
+    fn has_changed(&self) -> bool {
+        each_top!(self, t => t.has_changed())
+    }
+    fn accept(&self, name: &str, probe: &mut dyn Probe) {
+        each_top!(self, t => t.accept(name, probe))
+    }
+}
+
+impl StreamTop for Top {
+    fn frame_size(&self) -> (usize, usize) {
+        each_top!(self, t => t.frame_size())
+    }
+    fn set_clock(&mut self, high: bool) {
+        each_top!(self, t => t.set_clock(high))
+    }
+    fn set_inputs(&mut self, inp: &StreamIn) {
+        each_top!(self, t => t.set_inputs(inp))
+    }
+    fn outputs(&self) -> StreamOut {
+        each_top!(self, t => t.outputs())
+    }
+    fn latency(&self) -> usize {
+        each_top!(self, t => t.latency())
+    }
+    fn pruning(&self) -> Option<Pruning> {
+        each_top!(self, t => t.pruning())
+    }
+}
+
+/// Clocks from the pixel that completes a decision to its `corner_valid`,
+/// at one pixel per clock: the conventional stages' latencies, plus NCDZP's
+/// in the proposed architectures. `frame_done` is high `latency` clock
+/// edges after the edge that took the frame's last pixel.
+pub fn latency(mode: Option<Mode>) -> usize {
+    conventional::LATENCY + mode.map_or(0, crate::stages::ncdzp::latency)
+}
+
+impl Design {
+    /// [`latency`] of this design's architecture.
+    pub fn latency(&self) -> usize {
+        latency(self.mode())
+    }
+
+    /// Idle clocks after a frame's last pixel until its `frame_done` has
+    /// come out (see [`StreamTop::drain_clocks`]).
+    pub fn drain_clocks(&self) -> usize {
+        self.latency()
+    }
+}
+
+/// Inputs of a top level for one clock (see [`conventional`] for the ports).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct StreamIn {
     pub pixel: u8,
@@ -41,9 +138,18 @@ pub trait StreamTop: Block {
     fn set_inputs(&mut self, inp: &StreamIn);
     /// Reads the stream outputs.
     fn outputs(&self) -> StreamOut;
+    /// Clocks from the pixel that completes a decision to its
+    /// `corner_valid` (see [`latency`]).
+    fn latency(&self) -> usize;
+    /// Idle clocks after a frame's last pixel until its `frame_done`: the
+    /// `frame_done` is on the outputs after the `latency`-th clock edge
+    /// after the edge that took the last pixel.
+    fn drain_clocks(&self) -> usize {
+        self.latency()
+    }
     /// The pruning statistics of the last finished frame, where the
     /// architecture has them.
-    fn pruning(&self) -> Option<crate::model::proposed::Pruning> {
+    fn pruning(&self) -> Option<Pruning> {
         None
     }
 }
@@ -51,13 +157,20 @@ pub trait StreamTop: Block {
 /// Implements [`StreamTop`] for a top level with the standard port names.
 macro_rules! impl_stream_top {
     ($t:ty) => {
-        $crate::top::impl_stream_top!($t, {});
+        $crate::top::impl_stream_top!($t, {
+            fn latency(&self) -> usize {
+                $crate::top::latency(None)
+            }
+        });
     };
     ($t:ty, pruning) => {
         $crate::top::impl_stream_top!($t, {
-            fn pruning(&self) -> Option<$crate::model::proposed::Pruning> {
+            fn latency(&self) -> usize {
+                $crate::top::latency(Some(self.ncdzp.mode()))
+            }
+            fn pruning(&self) -> Option<$crate::design::Pruning> {
                 let (w, h) = $crate::top::StreamTop::frame_size(self);
-                Some($crate::model::proposed::Pruning {
+                Some($crate::design::Pruning {
                     centres: ((w - 4) * (h - 4)) as u64,
                     pruned: self.stat_pruned.val().to_u64(),
                     frame_max: self.stat_frame_max.val().to_u32(),

@@ -20,7 +20,7 @@
 //! decision still comes out without any pixel of the next row or frame.
 
 use super::impl_stream_top;
-use crate::model::proposed::{Fraction, Mode};
+use crate::design::{Fraction, Mode};
 use crate::params::{COUNT_BITS, check_frame_size};
 use crate::stages::{
     gradient::Gradient,
@@ -77,7 +77,6 @@ impl HarrisProposed {
         fraction: Fraction,
     ) -> Result<Self, String> {
         check_frame_size(width, height)?;
-        Fraction::new(fraction.num, fraction.shift)?;
         Ok(Self {
             clock: Default::default(),
             reset: Default::default(),

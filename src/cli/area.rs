@@ -1,0 +1,63 @@
+//! `harris-hdl area`: yosys's Cyclone V synthesis and the area table.
+
+use super::DesignArgs;
+use anyhow::Result;
+use harris_hdl::design::Arch;
+
+/// Options of `area`.
+#[derive(clap::Args)]
+pub struct AreaArgs {
+    /// Architecture.
+    #[arg(long, value_enum, default_value_t = Arch::Conventional, conflicts_with = "all")]
+    pub arch: Arch,
+    /// All three architectures.
+    #[arg(long)]
+    pub all: bool,
+    /// Frame width the hardware is built for.
+    #[arg(long, default_value_t = 640)]
+    pub width: usize,
+    /// Frame height the hardware is built for.
+    #[arg(long, default_value_t = 480)]
+    pub height: usize,
+    /// Print exactly one JSON object on stdout.
+    #[arg(long)]
+    pub json: bool,
+    #[command(flatten)]
+    pub design: DesignArgs,
+}
+
+/// Synthesises and prints the area table.
+pub fn run(args: &AreaArgs) -> Result<()> {
+    let designs =
+        args.design
+            .designs(&super::archs(args.arch, args.all), args.width, args.height)?;
+    let bar = super::bar(designs.len() as u64, "yosys {bar:20} {pos}/{len} {msg}");
+    let mut results = Vec::new();
+    for d in &designs {
+        bar.set_message(d.arch().name());
+        results.push(harris_hdl::area::synthesise(d)?);
+        bar.inc(1);
+    }
+    bar.finish_and_clear();
+    if args.json {
+        println!("{}", serde_json::json!({ "results": results }));
+        return Ok(());
+    }
+    println!(
+        "yosys synth_intel_alm -family cyclonev, {} x {} frames:",
+        args.width, args.height
+    );
+    println!("| architecture | ALMs (estimate) | LUT cells | FFs | M10K | DSP blocks |");
+    println!("|---|---|---|---|---|---|");
+    for r in &results {
+        println!(
+            "| {} | {} | {} | {} | {} | {} |",
+            r.arch, r.alm_estimate, r.luts, r.ffs, r.m10k, r.dsp
+        );
+    }
+    println!(
+        "ALMs ~= max(ALUT6 + ceil((ALUT2..5 + ALUT_ARITH) / 2), ceil(FF / 4)), a lower bound:\n\
+         Quartus packs differently and is the authority."
+    );
+    Ok(())
+}

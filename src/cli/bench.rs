@@ -1,0 +1,100 @@
+//! `harris-hdl bench`: the speed of an engine.
+
+use super::DesignArgs;
+use anyhow::Result;
+use harris_hdl::design::Arch;
+use harris_hdl::engine::Engine;
+use harris_hdl::io;
+use indicatif::ProgressBar;
+use std::path::PathBuf;
+
+/// Options of `bench`.
+#[derive(clap::Args)]
+pub struct BenchArgs {
+    /// Engine to measure.
+    #[arg(long, value_enum, default_value_t = Engine::Model)]
+    pub engine: Engine,
+    /// Architecture.
+    #[arg(long, value_enum, default_value_t = Arch::Conventional, conflicts_with = "all")]
+    pub arch: Arch,
+    /// All three architectures.
+    #[arg(long)]
+    pub all: bool,
+    /// Frame size, WIDTHxHEIGHT.
+    #[arg(long, default_value = "640x480", value_parser = super::parse_size)]
+    pub size: (usize, usize),
+    /// Frames per run [default: 50 model, 1 rtl, 10 verilator].
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=100000))]
+    pub frames: Option<u32>,
+    /// Threshold T.
+    #[arg(long, default_value_t = 1_000_000)]
+    pub threshold: u32,
+    /// Print one JSON object per run.
+    #[arg(long)]
+    pub json: bool,
+    /// Also write the benchmark image (the bundled camera, resized) as PNG.
+    #[arg(long, value_name = "OUT.png")]
+    pub save_image: Option<PathBuf>,
+    #[command(flatten)]
+    pub design: DesignArgs,
+}
+
+/// Runs and prints the benchmarks.
+pub fn run(args: &BenchArgs) -> Result<()> {
+    let (w, h) = args.size;
+    let img = harris_hdl::bench::bench_image(w, h)?;
+    if let Some(out) = &args.save_image {
+        let png = image::GrayImage::from_raw(w as u32, h as u32, img.pixels.clone()).expect("size");
+        let mut bytes = Vec::new();
+        png.write_to(
+            &mut std::io::Cursor::new(&mut bytes),
+            image::ImageFormat::Png,
+        )?;
+        io::write_new(out, &bytes, true)?;
+    }
+    let frames = args
+        .frames
+        .map_or(harris_hdl::bench::default_frames(args.engine), |f| {
+            f as usize
+        });
+    for design in args
+        .design
+        .designs(&super::archs(args.arch, args.all), w, h)?
+    {
+        let clocks = (w * h * frames) as u64;
+        let bar = if args.engine == Engine::Rtl {
+            super::bar(clocks, "rtl {bar:40} {pos}/{len} clocks, {per_sec}")
+        } else {
+            ProgressBar::hidden()
+        };
+        let r = harris_hdl::bench::bench(
+            args.engine,
+            &design,
+            &img,
+            frames,
+            args.threshold,
+            &mut |c| bar.set_position(c.min(clocks)),
+        )?;
+        bar.finish_and_clear();
+        if args.json {
+            println!("{}", serde_json::to_string(&r)?);
+        } else {
+            let clocks = r
+                .clocks_per_s
+                .map_or(String::new(), |c| format!(", {:.0} clocks/s", c));
+            println!(
+                "{} {} {}x{}: {} frames in {:.3} s: {:.1} frames/s, {:.1} Mpixel/s{}",
+                r.engine,
+                r.arch,
+                r.width,
+                r.height,
+                r.frames,
+                r.seconds,
+                r.frames as f64 / r.seconds,
+                r.mpix_per_s,
+                clocks
+            );
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,193 @@
+//! `harris-hdl eval`: repeatability, pruning and power on the Oxford sets.
+
+use super::DesignArgs;
+use anyhow::{Result, bail};
+use harris_hdl::design::Arch;
+use harris_hdl::power;
+use std::path::PathBuf;
+
+/// Options of `eval`.
+#[derive(clap::Args)]
+pub struct EvalArgs {
+    /// Folder with one subfolder per set (img1..img6, H1to2p..H1to6p).
+    #[arg(long, value_name = "DIR")]
+    pub dataset: PathBuf,
+    /// Sets to evaluate, comma-separated.
+    #[arg(long, default_value = "bikes,leuven,trees,ubc", value_delimiter = ',')]
+    pub sets: Vec<String>,
+    /// Size the images are resized to (triangle filter), WIDTHxHEIGHT or
+    /// `native`.
+    #[arg(long, default_value = "640x480")]
+    pub size: String,
+    /// One absolute threshold T for every image.
+    #[arg(long)]
+    pub threshold: Option<u32>,
+    /// T = F times each image's maximum R. Without either option both
+    /// policies are reported (T = 1000000 and F = 0.01).
+    #[arg(long, value_name = "F")]
+    pub relative_threshold: Option<f64>,
+    /// Match tolerance in pixels.
+    #[arg(long, default_value_t = 2.5)]
+    pub epsilon: f64,
+    /// Print exactly one JSON object on stdout.
+    #[arg(long)]
+    pub json: bool,
+    /// Power of each set's img1 (Table IV) at this level [default: both
+    /// with --report, none without].
+    #[arg(long, value_enum)]
+    pub power: Option<harris_hdl::power::Level>,
+    /// No power columns, even with --report.
+    #[arg(long, conflicts_with = "power")]
+    pub no_power: bool,
+    /// Engine that counts the RTL estimate's toggles.
+    #[arg(long, value_enum, default_value_t = harris_hdl::power::Engine::Verilator)]
+    pub power_engine: harris_hdl::power::Engine,
+    /// Clock of the power estimate.
+    #[arg(long, default_value_t = 65.0)]
+    pub clock_mhz: f64,
+    /// Write a Markdown report with PNG plots into this folder.
+    #[arg(long, value_name = "OUT_DIR")]
+    pub report: Option<PathBuf>,
+    /// Replace the files of an earlier report.
+    #[arg(long)]
+    pub force: bool,
+    #[command(flatten)]
+    pub design: DesignArgs,
+}
+
+/// Evaluates the sets and prints (or writes) the tables.
+pub fn run(args: &EvalArgs) -> Result<()> {
+    use harris_hdl::eval::{self as ev, Policy};
+    let size = if args.size == "native" {
+        None
+    } else {
+        Some(super::parse_size(&args.size).map_err(anyhow::Error::msg)?)
+    };
+    if let Some(f) = args.relative_threshold
+        && !(0.0..=1.0).contains(&f)
+    {
+        bail!("--relative-threshold {f} is not a fraction in 0 ..= 1");
+    }
+    if !(args.epsilon > 0.0) {
+        bail!("--epsilon {} is not a positive distance", args.epsilon);
+    }
+    let mut policies = Vec::new();
+    if let Some(t) = args.threshold {
+        policies.push(Policy::Absolute(t));
+    }
+    if let Some(f) = args.relative_threshold {
+        policies.push(Policy::Relative(f));
+    }
+    if policies.is_empty() {
+        policies = vec![Policy::Absolute(1_000_000), Policy::Relative(0.01)];
+    }
+    let level = match (args.power, args.no_power, &args.report) {
+        (_, true, _) => None,
+        (Some(l), _, _) => Some(l),
+        (None, _, Some(_)) => Some(harris_hdl::power::Level::Both),
+        (None, _, None) => None,
+    };
+    if let Some(dir) = &args.report
+        && dir.join("report.md").exists()
+        && !args.force
+    {
+        bail!(
+            "{} exists already; pass --force to replace it",
+            dir.join("report.md").display()
+        );
+    }
+    let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let power_steps = match level {
+        None => 0,
+        Some(harris_hdl::power::Level::Both) => 6,
+        Some(_) => 3,
+    };
+    let bar = super::bar(
+        (args.sets.len() * (policies.len() + power_steps)) as u64,
+        "eval {bar:30} {pos}/{len} {msg} [{elapsed}]",
+    );
+    let fraction = args.design.prune_fraction;
+    let mut results = Vec::new();
+    let mut sets = Vec::new();
+    let mut power = Vec::new();
+    for name in &args.sets {
+        bar.set_message(name.clone());
+        let set = ev::load_set(&args.dataset, name, size)
+            .map_err(|e| anyhow::anyhow!("set {name}: {e:#}"))?;
+        for &p in &policies {
+            results.push(ev::evaluate(&set, p, args.epsilon, fraction, threads));
+            bar.inc(1);
+        }
+        if let Some(level) = level {
+            let img = &set.images[0];
+            let t = ev::threshold_for(img, policies[0]);
+            let mut started = false;
+            let designs = args.design.designs(&Arch::ALL, img.width, img.height)?;
+            let settings = power::Settings {
+                level,
+                clock_mhz: args.clock_mhz,
+                engine: args.power_engine,
+                vcd: None,
+            };
+            let p = power::compare(img, &designs, t, settings, |what| {
+                if started {
+                    bar.inc(1);
+                }
+                started = true;
+                bar.set_message(format!("{name}: power, {what}"));
+            })
+            .map_err(|e| anyhow::anyhow!("set {name}: {e:#}"))?;
+            bar.inc(1);
+            power.push((name.clone(), p));
+        }
+        sets.push(set);
+    }
+    bar.finish_and_clear();
+    if let Some(dir) = &args.report {
+        let command = std::iter::once("harris-hdl".to_string())
+            .chain(std::env::args().skip(1))
+            .collect::<Vec<_>>()
+            .join(" ");
+        let written = harris_hdl::report::write(
+            dir,
+            &harris_hdl::report::Inputs {
+                command,
+                size: args.size.clone(),
+                epsilon: args.epsilon,
+                sets: &sets,
+                results: &results,
+                power: &power,
+                clock_mhz: args.clock_mhz,
+                fraction,
+            },
+            args.force,
+        )?;
+        eprintln!("wrote {} files into {}", written.len(), dir.display());
+    }
+    if args.json {
+        println!(
+            "{}",
+            serde_json::json!({ "epsilon": args.epsilon, "size": args.size, "results": results, "power": power })
+        );
+        return Ok(());
+    }
+    use harris_hdl::report;
+    for &p in &policies {
+        let label = report::policy_label(p);
+        println!(
+            "Table I, {label}, epsilon = {} px, size {}:",
+            args.epsilon, args.size
+        );
+        println!("{}", report::table_one(&results, p));
+    }
+    println!("Table II, pruned centres of img1 (proposed, steady state):");
+    println!("{}", report::table_two(&results, policies[0]));
+    if !power.is_empty() {
+        println!(
+            "Table IV, dynamic power of img1 at {} MHz (estimates):",
+            args.clock_mhz
+        );
+        println!("{}", report::table_four(&power));
+    }
+    Ok(())
+}

@@ -1,0 +1,68 @@
+//! The commands of the command line, one module each: its options, its
+//! validation and its printing. `src/main.rs` only parses and dispatches.
+
+pub mod area;
+pub mod bench;
+pub mod detect;
+pub mod eval;
+pub mod export;
+pub mod power;
+
+use harris_hdl::design::{Arch, Design, Fraction};
+use indicatif::{ProgressBar, ProgressStyle};
+
+/// Parses `WIDTHxHEIGHT` and checks it against the hardware's limits.
+pub fn parse_size(s: &str) -> Result<(usize, usize), String> {
+    let bad = || format!("'{s}' is not WIDTHxHEIGHT");
+    let (w, h) = s.split_once('x').ok_or_else(bad)?;
+    let w: usize = w.parse().map_err(|_| bad())?;
+    let h: usize = h.parse().map_err(|_| bad())?;
+    harris_hdl::params::check_frame_size(w, h)?;
+    Ok((w, h))
+}
+
+/// Parses `--prune-fraction F` (`0 < F < 1`) into the hardware's `num / 4096`.
+pub fn parse_fraction(s: &str) -> Result<Fraction, String> {
+    let f: f64 = s.parse().map_err(|_| format!("'{s}' is not a number"))?;
+    Fraction::from_f64(f)
+}
+
+/// The options every command shares that shape a design.
+#[derive(clap::Args, Clone, Copy)]
+pub struct DesignArgs {
+    /// Pruning fraction F of the proposed architectures (0 < F < 1): the
+    /// prune threshold is (M_prev * round(F * 4096)) >> 12.
+    #[arg(long, value_name = "F", default_value = "0.05", value_parser = parse_fraction)]
+    pub prune_fraction: Fraction,
+}
+
+impl DesignArgs {
+    /// The design of `arch` for `width x height` frames.
+    pub fn design(&self, arch: Arch, width: usize, height: usize) -> anyhow::Result<Design> {
+        Design::new(arch, width, height, self.prune_fraction).map_err(anyhow::Error::msg)
+    }
+
+    /// The designs of `archs` for `width x height` frames.
+    pub fn designs(
+        &self,
+        archs: &[Arch],
+        width: usize,
+        height: usize,
+    ) -> anyhow::Result<Vec<Design>> {
+        archs
+            .iter()
+            .map(|&a| self.design(a, width, height))
+            .collect()
+    }
+}
+
+/// `--arch A` or `--all`.
+pub fn archs(arch: Arch, all: bool) -> Vec<Arch> {
+    if all { Arch::ALL.to_vec() } else { vec![arch] }
+}
+
+/// A progress bar with `template`, drawn on a terminal only (indicatif
+/// hides it otherwise).
+pub fn bar(len: u64, template: &str) -> ProgressBar {
+    ProgressBar::new(len).with_style(ProgressStyle::with_template(template).expect("template"))
+}

@@ -1,0 +1,222 @@
+//! The design: which detector, for which frames, with which pruning.
+//!
+//! This is the crate's one description of a hardware configuration. Every
+//! command builds a [`Design`] once from its options (validated here) and
+//! hands it to the engines, the export, the area, timing and power flows;
+//! nothing below the command line matches on the architecture to build a
+//! top level (that is [`crate::top::Top::new`], the one place).
+//!
+//! It sits just above [`crate::params`]: the model and the stages take
+//! their configuration types ([`Mode`], [`Fraction`]) and their statistics
+//! type ([`Pruning`]) from here, and what needs the hardware itself (the top
+//! level, its latency) is implemented in [`crate::top`].
+
+use crate::params::{FRAC_NUM_BITS, FRAC_SHIFT, check_frame_size};
+use serde::Serialize;
+
+/// The three architectures.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, clap::ValueEnum)]
+pub enum Arch {
+    /// The five stages in a row.
+    Conventional,
+    /// The paper's low-power architecture (NCDZP and RPG, the paper's OR gate).
+    Proposed,
+    /// The proposed architecture in exact mode: candidates keep every column.
+    ProposedExact,
+}
+
+impl Arch {
+    /// Every architecture, in the order the reports use.
+    pub const ALL: [Arch; 3] = [Arch::Conventional, Arch::Proposed, Arch::ProposedExact];
+
+    /// The name used on the command line and in reports.
+    pub fn name(self) -> &'static str {
+        match self {
+            Arch::Conventional => "conventional",
+            Arch::Proposed => "proposed",
+            Arch::ProposedExact => "proposed-exact",
+        }
+    }
+
+    /// The Verilog module name of its top level.
+    pub fn module_name(self) -> &'static str {
+        match self {
+            Arch::Conventional => "harris_conventional",
+            Arch::Proposed => "harris_proposed",
+            Arch::ProposedExact => "harris_proposed_exact",
+        }
+    }
+
+    /// The zero-propagation mode of a proposed architecture.
+    pub fn mode(self) -> Option<Mode> {
+        match self {
+            Arch::Conventional => None,
+            Arch::Proposed => Some(Mode::Paper),
+            Arch::ProposedExact => Some(Mode::Exact),
+        }
+    }
+}
+
+/// Where zero propagation replaces a gradient column.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize)]
+pub enum Mode {
+    /// The paper's OR gate: the column's own centre and its left neighbour are NC.
+    Paper,
+    /// All three centres that use the column are NC: candidates keep every column.
+    Exact,
+}
+
+/// The pruning fraction `num / 2^FRAC_SHIFT` (`0 < num < 2^FRAC_NUM_BITS`):
+/// the prune threshold is `t = (M_prev * num) >> FRAC_SHIFT`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Fraction {
+    num: u32,
+}
+
+impl Default for Fraction {
+    /// 205 / 4096, about 0.05 as in the paper.
+    fn default() -> Self {
+        Self { num: 205 }
+    }
+}
+
+impl Fraction {
+    /// The fraction `num / 4096`.
+    pub fn new(num: u32) -> Result<Self, String> {
+        if num == 0 || num >= 1 << FRAC_NUM_BITS {
+            return Err(format!(
+                "pruning numerator {num}: the hardware takes 1 ..= {} (of {})",
+                (1u32 << FRAC_NUM_BITS) - 1,
+                1u32 << FRAC_SHIFT
+            ));
+        }
+        Ok(Self { num })
+    }
+
+    /// The fraction nearest `f`: `num = round(f * 4096)`; `f` must lie
+    /// strictly between 0 and 1 and not round to 0 or 4096.
+    pub fn from_f64(f: f64) -> Result<Self, String> {
+        if !(f > 0.0 && f < 1.0) {
+            return Err(format!(
+                "--prune-fraction {f} is not a fraction strictly between 0 and 1"
+            ));
+        }
+        let num = (f * f64::from(1u32 << FRAC_SHIFT)).round() as u32;
+        Self::new(num).map_err(|_| {
+            format!(
+                "--prune-fraction {f} rounds to {num}/{}; the hardware takes 1/{0} ..= {}/{0}",
+                1u32 << FRAC_SHIFT,
+                (1u32 << FRAC_NUM_BITS) - 1
+            )
+        })
+    }
+
+    /// The numerator.
+    pub fn num(self) -> u32 {
+        self.num
+    }
+}
+
+/// Per-frame pruning statistics of a proposed architecture.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
+pub struct Pruning {
+    /// Centre positions of the frame, `(W-4) * (H-4)`.
+    pub centres: u64,
+    /// NC centres among them.
+    pub pruned: u64,
+    /// The frame's maximum `q`.
+    pub frame_max: u32,
+    /// The `t` the frame used.
+    pub prune_threshold: u32,
+}
+
+/// One detector: architecture, frame size and pruning fraction, valid by
+/// construction.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Design {
+    arch: Arch,
+    width: usize,
+    height: usize,
+    fraction: Fraction,
+}
+
+impl Design {
+    /// A design for `width x height` frames, checked against the limits of
+    /// the row buffers and counters.
+    pub fn new(
+        arch: Arch,
+        width: usize,
+        height: usize,
+        fraction: Fraction,
+    ) -> Result<Self, String> {
+        check_frame_size(width, height)?;
+        Ok(Self {
+            arch,
+            width,
+            height,
+            fraction,
+        })
+    }
+
+    /// [`Design::new`] with the default fraction.
+    pub fn with_size(arch: Arch, width: usize, height: usize) -> Result<Self, String> {
+        Self::new(arch, width, height, Fraction::default())
+    }
+
+    /// The architecture.
+    pub fn arch(&self) -> Arch {
+        self.arch
+    }
+
+    /// The zero-propagation mode, for the proposed architectures.
+    pub fn mode(&self) -> Option<Mode> {
+        self.arch.mode()
+    }
+
+    /// Frame width and height.
+    pub fn size(&self) -> (usize, usize) {
+        (self.width, self.height)
+    }
+
+    /// The pruning fraction (used by the proposed architectures only).
+    pub fn fraction(&self) -> Fraction {
+        self.fraction
+    }
+
+    /// Mode and fraction of a proposed architecture, `None` for the
+    /// conventional one.
+    pub fn pruning(&self) -> Option<(Mode, Fraction)> {
+        self.mode().map(|m| (m, self.fraction))
+    }
+
+    /// The Verilog module name of the top level.
+    pub fn module_name(&self) -> &'static str {
+        self.arch.module_name()
+    }
+
+    /// Centre positions of a frame, `(W-4) * (H-4)`: where smoothing,
+    /// response and the NC decision exist.
+    pub fn centres(&self) -> u64 {
+        ((self.width - 4) * (self.height - 4)) as u64
+    }
+
+    /// The same design for another frame size.
+    pub fn resized(&self, width: usize, height: usize) -> Result<Self, String> {
+        Self::new(self.arch, width, height, self.fraction)
+    }
+
+    /// A short label: `proposed 640x480`, with the fraction where it is not
+    /// the default.
+    pub fn label(&self) -> String {
+        let base = format!("{} {}x{}", self.arch.name(), self.width, self.height);
+        if self.arch.mode().is_some() && self.fraction != Fraction::default() {
+            format!(
+                "{base} fraction {}/{}",
+                self.fraction.num,
+                1u32 << FRAC_SHIFT
+            )
+        } else {
+            base
+        }
+    }
+}

@@ -1,0 +1,143 @@
+//! The engines: one interface to the three ways of computing a design's
+//! corners, which `detect`, `eval`, `bench` and `power` all call.
+//!
+//! - [`Engine::Model`]: the fast integer model ([`crate::model::fast`],
+//!   proven equal to the reference model in `tests/fast_model.rs`).
+//! - [`Engine::Rtl`]: the native simulation of the rust-hdl top level
+//!   ([`crate::sim`]), clock by clock.
+//! - [`Engine::Verilator`]: the exported Verilog compiled by Verilator
+//!   ([`crate::verilator`]).
+//!
+//! Each returns the same [`Frame`]s, complete: the statistics of a
+//! proposed architecture include the centre count on every engine.
+
+use crate::design::Design;
+use crate::model::{Frame, Image, fast};
+use crate::sim::{self, Driver};
+use crate::top::Top;
+use anyhow::{Result, bail};
+use std::time::Instant;
+
+/// What computes the corners.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Engine {
+    /// The integer model.
+    Model,
+    /// Native simulation of the rust-hdl top level.
+    Rtl,
+    /// The exported Verilog, compiled with Verilator.
+    Verilator,
+}
+
+impl Engine {
+    /// The name used on the command line and in reports.
+    pub fn name(self) -> &'static str {
+        match self {
+            Engine::Model => "model",
+            Engine::Rtl => "rtl",
+            Engine::Verilator => "verilator",
+        }
+    }
+}
+
+/// Frames streamed back to back through one design, and how long it took.
+#[derive(Clone, Debug)]
+pub struct Run {
+    /// Every finished frame, in order.
+    pub frames: Vec<Frame>,
+    /// Seconds of computation (the clock loop for the hardware engines;
+    /// building a simulator and file I/O excluded).
+    pub seconds: f64,
+    /// Clocks simulated, for the hardware engines.
+    pub clocks: Option<u64>,
+}
+
+/// Streams `frames` back to back from reset through `design` on `engine`
+/// at threshold `t`; `progress` gets the clock count of RTL runs.
+pub fn run(
+    engine: Engine,
+    design: &Design,
+    frames: &[&Image],
+    t: u32,
+    progress: &mut dyn FnMut(u64),
+) -> Result<Run> {
+    if let Some(img) = frames.iter().find(|i| (i.width, i.height) != design.size()) {
+        let (w, h) = design.size();
+        bail!(
+            "frame is {} x {}, the design is for {w} x {h}",
+            img.width,
+            img.height
+        );
+    }
+    let run = match engine {
+        Engine::Model => {
+            let start = Instant::now();
+            let frames = fast::stream(frames, t, design.pruning());
+            Run {
+                frames,
+                seconds: start.elapsed().as_secs_f64(),
+                clocks: None,
+            }
+        }
+        Engine::Rtl => {
+            let mut driver = Driver::new(Top::new(design));
+            let inputs = sim::frame_inputs(frames, t, || false);
+            let start = Instant::now();
+            let events = sim::run(
+                &mut driver,
+                inputs,
+                frames.len(),
+                design.drain_clocks(),
+                progress,
+            );
+            Run {
+                seconds: start.elapsed().as_secs_f64(),
+                clocks: Some(driver.cycle),
+                frames: sim::frame_results(&events),
+            }
+        }
+        Engine::Verilator => {
+            let binary = crate::verilator::build(design)?;
+            let inputs = sim::frame_inputs(frames, t, || false);
+            let out = crate::verilator::run(&binary, design, &inputs, t)?;
+            Run {
+                frames: out.frames,
+                seconds: out.seconds,
+                clocks: Some(out.clocks),
+            }
+        }
+    };
+    if run.frames.len() != frames.len() {
+        bail!(
+            "{} of {} frames finished: the pipeline did not drain",
+            run.frames.len(),
+            frames.len()
+        );
+    }
+    Ok(run)
+}
+
+/// Frames streamed for one report: the proposed architectures run two
+/// identical frames and report the second (steady state, as with video)
+/// unless `cold`.
+pub fn frames_streamed(design: &Design, cold: bool) -> usize {
+    if design.mode().is_some() && !cold {
+        2
+    } else {
+        1
+    }
+}
+
+/// The reported frame of `img` (see [`frames_streamed`]).
+pub fn detect(
+    engine: Engine,
+    design: &Design,
+    img: &Image,
+    t: u32,
+    cold: bool,
+    progress: &mut dyn FnMut(u64),
+) -> Result<Frame> {
+    let frames = vec![img; frames_streamed(design, cold)];
+    let mut run = run(engine, design, &frames, t, progress)?;
+    Ok(run.frames.pop().expect("one frame at least"))
+}

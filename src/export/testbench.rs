@@ -1,0 +1,194 @@
+//! The self-checking testbench of an export: its stimulus encoding, the
+//! model's expected events and the Verilog that compares them.
+
+use super::verilog::Port;
+use crate::design::{Design, Pruning};
+use crate::model::{Corner, Image, fast};
+use crate::sim::{self, Rng};
+use crate::top::StreamIn;
+use std::fmt::Write as _;
+
+/// Stimulus of a testbench: one line per clock, `{reset, sof, pixel_valid, pixel}` in hex.
+pub fn stimulus_hex(inputs: &[StreamIn]) -> String {
+    let mut s = String::with_capacity(inputs.len() * 4);
+    for i in inputs {
+        let word = (u32::from(i.reset) << 10)
+            | (u32::from(i.sof) << 9)
+            | (u32::from(i.pixel_valid) << 8)
+            | u32::from(i.pixel);
+        let _ = writeln!(s, "{word:03x}");
+    }
+    s
+}
+
+/// An expected event of a testbench.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Expected {
+    /// A corner event.
+    Corner(Corner),
+    /// A `frame_done`, with the statistics of a proposed architecture.
+    FrameDone(Option<Pruning>),
+}
+
+/// Expected events, 96-bit hex words: kind in bits 95..88 (1 corner, 2
+/// frame done); a corner has `x` in 51..42, `y` in 41..32, score in 31..0;
+/// a frame done has the pruned count in 74..55, the frame maximum in 54..32
+/// and `t` in 31..0.
+pub fn expected_hex(events: &[Expected]) -> String {
+    let mut s = String::new();
+    for e in events {
+        let word: u128 = match *e {
+            Expected::Corner(c) => {
+                (1u128 << 88) | ((c.x as u128) << 42) | ((c.y as u128) << 32) | c.score as u128
+            }
+            Expected::FrameDone(p) => {
+                let p = p.unwrap_or_default();
+                (2u128 << 88)
+                    | ((p.pruned as u128) << 55)
+                    | ((p.frame_max as u128) << 32)
+                    | p.prune_threshold as u128
+            }
+        };
+        let _ = writeln!(s, "{word:024x}");
+    }
+    s
+}
+
+/// The model's events for `frames` streamed through `design` from reset.
+pub fn model_events(design: &Design, frames: &[&Image], t: u32) -> Vec<Expected> {
+    let mut out = Vec::new();
+    for f in fast::stream(frames, t, design.pruning()) {
+        out.extend(f.corners.into_iter().map(Expected::Corner));
+        out.push(Expected::FrameDone(f.pruning));
+    }
+    out
+}
+
+/// Clock inputs for a testbench or a Verilator run: two clocks of reset,
+/// then the frames, each pixel after idle clocks with probability `gaps`.
+pub fn stream_inputs(frames: &[&Image], t: u32, gaps: f64, seed: u64) -> Vec<StreamIn> {
+    let mut inputs = vec![
+        StreamIn {
+            reset: true,
+            threshold: t,
+            ..Default::default()
+        };
+        2
+    ];
+    let mut rng = Rng::new(seed);
+    inputs.extend(sim::frame_inputs(frames, t, || {
+        gaps > 0.0 && rng.chance(gaps)
+    }));
+    inputs
+}
+
+/// The self-checking testbench.
+pub fn testbench(
+    design: &Design,
+    ports: &[Port],
+    stimulus_len: usize,
+    expected_len: usize,
+    t: u32,
+) -> String {
+    let top = design.module_name();
+    let has_stats = ports.iter().any(|p| p.name == "stat_pruned");
+    let mut decl = String::new();
+    let mut conn = Vec::new();
+    for p in ports {
+        let range = if p.width > 1 {
+            format!("[{}:0] ", p.width - 1)
+        } else {
+            String::new()
+        };
+        let kind = if p.input { "reg " } else { "wire" };
+        let _ = writeln!(decl, "    {kind} {range}{};", p.name);
+        conn.push(format!("        .{0}({0})", p.name));
+    }
+    let stats_check = if has_stats {
+        "            if ({stat_pruned, stat_frame_max, stat_prune_threshold} !== want[74:0]) begin\n\
+                        errors = errors + 1;\n\
+                        $display(\"FAIL: frame %0d statistics %0d %0d %0d, expected %0d %0d %0d\", frames, stat_pruned, stat_frame_max, stat_prune_threshold, want[74:55], want[54:32], want[31:0]);\n\
+                    end\n"
+    } else {
+        ""
+    };
+    format!(
+        r#"// Self-checking testbench for {top}, written by `harris-hdl export`.
+// Reads stimulus.hex (one line per clock: {{reset, sof, pixel_valid, pixel}})
+// and expected.hex (the model's events, see harris_hdl::export::expected_hex),
+// drives the design at 10 ns per clock and compares every event in order.
+// Icarus: iverilog -o tb.vvp tb_{top}.v {top}.v && vvp tb.vvp
+`timescale 1ns/1ps
+module tb_{top};
+    localparam N_STIM = {stimulus_len};
+    localparam N_EXPECTED = {expected_len};
+    localparam DRAIN = {drain};
+{decl}
+    reg [10:0] stim [0:N_STIM-1];
+    reg [95:0] expected [0:N_EXPECTED-1];
+    reg [95:0] want;
+    integer cycle, e, errors, frames;
+
+    {top} dut (
+{conn}
+    );
+
+    initial begin
+        $readmemh("stimulus.hex", stim);
+        $readmemh("expected.hex", expected);
+        cycle = 0; e = 0; errors = 0; frames = 0;
+        clock = 0; reset = 1; sof = 0; pixel_valid = 0; pixel = 0;
+        threshold = 32'd{t};
+    end
+
+    always #5 clock = ~clock;
+
+    // Outputs are registered on the rising edge: check them, and drive the
+    // next inputs, on the falling edge.
+    always @(negedge clock) begin
+        if (corner_valid === 1'b1) begin
+            want = (e < N_EXPECTED) ? expected[e] : 96'd0;
+            if (want[95:88] !== 8'd1 || {{corner_x, corner_y, corner_score}} !== want[51:0]) begin
+                errors = errors + 1;
+                $display("FAIL: corner (%0d, %0d) score %0d at event %0d, expected kind %0d (%0d, %0d) score %0d",
+                         corner_x, corner_y, corner_score, e, want[95:88], want[51:42], want[41:32], want[31:0]);
+            end
+            e = e + 1;
+        end else if (corner_valid !== 1'b0) begin
+            errors = errors + 1;
+            $display("FAIL: corner_valid is %b at clock %0d", corner_valid, cycle);
+        end
+        if (frame_done === 1'b1) begin
+            want = (e < N_EXPECTED) ? expected[e] : 96'd0;
+            if (want[95:88] !== 8'd2) begin
+                errors = errors + 1;
+                $display("FAIL: frame_done at event %0d, expected kind %0d", e, want[95:88]);
+            end
+{stats_check}            e = e + 1;
+            frames = frames + 1;
+        end else if (frame_done !== 1'b0) begin
+            errors = errors + 1;
+            $display("FAIL: frame_done is %b at clock %0d", frame_done, cycle);
+        end
+        if (cycle < N_STIM) begin
+            {{reset, sof, pixel_valid, pixel}} = stim[cycle];
+        end else begin
+            {{reset, sof, pixel_valid, pixel}} = 11'd0;
+        end
+        cycle = cycle + 1;
+        if (cycle == N_STIM + DRAIN) begin
+            if (e != N_EXPECTED) begin
+                errors = errors + 1;
+                $display("FAIL: %0d events of %0d came out", e, N_EXPECTED);
+            end
+            if (errors == 0) $display("PASS: %0d events in %0d frames over %0d clocks", e, frames, cycle);
+            else $display("FAIL: %0d errors", errors);
+            $finish;
+        end
+    end
+endmodule
+"#,
+        drain = design.drain_clocks() + 4,
+        conn = conn.join(",\n"),
+    )
+}

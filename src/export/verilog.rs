@@ -1,0 +1,78 @@
+//! The Verilog of a design, and the ports of a generated module.
+
+use crate::design::Design;
+use crate::top::Top;
+use rust_hdl::prelude::*;
+
+/// The Verilog of a design's top level, its module named
+/// [`Design::module_name`].
+pub fn verilog(design: &Design) -> String {
+    let mut top = Top::new(design);
+    top.connect_all();
+    let text = generate_verilog(&top);
+    let name = design.module_name();
+    text.replace("module top(", &format!("module {name}("))
+        .replace("endmodule // top\n", &format!("endmodule // {name}\n"))
+        .replace("top$", &format!("{name}$"))
+}
+
+/// A port of a top level.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Port {
+    pub name: String,
+    pub input: bool,
+    pub width: usize,
+}
+
+impl Port {
+    /// The names of its bits as Quartus writes them (`pixel[3]`).
+    pub fn bits(&self) -> Vec<String> {
+        if self.width == 1 {
+            vec![self.name.clone()]
+        } else {
+            (0..self.width)
+                .map(|i| format!("{}[{i}]", self.name))
+                .collect()
+        }
+    }
+}
+
+/// The ports of the top module of `verilog`, in declaration order.
+pub fn ports(verilog: &str, module: &str) -> Vec<Port> {
+    let start = verilog.find(&format!("module {module}(")).unwrap_or(0);
+    let body = &verilog[start..];
+    let end = body
+        .find("// Constant declarations")
+        .or_else(|| body.find("// Stub signals"))
+        .unwrap_or(body.len());
+    body[..end]
+        .lines()
+        .filter_map(|l| {
+            let l = l.trim().strip_suffix(';')?;
+            let mut words = l.split_whitespace();
+            let dir = words.next()?;
+            if dir != "input" && dir != "output" {
+                return None;
+            }
+            let rest: Vec<&str> = words.skip(1).collect();
+            let (width, name) = match rest.as_slice() {
+                [name] => (1, *name),
+                [range, name] => {
+                    let msb: usize = range
+                        .trim_start_matches('[')
+                        .split(':')
+                        .next()?
+                        .parse()
+                        .ok()?;
+                    (msb + 1, *name)
+                }
+                _ => return None,
+            };
+            Some(Port {
+                name: name.to_string(),
+                input: dir == "input",
+                width,
+            })
+        })
+        .collect()
+}
