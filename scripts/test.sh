@@ -2,7 +2,8 @@
 # The project's test command: installs what the tests need when it is
 # missing (Icarus Verilog, Verilator, Yosys and tclsh from Debian's
 # packages), then runs the whole test suite, optimised: rust-hdl's native
-# simulation is slow in debug builds.
+# simulation is slow in debug builds. Before the tests: `cargo fmt
+# --check`, clippy with every warning an error, and the documentation.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -24,4 +25,15 @@ if [ ${#missing[@]} -gt 0 ]; then
     DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq "${missing[@]}" >/dev/null
 fi
 
+for component in clippy rustfmt; do
+    if ! cargo "${component/rustfmt/fmt}" --version >/dev/null 2>&1; then
+        echo "scripts/test.sh: installing $component" >&2
+        rustup component add "$component"
+    fi
+done
+
+# Style, lints and documentation first: they fail fast.
+cargo fmt --check
+cargo clippy --release --all-targets -- -D warnings
+RUSTDOCFLAGS="-D warnings" cargo doc --no-deps --quiet
 cargo test --release "$@"

@@ -323,7 +323,8 @@ pub fn evaluate(
     let chunks: Vec<&[usize]> = work
         .chunks(set.images.len().div_ceil(threads.max(1)))
         .collect();
-    let mut per_image: Vec<Option<[(Vec<Corner>, Option<_>); 3]>> = vec![None; set.images.len()];
+    type PerArch = [(Vec<Corner>, Option<Pruning>); 3];
+    let mut per_image: Vec<Option<PerArch>> = vec![None; set.images.len()];
     std::thread::scope(|s| {
         let handles: Vec<_> = chunks
             .iter()

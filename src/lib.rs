@@ -15,7 +15,7 @@
 //! 5. [`engine`]: one interface to the model, the native simulation and
 //!    Verilator.
 //! 6. The flows: [`eval`] and [`report`] (Tables I, II, IV), [`power`],
-//!    [`area`], [`bench`]; [`io`] and [`fixtures`] for images.
+//!    [`area`], [`bench`](mod@bench); [`io`] and [`fixtures`] for images.
 //!
 //! The command line (`src/main.rs`, `src/cli/`) parses options into a
 //! [`design::Design`] and calls the flows.

@@ -194,3 +194,46 @@ fn bad_input_gets_one_line_and_a_nonzero_exit() {
         "cannot write",
     );
 }
+
+#[test]
+fn prune_fraction_is_the_same_on_every_engine() {
+    let img = fixture("camera-160x120.png");
+    let mut outs = Vec::new();
+    for engine in ["model", "rtl", "verilator"] {
+        let out = harris(&[
+            "detect",
+            &img,
+            "--arch",
+            "proposed",
+            "--prune-fraction",
+            "0.1",
+            "--engine",
+            engine,
+            "--json",
+        ]);
+        let mut v = json(&out);
+        assert_eq!(v["engine"], engine);
+        v["engine"] = serde_json::Value::Null;
+        outs.push(v);
+    }
+    assert_eq!(outs[0], outs[1], "model and rtl");
+    assert_eq!(outs[0], outs[2], "model and verilator");
+    let p = &outs[0]["pruning"];
+    assert_eq!(p["fraction_num"], 410);
+    // Steady state: the second frame's t comes from the first frame's
+    // maximum, which is the same image's.
+    let m = p["frame_max"].as_u64().unwrap();
+    assert_eq!(p["prune_threshold"].as_u64().unwrap(), (m * 410) >> 12);
+    assert!(p["pruned"].as_u64().unwrap() > 0);
+}
+
+#[test]
+fn bad_prune_fractions_get_one_line() {
+    let img = fixture("noise.png");
+    for bad in [
+        "0", "1", "-0.1", "1.5", "nan", "inf", "0.00001", "0.99999", "x",
+    ] {
+        let out = harris(&["detect", &img, &format!("--prune-fraction={bad}")]);
+        assert_clean_failure(&out, "prune-fraction");
+    }
+}

@@ -41,7 +41,7 @@ fn kernels_follow_the_formulas() {
     assert_eq!(model::smooth(&w), -1);
     assert_eq!(
         model::response(100, 10, 50),
-        100 * 50 - 100 - (150 * 150 >> 4)
+        100 * 50 - 100 - ((150 * 150) >> 4)
     );
     assert_eq!(model::threshold(5, 5), 0);
     assert_eq!(model::threshold(6, 5), 6);

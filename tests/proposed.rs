@@ -1,5 +1,7 @@
 //! The proposed architecture: NCDZP alone and both proposed top levels,
 //! simulated natively, against the model.
+// The loops drive arrays of signals in step with arrays of values.
+#![allow(clippy::needless_range_loop)]
 
 mod common;
 

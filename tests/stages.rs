@@ -1,4 +1,6 @@
 //! Each pipeline stage alone, simulated natively against its model kernel.
+// The loops drive arrays of signals in step with arrays of values.
+#![allow(clippy::needless_range_loop)]
 
 mod common;
 

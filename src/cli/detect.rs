@@ -66,7 +66,6 @@ struct PruningReport {
 }
 
 /// Detects the corners of one image and prints them.
-
 pub fn run(args: &DetectArgs) -> Result<()> {
     if let Some(out) = &args.overlay {
         if out.exists() && out.canonicalize().ok() == args.image.canonicalize().ok() {

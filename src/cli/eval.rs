@@ -68,7 +68,7 @@ pub fn run(args: &EvalArgs) -> Result<()> {
     {
         bail!("--relative-threshold {f} is not a fraction in 0 ..= 1");
     }
-    if !(args.epsilon > 0.0) {
+    if args.epsilon.is_nan() || args.epsilon <= 0.0 {
         bail!("--epsilon {} is not a positive distance", args.epsilon);
     }
     let mut policies = Vec::new();

@@ -67,6 +67,8 @@ fn gradient_row(img: &Image, y: usize, ix: &mut [i32], iy: &mut [i32]) {
 const CHUNK: usize = 16;
 
 /// Runs one frame: the conventional architecture, or a proposed one.
+// Indexed loops over several row buffers at once are what vectorises here.
+#[allow(clippy::needless_range_loop)]
 pub fn detect_frame(img: &Image, t: u32, prune: Option<Prune>, ws: &mut Workspace) -> Frame {
     let (w, h) = (img.width, img.height);
     for v in ws.ix.iter_mut().chain(ws.iy.iter_mut()) {

@@ -77,12 +77,12 @@ pub fn parse_coverage(text: &str) -> Vec<Point> {
                 }
             }
         }
-        if let (Some(hier), Some(name), Some(page)) = (hier, name, page) {
-            if page.starts_with("v_toggle") {
-                // Verilator writes the `$` of rust-hdl's names as `__024`.
-                let (hier, name) = (hier.replace("__024", "$"), name.replace("__024", "$"));
-                out.push(Point { hier, name, count });
-            }
+        if let (Some(hier), Some(name), Some(page)) = (hier, name, page)
+            && page.starts_with("v_toggle")
+        {
+            // Verilator writes the `$` of rust-hdl's names as `__024`.
+            let (hier, name) = (hier.replace("__024", "$"), name.replace("__024", "$"));
+            out.push(Point { hier, name, count });
         }
     }
     out

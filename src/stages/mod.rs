@@ -1,6 +1,6 @@
 //! The pipeline stages, one rust-hdl module each, in stream order.
 //!
-//! Every stage takes the [`tag`](tag) of its input slot and hands it on
+//! Every stage takes the [`tag`] of its input slot and hands it on
 //! delayed by its `LATENCY`, so the stages compose by wiring `tag_out` to
 //! `tag_in`. Borders are handled by the trigger position in the tag: a stage
 //! computes on whatever its window holds and masks (or the top level ignores)

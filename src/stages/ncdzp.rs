@@ -1,6 +1,5 @@
-//! NCDZP: non-corner detection and zero propagation (proposed architecture).
-//!
-//! Sits between Gradient Computation and Product of Gradients.
+//! NCDZP: non-corner detection and zero propagation (proposed architecture),
+//! between Gradient Computation and Product of Gradients.
 //!
 //! - Formula: for the centre `(x-2, y-2)` of each trigger `(x, y)`:
 //!   `a' = sum |Ix|`, `c' = sum |Iy|` over the unweighted 3x3 gradient window,
@@ -19,8 +18,8 @@
 //!   centre domain, so they are NC), in the slots of the next row's first two
 //!   pixels, which start no column of any centre. Nothing waits for the next
 //!   row or frame.
-//! - Widths: `|Ix|` 8 bits, column sums 10, `a'`, `c'` 12, `q` 23 (all
-//!   unsigned), `M * num` and `t` 32, pruned count 20.
+//! - Widths (unsigned): `|Ix|` 8 bits, column sums 10, `a'`, `c'` 12, `q`
+//!   and `t` 23 (`num` 12, the `>> 12` is wiring), pruned count 20.
 //! - Output: the column with its tag (the trigger it belongs to, as from
 //!   Gradient Computation) and `nc_out`, the NC flag of that slot's centre
 //!   (used by RPG); frame statistics `stat_*`, updated at each frame's last
@@ -29,7 +28,7 @@
 //!   decision and output), so a column leaves 3 clocks after the arrival
 //!   that completes its decision: the column of trigger `x` leaves with the
 //!   arrival of `x+1` (paper) or `x+2` (exact), or in the flush after the
-//!   row's last pixel.
+//!   row's last pixel: [`latency`] clocks at one pixel per clock.
 
 use super::arith::Mul;
 use super::gradient::Grad;
@@ -39,14 +38,9 @@ use crate::design::{Fraction, Mode};
 use crate::params::{ABSSUM_BITS, COUNT_BITS, FRAC_NUM_BITS, FRAC_SHIFT, PRUNE_T_BITS, Q_BITS};
 use rust_hdl::prelude::*;
 
-/// Clocks from a column's arrival to its departure at one pixel per clock:
-/// three register stages after the arrival that completes its decision,
-/// one (paper) or two (exact) columns later.
+/// Clocks from a column's arrival to its departure at one pixel per clock.
 pub const fn latency(mode: Mode) -> usize {
-    3 + match mode {
-        Mode::Paper => 1,
-        Mode::Exact => 2,
-    }
+    3 + if let Mode::Exact = mode { 2 } else { 1 }
 }
 
 /// The prune threshold `t` on the statistics port.
@@ -133,7 +127,8 @@ pub struct Ncdzp {
     stat_pruned_r: ClearDff<Bits<COUNT_BITS>>,
     stat_max_r: ClearDff<Q>,
     stat_t_r: ClearDff<PruneT>,
-    exact: Constant<bool>,
+    /// Exact mode (read by the top level for its latency).
+    pub(crate) exact: Constant<bool>,
     flush_len: Constant<Bits<2>>,
     num: Constant<Bits<{ FRAC_NUM_BITS + 1 }>>,
     last_x: Constant<Coord>,
@@ -238,17 +233,6 @@ impl Ncdzp {
     }
 }
 
-impl Ncdzp {
-    /// The zero-propagation mode the stage was built for.
-    pub fn mode(&self) -> Mode {
-        if self.exact.val() {
-            Mode::Exact
-        } else {
-            Mode::Paper
-        }
-    }
-}
-
 impl Logic for Ncdzp {
     #[hdl_gen]
     fn update(&mut self) {
@@ -271,8 +255,7 @@ impl Logic for Ncdzp {
             stat_max_r,
             stat_t_r
         );
-        // `reset` clears the tags in flight, the flush, the statistics and
-        // t (see `ClearDff`).
+        // `reset` clears the tags in flight, the flush, the statistics, t.
         self.s1_tag.clear.next = self.reset.val();
         self.s2_tag.clear.next = self.reset.val();
         self.t_r.clear.next = self.reset.val();
@@ -386,8 +369,7 @@ impl Logic for Ncdzp {
         // Clock 3: NC, zero propagation, the held columns, statistics.
         self.mul_t.a.next = bit_cast::<24, 23>(self.m_prev.q.val());
         self.mul_t.b.next = self.num.val();
-        // t changes only when a frame ends; registered, it is ready long
-        // before the next frame's first centre.
+        // t changes only when a frame ends; registered, ready long before.
         self.t_r.d.next = self.mul_t.p.val();
         self.t.next = self.t_r.q.val();
         self.centre.next =

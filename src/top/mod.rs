@@ -17,6 +17,8 @@ pub use proposed::HarrisProposed;
 /// The top level of a design, whichever architecture it has. It is a
 /// [`Block`] that is invisible in the hierarchy (probes, Verilog and
 /// simulation see the architecture's own top level).
+// Built once per run and never moved in a loop: no need to box.
+#[allow(clippy::large_enum_variant)]
 pub enum Top {
     /// The conventional architecture.
     Conventional(HarrisConventional),
@@ -166,7 +168,7 @@ macro_rules! impl_stream_top {
     ($t:ty, pruning) => {
         $crate::top::impl_stream_top!($t, {
             fn latency(&self) -> usize {
-                $crate::top::latency(Some(self.ncdzp.mode()))
+                $crate::top::latency(Some(self.mode()))
             }
             fn pruning(&self) -> Option<$crate::design::Pruning> {
                 let (w, h) = $crate::top::StreamTop::frame_size(self);

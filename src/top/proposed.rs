@@ -106,6 +106,15 @@ impl HarrisProposed {
         })
     }
 
+    /// The zero-propagation mode the top level was built for.
+    pub fn mode(&self) -> Mode {
+        if self.ncdzp.exact.val() {
+            Mode::Exact
+        } else {
+            Mode::Paper
+        }
+    }
+
     /// Whether every input of the Product of Gradients stage is zero now.
     pub fn product_inputs_zero(&self) -> bool {
         self.product
