@@ -200,11 +200,6 @@ impl Design {
         ((self.width - 4) * (self.height - 4)) as u64
     }
 
-    /// The same design for another frame size.
-    pub fn resized(&self, width: usize, height: usize) -> Result<Self, String> {
-        Self::new(self.arch, width, height, self.fraction)
-    }
-
     /// A short label: `proposed 640x480`, with the fraction where it is not
     /// the default.
     pub fn label(&self) -> String {

@@ -2,7 +2,9 @@
 
 mod common;
 
-use harris_hdl::model::{self, Image};
+use harris_hdl::design::{Arch, Design};
+use harris_hdl::engine::{self, Engine};
+use harris_hdl::model::{self, Frame, Image};
 use harris_hdl::params::*;
 use harris_hdl::sim;
 use harris_hdl::top::HarrisConventional;
@@ -115,6 +117,60 @@ fn worst_case_images_are_exact_in_hardware() {
             let top = HarrisConventional::new(img.width, img.height).unwrap();
             let got = sim::detect_frames(top, &[&img], t, |_| {}).unwrap();
             assert_eq!(got[0], want, "{name}, T = {t}");
+        }
+    }
+}
+
+/// The frames of `frames` through `design` on the native simulation and on
+/// the exported Verilog in Verilator, against the model; returns the
+/// model's frames.
+fn exact_on_every_engine(design: &Design, frames: &[&Image], t: u32, what: &str) -> Vec<Frame> {
+    let want = engine::run(Engine::Model, design, frames, t, &mut |_| {}).unwrap();
+    for e in [Engine::Rtl, Engine::Verilator] {
+        let got = engine::run(e, design, frames, t, &mut |_| {}).unwrap();
+        assert_eq!(
+            got.frames,
+            want.frames,
+            "{what}, {:?}, {e:?}, T = {t}",
+            design.arch()
+        );
+    }
+    want.frames
+}
+
+#[test]
+fn worst_case_images_are_exact_in_the_exported_verilog_of_every_architecture() {
+    // Two frames, so that the proposed architectures prune in the second.
+    for (name, img) in worst_cases() {
+        for arch in Arch::ALL {
+            let design = Design::with_size(arch, img.width, img.height).unwrap();
+            for t in [0, 1_000_000] {
+                let _ = exact_on_every_engine(&design, &[&img, &img], t, name);
+            }
+        }
+    }
+}
+
+#[test]
+fn the_widest_frame_is_exact_in_verilator() {
+    // 1024 wide: the row buffers' last address, 1023, and the widest x.
+    // A flat background with a bright block every 64 columns, the last one
+    // against the right border.
+    let img = Image::from_fn(MAX_WIDTH, 9, |x, y| {
+        if (x % 64 >= 56 || x >= MAX_WIDTH - 12) && (3..6).contains(&y) {
+            230
+        } else {
+            40 + (x % 3) as u8
+        }
+    });
+    for arch in [Arch::Conventional, Arch::ProposedExact] {
+        let design = Design::with_size(arch, img.width, img.height).unwrap();
+        let frames = exact_on_every_engine(&design, &[&img, &img], 100_000, "1024 x 9");
+        // Corners out to the last columns, and (proposed) pruning at work.
+        let last = frames.last().unwrap();
+        assert!(last.corners.iter().any(|c| c.x > 1000), "{arch:?}");
+        if let Some(p) = last.pruning {
+            assert!(p.pruned > 0 && p.pruned < p.centres, "{p:?}");
         }
     }
 }

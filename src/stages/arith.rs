@@ -1,7 +1,7 @@
 //! Arithmetic primitives the stages share.
 //!
 //! rust-hdl 0.46 multiplies only `Bits<16> x Bits<16>`, and simulates signed
-//! values through BigInt. These two blocks keep wide and signed arithmetic
+//! values through BigInt. These blocks keep wide and signed arithmetic
 //! fast in native simulation (plain `i64`) and plain in Verilog, where
 //! synthesis maps `*` to DSP blocks (MISTRAL_MUL* on Cyclone V).
 
@@ -48,33 +48,6 @@ impl<const A: usize, const B: usize, const P: usize, const SHIFT: usize> Logic
             "wire signed [{full}:0] product = $signed(a) * $signed(b);\n\
              always @(*) p = product[{SHIFT} +: {P}];",
             full = A + B - 1
-        ))
-    }
-}
-
-/// Sign extension of a two's complement value from `A` to `B` bits (wiring).
-#[derive(LogicBlock, Default)]
-pub struct SignExtend<const A: usize, const B: usize> {
-    /// Value, `A` bits two's complement.
-    pub x: Signal<In, Bits<A>>,
-    /// The same value, `B` bits two's complement.
-    pub y: Signal<Out, Bits<B>>,
-}
-
-impl<const A: usize, const B: usize> Logic for SignExtend<A, B> {
-    fn update(&mut self) {
-        let v = sign_extend(self.x.val().to_u64(), A) as u64 & mask(B);
-        self.y.next = v.into();
-    }
-    fn connect(&mut self) {
-        assert!(A < B, "sign extension widens");
-        self.y.connect();
-    }
-    fn hdl(&self) -> Verilog {
-        Verilog::Custom(format!(
-            "always @(*) y = {{{{{n}{{x[{top}]}}}}, x}};",
-            n = B - A,
-            top = A - 1
         ))
     }
 }

@@ -1,0 +1,13 @@
+//! Each custom Verilog block (a native `update` beside a hand-written
+//! Verilog body) against its own Verilog in Icarus, on the extremes of its
+//! widths and on random vectors, in every parameterisation the stages use.
+//! One file per block.
+
+mod harness;
+
+mod clear_dff;
+mod gauss3x3;
+mod mul;
+mod tag_fields;
+mod tag_join;
+mod threshold;
