@@ -3,7 +3,6 @@
 use super::harness::{check, vectors};
 use harris_hdl::params::COORD_BITS;
 use harris_hdl::stages::tag::TagJoin;
-use rust_hdl::prelude::*;
 
 #[test]
 fn tags_from_every_kind_of_field() {

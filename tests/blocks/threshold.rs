@@ -3,7 +3,6 @@
 use super::harness::{check, vectors};
 use harris_hdl::params::*;
 use harris_hdl::stages::response::Threshold;
-use rust_hdl::prelude::*;
 
 #[test]
 fn threshold_on_the_extremes_and_random_values() {
