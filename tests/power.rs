@@ -37,7 +37,7 @@ fn toggles_of_a_known_circuit() {
     assert_eq!(points.len(), 11, "line coverage is not toggle coverage");
     assert_eq!(points[2].name, "product$xx$0[0]");
     let clocks = 100;
-    let a = power::activity(&points, clocks, 50.0);
+    let a = power::activity(Arch::Conventional, &points, clocks, 50.0).unwrap();
     let p = &a["product"];
     // 5 (the port) + 4 + 0 (the DFF's q); the stub and the clocks are not nets.
     assert_eq!(
@@ -215,7 +215,15 @@ fn fanout_weighting_of_a_known_netlist() {
     ]
     .concat();
     let clocks = 10;
-    let s = gate::weigh(&netlist, "t", &parse_coverage(&text), clocks, 50.0).unwrap();
+    let s = gate::weigh(
+        Arch::Conventional,
+        &netlist,
+        "t",
+        &parse_coverage(&text),
+        clocks,
+        50.0,
+    )
+    .unwrap();
     let p = &s["product"];
     // Driven nets: the LUT's 3, the flip-flop's 4, the product's 2 + 1.
     assert_eq!(p.net_toggles, 10);
@@ -258,5 +266,49 @@ fn gate_level_netlist_of_each_top() {
             );
         }
         assert!(b.total_mw > z.total_mw, "{arch:?}");
+    }
+}
+
+#[test]
+fn every_instance_has_a_declared_stage_and_every_declared_part_exists() {
+    // The stage tables are the structure's own: each top names its fields
+    // (`STAGES`) and each stage its non-data parts (`PARTS`). An instance
+    // missing from them is an error in `classify`; a declared part that no
+    // instance has (a field renamed) fails here.
+    let img = small_square();
+    for arch in Arch::ALL {
+        let d = Design::with_size(arch, img.width, img.height).unwrap();
+        let (points, _) = power::native_toggles(&img, &d, 1_000_000).unwrap();
+        let top = format!("TOP.{}", d.module_name());
+        let paths: std::collections::BTreeSet<Vec<String>> = points
+            .iter()
+            .map(|p| {
+                p.hier
+                    .strip_prefix(&top)
+                    .unwrap()
+                    .split('.')
+                    .filter(|s| !s.is_empty())
+                    .map(|s| s.split('$').next().unwrap().to_string())
+                    .collect()
+            })
+            .collect();
+        for path in &paths {
+            let path: Vec<&str> = path.iter().map(String::as_str).collect();
+            power::classify(arch, &path).unwrap();
+        }
+        for m in harris_hdl::top::stages(arch) {
+            assert!(
+                paths.iter().any(|p| p.first().is_some_and(|f| f == m.field)),
+                "{arch:?}: no instance {}",
+                m.field
+            );
+            for (part, _) in m.parts {
+                assert!(
+                    paths.iter().any(|p| p.len() > 1 && p[0] == m.field && p[1] == *part),
+                    "{arch:?}: no instance {}.{part}",
+                    m.field
+                );
+            }
+        }
     }
 }

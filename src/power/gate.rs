@@ -30,8 +30,7 @@
 //! is closer to it than the RTL estimate, since each LUT and carry chain
 //! yosys made is counted with its real fanout, and it remains an estimate.
 
-use super::stage_of;
-use crate::design::Design;
+use crate::design::{Arch, Design};
 use crate::engine::{self, Engine};
 use crate::model::Image;
 use anyhow::{Context, Result, bail};
@@ -223,7 +222,7 @@ pub fn estimate(img: &Image, design: &Design, t: u32, clock_mhz: f64) -> Result<
     .with_context(|| format!("{} is not JSON", json.display()))?;
     let top = design.module_name();
     let points = super::parse_coverage(&cov.text);
-    let stages = weigh(&netlist, top, &points, cov.measured, clock_mhz)?;
+    let stages = weigh(arch, &netlist, top, &points, cov.measured, clock_mhz)?;
     Ok(GateReport {
         arch: arch.name(),
         width: img.width,
@@ -260,6 +259,7 @@ fn unescape(name: &str) -> String {
 /// names, instance paths `TOP.<top>.<stage>`) weighted by the loads each
 /// net has in the yosys JSON `netlist`, over `clocks` clocks at `clock_mhz`.
 pub fn weigh(
+    arch: Arch,
     netlist: &Value,
     top: &str,
     points: &[super::Point],
@@ -326,7 +326,7 @@ pub fn weigh(
             .split('.')
             .filter(|s| !s.is_empty())
             .collect();
-        let s = out.entry(stage_of(&below)).or_default();
+        let s = out.entry(super::classify(arch, &below)?.0).or_default();
         let empty = HashMap::new();
         let count = toggles.get(path.as_str()).unwrap_or(&empty);
         let Some(cells) = modules[*module]["cells"].as_object() else {

@@ -27,9 +27,10 @@
 
 use crate::design::{Arch, Design};
 use crate::model::Image;
+use crate::stages::Part;
 use crate::top::Top;
 use crate::verilator::Flavour;
-use anyhow::{Result, bail};
+use anyhow::{Context, Result, bail};
 use serde::Serialize;
 use std::collections::{BTreeMap, BTreeSet};
 
@@ -105,36 +106,43 @@ pub struct StageActivity {
     pub mw: f64,
 }
 
-/// The stage a module instance belongs to, from its path below the top.
-pub fn stage_of(path: &[&str]) -> &'static str {
-    match path.first().map(|s| s.split('$').next().unwrap_or(s)) {
-        None => "ports",
-        Some("position" | "window") => "row buffers and window",
-        Some("gradient") => "gradient",
-        Some("ncdzp") => "ncdzp",
-        Some("product") => "product",
-        Some("smoothing") => "smoothing",
-        Some("rpg") => "rpg",
-        Some("response") => "response",
-        Some("nms") => "nms",
-        Some(_) => "control",
-    }
-}
-
-/// The blocks that carry or split the stream tags (`tags` pipes, the
-/// `tag_join` of the position counter, the `*_xy` field splitters): their
-/// toggles are control, not data.
-fn is_tag_block(instance: &str) -> bool {
-    instance.starts_with("tag") || instance.ends_with("_xy")
+/// Where a module instance's toggles go, from its path below the top:
+/// the stage its top-level field belongs to (the top's `STAGES`), and what
+/// kind of part of that stage it lies in (the stage's `PARTS`), if any.
+/// Array elements (`rows$0`) are their field's. An instance that no table
+/// names is an error, so a renamed field cannot move its power silently.
+pub fn classify(arch: Arch, path: &[&str]) -> Result<(&'static str, Option<Part>)> {
+    let field = |s: &str| s.split('$').next().unwrap_or(s).to_string();
+    let Some(first) = path.first() else {
+        return Ok(("ports", None));
+    };
+    let member = crate::top::stages(arch)
+        .iter()
+        .find(|m| m.field == field(first))
+        .with_context(|| {
+            format!(
+                "instance {first} of the {} top level is in no stage (see its STAGES)",
+                arch.name()
+            )
+        })?;
+    let part = path.get(1).and_then(|child| {
+        member
+            .parts
+            .iter()
+            .find(|(f, _)| *f == field(child))
+            .map(|&(_, p)| p)
+    });
+    Ok((member.stage, part))
 }
 
 /// Groups toggle points by stage, each net bit once (see the module doc),
 /// over `clocks` measured clocks at `clock_mhz`.
 pub fn activity(
+    arch: Arch,
     points: &[Point],
     clocks: u64,
     clock_mhz: f64,
-) -> BTreeMap<&'static str, StageActivity> {
+) -> Result<BTreeMap<&'static str, StageActivity>> {
     let instances: BTreeSet<&str> = points.iter().map(|p| p.hier.as_str()).collect();
     let top = instances
         .iter()
@@ -164,20 +172,21 @@ pub fn activity(
             .split('.')
             .filter(|s| !s.is_empty())
             .collect();
-        let a = out.entry(stage_of(&below)).or_default();
-        let leaf = below.last().copied().unwrap_or("");
-        if leaf.starts_with("mul_") && base == "product" {
+        let (stage, part) = classify(arch, &below)?;
+        let a = out.entry(stage).or_default();
+        if part == Some(Part::Multiplier) && base == "product" {
             // The multiplier's full-width product is a wire of its Verilog
             // alone; its ports a, b and p are what every engine sees.
             continue;
         }
         if matches!(base, "clock" | "read_clock" | "write_clock") {
             // The clock is counted per flip-flop below, not as a net.
-        } else if below.iter().any(|c| is_tag_block(c)) || base.starts_with("tag") {
+        } else if part == Some(Part::Control) || base.starts_with("tag") {
+            // A tag splitter or pipe, or a stage's `tag_in`/`tag_out`.
             a.control_toggles += p.count;
-        } else if leaf.starts_with("mul_") {
+        } else if part == Some(Part::Multiplier) {
             a.dsp_toggles += p.count;
-        } else if leaf.starts_with("rows$") {
+        } else if part == Some(Part::Ram) {
             a.ram_toggles += p.count;
         } else {
             a.net_toggles += p.count;
@@ -195,7 +204,7 @@ pub fn activity(
             + E_CLOCK * (a.flip_flops * clocks) as f64;
         a.mw = joules / seconds * 1e3;
     }
-    out
+    Ok(out)
 }
 
 /// The power estimate of one architecture on one image.
@@ -257,14 +266,7 @@ pub fn estimate(
         Engine::Rtl if vcd.is_some() => bail!("a VCD needs the Verilator engine"),
         Engine::Rtl => native_toggles(img, design, t)?,
     };
-    Ok(report(
-        img,
-        design.arch(),
-        engine,
-        clock_mhz,
-        &points,
-        clocks,
-    ))
+    report(img, design.arch(), engine, clock_mhz, &points, clocks)
 }
 
 fn report(
@@ -274,9 +276,9 @@ fn report(
     clock_mhz: f64,
     points: &[Point],
     clocks: u64,
-) -> PowerReport {
-    let stages = activity(points, clocks, clock_mhz);
-    PowerReport {
+) -> Result<PowerReport> {
+    let stages = activity(arch, points, clocks, clock_mhz)?;
+    Ok(PowerReport {
         arch: arch.name(),
         engine: engine.name(),
         width: img.width,
@@ -285,7 +287,7 @@ fn report(
         clocks,
         total_mw: stages.values().map(|a| a.mw).sum(),
         stages,
-    }
+    })
 }
 
 /// The toggle points of the native simulation and the clocks measured.

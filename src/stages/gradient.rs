@@ -12,6 +12,7 @@
 
 use super::tag::{Tag, TagPipe};
 use super::window::Pixel;
+use super::{Part, Parts};
 use crate::params::{GRAD_BITS, PIXEL_BITS};
 use rust_hdl::prelude::*;
 
@@ -20,6 +21,9 @@ pub type Grad = Bits<GRAD_BITS>;
 
 /// Clocks from window to gradients.
 pub const LATENCY: usize = 1;
+
+/// The sub-blocks that are not plain data path (see [`Part`]).
+pub const PARTS: Parts = &[("tags", Part::Control)];
 
 #[derive(LogicBlock, Default)]
 pub struct Gradient {

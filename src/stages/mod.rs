@@ -6,6 +6,21 @@
 //! computes on whatever its window holds and masks (or the top level ignores)
 //! results whose position is outside the stage's domain.
 
+/// What a sub-block of a stage is, for the power estimate: its toggles
+/// count as the stage's data unless the stage lists it in its `PARTS`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Part {
+    /// Carries or splits the stream tags (valid, x, y): control.
+    Control,
+    /// A multiplier, mapped to DSP blocks.
+    Multiplier,
+    /// A row buffer, mapped to block RAM.
+    Ram,
+}
+
+/// A stage's sub-blocks that are not plain data path, by field name.
+pub type Parts = &'static [(&'static str, Part)];
+
 pub mod arith;
 pub mod gradient;
 pub mod ncdzp;

@@ -20,10 +20,9 @@
 //!   row or frame.
 //! - Widths (unsigned): `|Ix|` 8 bits, column sums 10, `a'`, `c'` 12, `q`
 //!   and `t` 23 (`num` 12, the `>> 12` is wiring), pruned count 20.
-//! - Output: the column with its tag (the trigger it belongs to, as from
-//!   Gradient Computation) and `nc_out`, the NC flag of that slot's centre
-//!   (used by RPG); frame statistics `stat_*`, updated at each frame's last
-//!   centre and held.
+//! - Output: the column with its tag (its trigger, as from Gradient
+//!   Computation), `nc_out` (the NC flag of that slot's centre, for RPG) and
+//!   the frame statistics `stat_*`, set at each frame's last centre.
 //! - Latency: three register stages (column sums; `a'`, `c'` and `q`;
 //!   decision and output), so a column leaves 3 clocks after the arrival
 //!   that completes its decision: the column of trigger `x` leaves with the
@@ -34,6 +33,7 @@ use super::arith::Mul;
 use super::gradient::Grad;
 use super::reg::ClearDff;
 use super::tag::{Coord, Tag, TagFields};
+use super::{Part, Parts};
 use crate::design::{Fraction, Mode};
 use crate::params::{ABSSUM_BITS, COUNT_BITS, FRAC_NUM_BITS, FRAC_SHIFT, PRUNE_T_BITS, Q_BITS};
 use rust_hdl::prelude::*;
@@ -47,6 +47,10 @@ pub const fn latency(mode: Mode) -> usize {
 pub type PruneT = Bits<PRUNE_T_BITS>;
 /// A value of `q`.
 pub type Q = Bits<Q_BITS>;
+
+/// The sub-blocks that are not plain data path (see [`Part`]).
+#[rustfmt::skip]
+pub const PARTS: Parts = &[("s1_xy", Part::Control), ("s2_xy", Part::Control), ("mul_q", Part::Multiplier), ("mul_t", Part::Multiplier)];
 
 #[derive(LogicBlock)]
 pub struct Ncdzp {
@@ -299,11 +303,10 @@ impl Logic for Ncdzp {
             self.out_iy[k].clock.next = self.clock.val();
             self.out_ix[k].d.next = self.out_ix[k].q.val();
             self.out_iy[k].d.next = self.out_iy[k].q.val();
-            // |Ix|, |Iy| (the range is -255 ..= 255, so 8 bits hold them).
             self.neg_ix[k].next = self.zero_grad.val() - self.ix[k].val();
             self.neg_iy[k].next = self.zero_grad.val() - self.iy[k].val();
         }
-        // (`bit_cast` cannot take a loop index in hdl_gen, hence written out.)
+        // |Ix|, |Iy| in 8 bits (-255 ..= 255), written out: `bit_cast` takes no loop index.
         self.abs_ix[0].next = bit_cast::<8, 9>(self.ix[0].val());
         if self.ix[0].val().get_bit(8) {
             self.abs_ix[0].next = bit_cast::<8, 9>(self.neg_ix[0].val());
@@ -328,14 +331,13 @@ impl Logic for Ncdzp {
         if self.iy[2].val().get_bit(8) {
             self.abs_iy[2].next = bit_cast::<8, 9>(self.neg_iy[2].val());
         }
-        // q of the centre (x-2, y-2) of this arrival, and t.
         self.sum_x.next = bit_cast::<10, 8>(self.abs_ix[0].val())
             + bit_cast::<10, 8>(self.abs_ix[1].val())
             + bit_cast::<10, 8>(self.abs_ix[2].val());
         self.sum_y.next = bit_cast::<10, 8>(self.abs_iy[0].val())
             + bit_cast::<10, 8>(self.abs_iy[1].val())
             + bit_cast::<10, 8>(self.abs_iy[2].val());
-        // Clock 1 registers the column with its sums.
+        // Clock 1 registers the column with its sums (of q for the centre (x-2, y-2)).
         self.s1_tag.d.next = self.tag_in.val();
         self.s1_xy.tag.next = self.s1_tag.q.val();
         self.s2_xy.tag.next = self.s2_tag.q.val();

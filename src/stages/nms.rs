@@ -18,11 +18,21 @@
 use super::reg::ClearDff;
 use super::response::Score;
 use super::tag::{Coord, Tag, TagFields, TagPipe};
+use super::{Part, Parts};
 use crate::params::ADDR_BITS;
 use rust_hdl::prelude::*;
 
 /// Clocks from a score to the decision it completes.
 pub const LATENCY: usize = 3;
+
+/// The sub-blocks that are not plain data path (see [`Part`]).
+pub const PARTS: Parts = &[
+    ("rows", Part::Ram),
+    ("tags", Part::Control),
+    ("in_xy", Part::Control),
+    ("tap0_xy", Part::Control),
+    ("tap1_xy", Part::Control),
+];
 
 #[derive(LogicBlock)]
 pub struct Nms {

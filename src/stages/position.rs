@@ -9,8 +9,12 @@
 //! - Latency 0; `reset` returns the count to `(0, 0)`.
 
 use super::tag::{Coord, Tag, TagJoin};
+use super::{Part, Parts};
 use crate::params::COORD_BITS;
 use rust_hdl::prelude::*;
+
+/// The sub-blocks that are not plain data path (see [`Part`]).
+pub const PARTS: Parts = &[("tag_join", Part::Control)];
 
 #[derive(LogicBlock)]
 pub struct PositionCounter {

@@ -11,6 +11,7 @@
 use super::arith::Mul;
 use super::gradient::Grad;
 use super::tag::{Tag, TagPipe};
+use super::{Part, Parts};
 use crate::params::{CROSS_BITS, GRAD_BITS, SQ_BITS};
 use rust_hdl::prelude::*;
 
@@ -21,6 +22,14 @@ pub type Cross = Bits<CROSS_BITS>;
 
 /// Clocks from gradients to products.
 pub const LATENCY: usize = 1;
+
+/// The sub-blocks that are not plain data path (see [`Part`]).
+pub const PARTS: Parts = &[
+    ("mul_xx", Part::Multiplier),
+    ("mul_yy", Part::Multiplier),
+    ("mul_xy", Part::Multiplier),
+    ("tags", Part::Control),
+];
 
 #[derive(LogicBlock, Default)]
 pub struct Product {

@@ -18,6 +18,7 @@
 use super::arith::Mul;
 use super::smoothing::{Ac, B};
 use super::tag::{Coord, Tag, TagFields, TagPipe};
+use super::{Part, Parts};
 use crate::params::{
     AC_BITS, B_BITS, K_SHIFT, KTERM_BITS, PROD_BITS, R_BITS, SCORE_BITS, TRACE_BITS,
 };
@@ -28,6 +29,15 @@ pub type Score = Bits<SCORE_BITS>;
 
 /// Clocks from smoothed values to score.
 pub const LATENCY: usize = 2;
+
+/// The sub-blocks that are not plain data path (see [`Part`]).
+pub const PARTS: Parts = &[
+    ("mul_ac", Part::Multiplier),
+    ("mul_bb", Part::Multiplier),
+    ("mul_kk", Part::Multiplier),
+    ("tags", Part::Control),
+    ("tap0_xy", Part::Control),
+];
 
 /// `score = R` where `R = ac - bb - kk > T`, else 0; combinational. Since
 /// `T >= 0`, `R > T` iff `ac > bb + kk + T` in 34 bits without overflow,

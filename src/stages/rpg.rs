@@ -8,12 +8,16 @@
 //!   so that it meets the same slot's smoothed values.
 //! - Output: `a`, `b`, `c` gated. Latency 0 for the data (combinational).
 
+use super::Parts;
 use super::smoothing::{Ac, B};
 use super::{product, smoothing};
 use rust_hdl::prelude::*;
 
 /// Clocks from NCDZP's output to Smoothing's output of the same slot.
 pub const FLAG_DELAY: usize = product::LATENCY + smoothing::LATENCY;
+
+/// The sub-blocks that are not plain data path (see [`super::Part`]).
+pub const PARTS: Parts = &[];
 
 #[derive(LogicBlock)]
 pub struct Rpg {

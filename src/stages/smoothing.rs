@@ -19,6 +19,7 @@
 use super::arith::Gauss3x3;
 use super::product::{Cross, Square};
 use super::tag::{Tag, TagPipe};
+use super::{Part, Parts};
 use crate::params::{
     AC_BITS, B_BITS, CROSS_BITS, GAUSS_SHIFT, SQ_BITS, SUM_CROSS_BITS, SUM_SQ_BITS,
 };
@@ -31,6 +32,9 @@ pub type B = Bits<B_BITS>;
 
 /// Clocks from a product column to the smoothed values of its centre.
 pub const LATENCY: usize = 2;
+
+/// The sub-blocks that are not plain data path (see [`Part`]).
+pub const PARTS: Parts = &[("tags", Part::Control)];
 
 #[derive(LogicBlock, Default)]
 pub struct Smoothing {

@@ -17,6 +17,7 @@
 //!   centre domain and is masked downstream, so no decision reads them.
 
 use super::tag::{Tag, TagFields, TagPipe};
+use super::{Part, Parts};
 use crate::params::{ADDR_BITS, PIXEL_BITS};
 use rust_hdl::prelude::*;
 
@@ -25,6 +26,14 @@ pub type Pixel = Bits<PIXEL_BITS>;
 
 /// Clocks from a pixel on the input to its window on the output.
 pub const LATENCY: usize = 2;
+
+/// The sub-blocks that are not plain data path (see [`Part`]).
+pub const PARTS: Parts = &[
+    ("rows", Part::Ram),
+    ("tags", Part::Control),
+    ("in_xy", Part::Control),
+    ("tap0_xy", Part::Control),
+];
 
 #[derive(LogicBlock)]
 pub struct RowWindow {

@@ -27,12 +27,12 @@
 //! `frame_done` follows the frame's last pixel by `LATENCY + 1` clocks. The
 //! pipeline drains by itself: no pixel of the next frame is needed.
 
-use super::impl_stream_top;
+use super::{impl_stream_top, member};
 use crate::params::check_frame_size;
 use crate::stages::{
     gradient::{self, Gradient},
     nms::{self, Nms},
-    position::PositionCounter,
+    position::{self, PositionCounter},
     product::{self, Product},
     reg::ClearDff,
     response::{self, Response, Score},
@@ -49,6 +49,18 @@ pub const LATENCY: usize = window::LATENCY
     + smoothing::LATENCY
     + response::LATENCY
     + nms::LATENCY;
+
+/// Every sub-block with its stage, for the power estimate.
+pub const STAGES: super::Stages = &[
+    member("position", "row buffers and window", position::PARTS),
+    member("window", "row buffers and window", window::PARTS),
+    member("gradient", "gradient", gradient::PARTS),
+    member("product", "product", product::PARTS),
+    member("smoothing", "smoothing", smoothing::PARTS),
+    member("response", "response", response::PARTS),
+    member("nms", "nms", nms::PARTS),
+    member("done", "control", &[]),
+];
 
 #[derive(LogicBlock)]
 pub struct HarrisConventional {

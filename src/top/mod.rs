@@ -8,7 +8,8 @@
 pub mod conventional;
 pub mod proposed;
 
-use crate::design::{Design, Mode, Pruning};
+use crate::design::{Arch, Design, Mode, Pruning};
+use crate::stages::Parts;
 use rust_hdl::prelude::*;
 
 pub use conventional::HarrisConventional;
@@ -86,6 +87,38 @@ impl StreamTop for Top {
     }
     fn pruning(&self) -> Option<Pruning> {
         each_top!(self, t => t.pruning())
+    }
+}
+
+/// A field of a top level: the sub-block, the pipeline stage its power
+/// counts to, and that block's own parts (see [`crate::stages::Part`]).
+#[derive(Clone, Copy, Debug)]
+pub struct Member {
+    /// The field's name (its instance name in the Verilog).
+    pub field: &'static str,
+    /// The stage, as the power tables name it.
+    pub stage: &'static str,
+    /// The sub-blocks of the field that are not plain data path.
+    pub parts: Parts,
+}
+
+/// Every sub-block field of a top level with its stage.
+pub type Stages = &'static [Member];
+
+/// Shorthand for the tables of the top levels.
+pub(crate) const fn member(field: &'static str, stage: &'static str, parts: Parts) -> Member {
+    Member {
+        field,
+        stage,
+        parts,
+    }
+}
+
+/// The stage membership of an architecture's top level.
+pub fn stages(arch: Arch) -> Stages {
+    match arch.mode() {
+        None => conventional::STAGES,
+        Some(_) => proposed::STAGES,
     }
 }
 

@@ -19,23 +19,37 @@
 //! row's last pixel; from there on the conventional latencies apply. Every
 //! decision still comes out without any pixel of the next row or frame.
 
-use super::impl_stream_top;
+use super::{impl_stream_top, member};
 use crate::design::{Fraction, Mode};
 use crate::params::{COUNT_BITS, check_frame_size};
 use crate::stages::{
-    gradient::Gradient,
-    ncdzp::{Ncdzp, PruneT, Q},
-    nms::Nms,
-    position::PositionCounter,
-    product::Product,
+    gradient::{self, Gradient},
+    ncdzp::{self, Ncdzp, PruneT, Q},
+    nms::{self, Nms},
+    position::{self, PositionCounter},
+    product::{self, Product},
     reg::ClearDff,
-    response::{Response, Score},
-    rpg::Rpg,
-    smoothing::Smoothing,
+    response::{self, Response, Score},
+    rpg::{self, Rpg},
+    smoothing::{self, Smoothing},
     tag::{self, Coord, Tag},
-    window::{Pixel, RowWindow},
+    window::{self, Pixel, RowWindow},
 };
 use rust_hdl::prelude::*;
+
+/// Every sub-block with its stage, for the power estimate.
+pub const STAGES: super::Stages = &[
+    member("position", "row buffers and window", position::PARTS),
+    member("window", "row buffers and window", window::PARTS),
+    member("gradient", "gradient", gradient::PARTS),
+    member("ncdzp", "ncdzp", ncdzp::PARTS),
+    member("product", "product", product::PARTS),
+    member("smoothing", "smoothing", smoothing::PARTS),
+    member("rpg", "rpg", rpg::PARTS),
+    member("response", "response", response::PARTS),
+    member("nms", "nms", nms::PARTS),
+    member("done", "control", &[]),
+];
 
 #[derive(LogicBlock)]
 pub struct HarrisProposed {
