@@ -22,6 +22,7 @@
 
 pub mod area;
 pub mod bench;
+#[warn(missing_docs)]
 pub mod design;
 pub mod engine;
 pub mod eval;
@@ -33,6 +34,8 @@ pub mod params;
 pub mod power;
 pub mod report;
 pub mod sim;
+#[warn(missing_docs)]
 pub mod stages;
+#[warn(missing_docs)]
 pub mod top;
 pub mod verilator;

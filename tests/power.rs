@@ -298,13 +298,17 @@ fn every_instance_has_a_declared_stage_and_every_declared_part_exists() {
         }
         for m in harris_hdl::top::stages(arch) {
             assert!(
-                paths.iter().any(|p| p.first().is_some_and(|f| f == m.field)),
+                paths
+                    .iter()
+                    .any(|p| p.first().is_some_and(|f| f == m.field)),
                 "{arch:?}: no instance {}",
                 m.field
             );
             for (part, _) in m.parts {
                 assert!(
-                    paths.iter().any(|p| p.len() > 1 && p[0] == m.field && p[1] == *part),
+                    paths
+                        .iter()
+                        .any(|p| p.len() > 1 && p[0] == m.field && p[1] == *part),
                     "{arch:?}: no instance {}.{part}",
                     m.field
                 );

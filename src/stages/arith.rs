@@ -65,7 +65,9 @@ pub struct Gauss3x3<
     const SHIFT: usize,
     const SIGNED: bool,
 > {
+    /// The 3x3 window, `[row * 3 + col]`.
     pub w: [Signal<In, Bits<IN>>; 9],
+    /// Bits `SHIFT .. SHIFT+OUT` of the weighted sum.
     pub out: Signal<Out, Bits<OUT>>,
 }
 

@@ -25,17 +25,22 @@ pub const LATENCY: usize = 1;
 /// The sub-blocks that are not plain data path (see [`Part`]).
 pub const PARTS: Parts = &[("tags", Part::Control)];
 
+/// Gradient Computation: `Ix`, `Iy` of three rows of the window per clock.
 #[derive(LogicBlock, Default)]
 pub struct Gradient {
+    /// The clock.
     pub clock: Signal<In, Clock>,
+    /// Synchronous reset, active high.
     pub reset: Signal<In, bool>,
     /// The 5x3 window, `[row * 3 + col]`.
     pub window: [Signal<In, Pixel>; 15],
+    /// The tag (valid, x, y) of the input slot.
     pub tag_in: Signal<In, Tag>,
     /// `Ix` of the window's middle column, window rows 1, 2, 3.
     pub ix: [Signal<Out, Grad>; 3],
     /// `Iy` of the window's middle column, window rows 1, 2, 3.
     pub iy: [Signal<Out, Grad>; 3],
+    /// The tag of the output slot.
     pub tag_out: Signal<Out, Tag>,
     ix_r: [DFF<Grad>; 3],
     iy_r: [DFF<Grad>; 3],

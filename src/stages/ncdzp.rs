@@ -4,10 +4,9 @@
 //! - Formula: for the centre `(x-2, y-2)` of each trigger `(x, y)`:
 //!   `a' = sum |Ix|`, `c' = sum |Iy|` over the unweighted 3x3 gradient window,
 //!   `q = a' * c'`; NC iff `q <= t` or the centre is outside the centre domain
-//!   (`x < 4` or `y < 4`), with `t = (M_prev * num) >> 12` from the
-//!   previous frame's maximum `q` (`M_prev = 0` after `reset`). The current
-//!   frame's maximum is kept with one comparator and register and becomes
-//!   `M_prev` at the frame's last centre.
+//!   (`x < 4` or `y < 4`), with `t = (M_prev * num) >> 12` from the previous
+//!   frame's maximum `q` (0 after `reset`), which one comparator and register
+//!   keep and hand on at the frame's last centre.
 //! - Zero propagation: each gradient column (three pairs, 9-bit two's
 //!   complement) is passed on after the NC flags of the centres using it are
 //!   known, replaced by zeros when `NC(left) & NC(here)` (paper mode) or
@@ -15,19 +14,17 @@
 //!   NC flags of one (paper) or two (exact) later columns, so the stage holds
 //!   that many columns; at the end of each row the columns it still holds are
 //!   flushed on the next clocks (their right neighbours lie outside the
-//!   centre domain, so they are NC), in the slots of the next row's first two
-//!   pixels, which start no column of any centre. Nothing waits for the next
-//!   row or frame.
+//!   centre domain: NC), in the slots of the next row's first two pixels,
+//!   which start no column of any centre: nothing waits for the next row.
 //! - Widths (unsigned): `|Ix|` 8 bits, column sums 10, `a'`, `c'` 12, `q`
 //!   and `t` 23 (`num` 12, the `>> 12` is wiring), pruned count 20.
 //! - Output: the column with its tag (its trigger, as from Gradient
 //!   Computation), `nc_out` (the NC flag of that slot's centre, for RPG) and
 //!   the frame statistics `stat_*`, set at each frame's last centre.
-//! - Latency: three register stages (column sums; `a'`, `c'` and `q`;
-//!   decision and output), so a column leaves 3 clocks after the arrival
-//!   that completes its decision: the column of trigger `x` leaves with the
-//!   arrival of `x+1` (paper) or `x+2` (exact), or in the flush after the
-//!   row's last pixel: [`latency`] clocks at one pixel per clock.
+//! - Latency: three register stages (column sums; `a'`, `c'`, `q`; decision
+//!   and output) after the arrival that completes a column's decision, that
+//!   of `x+1` (paper) or `x+2` (exact), or the flush after the row's last
+//!   pixel: [`latency`] clocks at one pixel per clock.
 
 use super::arith::Mul;
 use super::gradient::Grad;
@@ -52,16 +49,24 @@ pub type Q = Bits<Q_BITS>;
 #[rustfmt::skip]
 pub const PARTS: Parts = &[("s1_xy", Part::Control), ("s2_xy", Part::Control), ("mul_q", Part::Multiplier), ("mul_t", Part::Multiplier)];
 
+/// Non-corner detection and zero propagation (see the module doc).
 #[derive(LogicBlock)]
 pub struct Ncdzp {
+    /// The clock.
     pub clock: Signal<In, Clock>,
+    /// Synchronous reset, active high.
     pub reset: Signal<In, bool>,
+    /// The arriving gradient column: `Ix` of three rows.
     pub ix: [Signal<In, Grad>; 3],
+    /// The arriving gradient column: `Iy` of three rows.
     pub iy: [Signal<In, Grad>; 3],
+    /// The tag (valid, x, y) of the input slot.
     pub tag_in: Signal<In, Tag>,
     /// The column passed on, zeroed or not.
     pub ix_out: [Signal<Out, Grad>; 3],
+    /// The `Iy` of the column passed on, zeroed or not.
     pub iy_out: [Signal<Out, Grad>; 3],
+    /// The tag of the output slot.
     pub tag_out: Signal<Out, Tag>,
     /// The NC flag of the centre of `tag_out`'s slot.
     pub nc_out: Signal<Out, bool>,
@@ -241,16 +246,11 @@ impl Logic for Ncdzp {
     #[hdl_gen]
     fn update(&mut self) {
         dff_setup!(
+            self, clock, s1_tag, s1_sx, s1_sy, q2, s2_tag, t_r, flush, out_tag
+        );
+        dff_setup!(
             self,
             clock,
-            s1_tag,
-            s1_sx,
-            s1_sy,
-            q2,
-            s2_tag,
-            t_r,
-            flush,
-            out_tag,
             out_nc,
             m_cur,
             m_prev,

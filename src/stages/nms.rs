@@ -34,16 +34,26 @@ pub const PARTS: Parts = &[
     ("tap1_xy", Part::Control),
 ];
 
+/// Non-maximal suppression over a 3x3 window of scores.
 #[derive(LogicBlock)]
 pub struct Nms {
+    /// The clock.
     pub clock: Signal<In, Clock>,
+    /// Synchronous reset, active high.
     pub reset: Signal<In, bool>,
+    /// The score `S` of the input slot's centre.
     pub score: Signal<In, Score>,
+    /// The tag (valid, x, y) of the input slot.
     pub tag_in: Signal<In, Tag>,
+    /// A corner event, registered.
     pub corner_valid: Signal<Out, bool>,
+    /// Its column.
     pub corner_x: Signal<Out, Coord>,
+    /// Its row.
     pub corner_y: Signal<Out, Coord>,
+    /// Its score.
     pub corner_score: Signal<Out, Score>,
+    /// The tag of the output slot.
     pub tag_out: Signal<Out, Tag>,
     rows: [RAM<Score, ADDR_BITS>; 2],
     score_d: DFF<Score>,

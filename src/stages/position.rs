@@ -16,9 +16,12 @@ use rust_hdl::prelude::*;
 /// The sub-blocks that are not plain data path (see [`Part`]).
 pub const PARTS: Parts = &[("tag_join", Part::Control)];
 
+/// The raster position of each valid pixel, as a tag.
 #[derive(LogicBlock)]
 pub struct PositionCounter {
+    /// The clock.
     pub clock: Signal<In, Clock>,
+    /// Synchronous reset, active high.
     pub reset: Signal<In, bool>,
     /// A pixel is on the input in this clock.
     pub valid: Signal<In, bool>,

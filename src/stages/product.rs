@@ -31,16 +31,26 @@ pub const PARTS: Parts = &[
     ("tags", Part::Control),
 ];
 
+/// Product of Gradients: nine multipliers, three rows per clock.
 #[derive(LogicBlock, Default)]
 pub struct Product {
+    /// The clock.
     pub clock: Signal<In, Clock>,
+    /// Synchronous reset, active high.
     pub reset: Signal<In, bool>,
+    /// `Ix` of three rows.
     pub ix: [Signal<In, Grad>; 3],
+    /// `Iy` of three rows.
     pub iy: [Signal<In, Grad>; 3],
+    /// The tag (valid, x, y) of the input slot.
     pub tag_in: Signal<In, Tag>,
+    /// `Ix^2` of three rows.
     pub xx: [Signal<Out, Square>; 3],
+    /// `Iy^2` of three rows.
     pub yy: [Signal<Out, Square>; 3],
+    /// `Ix*Iy` of three rows.
     pub xy: [Signal<Out, Cross>; 3],
+    /// The tag of the output slot.
     pub tag_out: Signal<Out, Tag>,
     mul_xx: [Mul<GRAD_BITS, GRAD_BITS, SQ_BITS, 0>; 3],
     mul_yy: [Mul<GRAD_BITS, GRAD_BITS, SQ_BITS, 0>; 3],

@@ -11,12 +11,16 @@
 
 use rust_hdl::prelude::*;
 
+/// A flip-flop with a synchronous clear (see the module doc).
 #[derive(Clone, Debug, LogicBlock)]
 pub struct ClearDff<T: Synth> {
+    /// Data, loaded at the rising edge.
     pub d: Signal<In, T>,
     /// Synchronous, active high: `q` becomes `T::default()` (zero).
     pub clear: Signal<In, bool>,
+    /// The registered value.
     pub q: Signal<Out, T>,
+    /// The clock.
     pub clock: Signal<In, Clock>,
 }
 

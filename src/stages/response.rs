@@ -44,10 +44,15 @@ pub const PARTS: Parts = &[
 /// and then `0 < R < 2^32`: no 34-bit signal is needed.
 #[derive(LogicBlock, Default)]
 pub struct Threshold {
+    /// `a*c`, unsigned.
     pub ac: Signal<In, Bits<PROD_BITS>>,
+    /// `b*b`, unsigned.
     pub bb: Signal<In, Bits<PROD_BITS>>,
+    /// `(a+c)^2 >> 4`, unsigned.
     pub kk: Signal<In, Bits<KTERM_BITS>>,
+    /// The threshold `T`.
     pub threshold: Signal<In, Score>,
+    /// `S`: `R` where `R > T`, else 0.
     pub score: Signal<Out, Score>,
 }
 
@@ -73,18 +78,26 @@ impl Logic for Threshold {
     }
 }
 
+/// Corner Response and threshold.
 #[derive(LogicBlock)]
 pub struct Response {
+    /// The clock.
     pub clock: Signal<In, Clock>,
+    /// Synchronous reset, active high.
     pub reset: Signal<In, bool>,
+    /// Smoothed `a`.
     pub a: Signal<In, Ac>,
+    /// Smoothed `b`.
     pub b: Signal<In, B>,
+    /// Smoothed `c`.
     pub c: Signal<In, Ac>,
     /// The threshold `T`.
     pub threshold: Signal<In, Score>,
+    /// The tag (valid, x, y) of the input slot.
     pub tag_in: Signal<In, Tag>,
     /// `S` of the centre `(x-2, y-2)` of the trigger in `tag_out`.
     pub score: Signal<Out, Score>,
+    /// The tag of the output slot.
     pub tag_out: Signal<Out, Tag>,
     // Unsigned factors enter the signed multipliers zero-extended by a bit.
     mul_ac: Mul<{ AC_BITS + 1 }, { AC_BITS + 1 }, PROD_BITS, 0>,

@@ -19,16 +19,24 @@ pub const FLAG_DELAY: usize = product::LATENCY + smoothing::LATENCY;
 /// The sub-blocks that are not plain data path (see [`super::Part`]).
 pub const PARTS: Parts = &[];
 
+/// RPG: `a = b = c = 0` at NC centres (proposed architecture).
 #[derive(LogicBlock)]
 pub struct Rpg {
+    /// The clock.
     pub clock: Signal<In, Clock>,
     /// NC flag of the slot leaving NCDZP.
     pub nc_in: Signal<In, bool>,
+    /// Smoothed `a`.
     pub a_in: Signal<In, Ac>,
+    /// Smoothed `b`.
     pub b_in: Signal<In, B>,
+    /// Smoothed `c`.
     pub c_in: Signal<In, Ac>,
+    /// `a`, or 0 at an NC centre.
     pub a: Signal<Out, Ac>,
+    /// `b`, or 0 at an NC centre.
     pub b: Signal<Out, B>,
+    /// `c`, or 0 at an NC centre.
     pub c: Signal<Out, Ac>,
     nc: [DFF<bool>; FLAG_DELAY],
     zero_ac: Constant<Ac>,

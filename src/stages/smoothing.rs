@@ -36,17 +36,28 @@ pub const LATENCY: usize = 2;
 /// The sub-blocks that are not plain data path (see [`Part`]).
 pub const PARTS: Parts = &[("tags", Part::Control)];
 
+/// Gaussian Smoothing of the three products.
 #[derive(LogicBlock, Default)]
 pub struct Smoothing {
+    /// The clock.
     pub clock: Signal<In, Clock>,
+    /// Synchronous reset, active high.
     pub reset: Signal<In, bool>,
+    /// `Ix^2` of three rows.
     pub xx: [Signal<In, Square>; 3],
+    /// `Iy^2` of three rows.
     pub yy: [Signal<In, Square>; 3],
+    /// `Ix*Iy` of three rows.
     pub xy: [Signal<In, Cross>; 3],
+    /// The tag (valid, x, y) of the input slot.
     pub tag_in: Signal<In, Tag>,
+    /// Smoothed `Ix^2`.
     pub a: Signal<Out, Ac>,
+    /// Smoothed `Ix*Iy`.
     pub b: Signal<Out, B>,
+    /// Smoothed `Iy^2`.
     pub c: Signal<Out, Ac>,
+    /// The tag of the output slot.
     pub tag_out: Signal<Out, Tag>,
     /// The three 3x3 windows, `[row * 3 + col]`, oldest column first.
     xx_w: [DFF<Square>; 9],

@@ -34,6 +34,7 @@ pub fn untag(t: Tag) -> (bool, usize, usize) {
 /// `L` registers of tags: `taps[i]` is the input delayed by `i + 1` clocks.
 #[derive(LogicBlock)]
 pub struct TagPipe<const L: usize> {
+    /// The clock.
     pub clock: Signal<In, Clock>,
     /// Synchronous: clears every tag in flight.
     pub reset: Signal<In, bool>,
@@ -77,8 +78,11 @@ impl<const L: usize> Logic for TagPipe<L> {
 /// BigUint shifts of rust-hdl's `get_bits`).
 #[derive(LogicBlock, Default)]
 pub struct TagFields {
+    /// A tag.
     pub tag: Signal<In, Tag>,
+    /// Its column.
     pub x: Signal<Out, Coord>,
+    /// Its row.
     pub y: Signal<Out, Coord>,
 }
 
@@ -104,9 +108,13 @@ impl Logic for TagFields {
 /// A tag from its fields (wiring).
 #[derive(LogicBlock, Default)]
 pub struct TagJoin {
+    /// The slot holds a pixel.
     pub valid: Signal<In, bool>,
+    /// Its column.
     pub x: Signal<In, Coord>,
+    /// Its row.
     pub y: Signal<In, Coord>,
+    /// The tag.
     pub tag: Signal<Out, Tag>,
 }
 

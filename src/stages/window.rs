@@ -35,9 +35,12 @@ pub const PARTS: Parts = &[
     ("tap0_xy", Part::Control),
 ];
 
+/// Row buffers and the 5x3 pixel window.
 #[derive(LogicBlock)]
 pub struct RowWindow {
+    /// The clock.
     pub clock: Signal<In, Clock>,
+    /// Synchronous reset, active high.
     pub reset: Signal<In, bool>,
     /// The incoming pixel.
     pub pixel: Signal<In, Pixel>,

@@ -146,20 +146,30 @@ impl Design {
 /// Inputs of a top level for one clock (see [`conventional`] for the ports).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct StreamIn {
+    /// Gray pixel.
     pub pixel: u8,
+    /// `pixel` is valid.
     pub pixel_valid: bool,
+    /// With the first pixel of a frame.
     pub sof: bool,
+    /// Synchronous reset, active high.
     pub reset: bool,
+    /// The threshold `T`.
     pub threshold: u32,
 }
 
 /// Outputs of a top level after one clock edge.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct StreamOut {
+    /// A corner event.
     pub corner_valid: bool,
+    /// Its column.
     pub corner_x: usize,
+    /// Its row.
     pub corner_y: usize,
+    /// Its score.
     pub corner_score: u32,
+    /// One-clock pulse after a frame's last decision.
     pub frame_done: bool,
 }
 

@@ -51,21 +51,36 @@ pub const STAGES: super::Stages = &[
     member("done", "control", &[]),
 ];
 
+/// The proposed detector, in paper or exact mode (see the module doc).
 #[derive(LogicBlock)]
 pub struct HarrisProposed {
+    /// The clock.
     pub clock: Signal<In, Clock>,
+    /// Synchronous reset, active high.
     pub reset: Signal<In, bool>,
+    /// Gray pixel, raster order.
     pub pixel: Signal<In, Pixel>,
+    /// `pixel` is valid (may be low on any clock).
     pub pixel_valid: Signal<In, bool>,
+    /// With the first pixel of a frame; resynchronises the position.
     pub sof: Signal<In, bool>,
+    /// The threshold `T`, sampled each clock.
     pub threshold: Signal<In, Score>,
+    /// A corner event, in raster order.
     pub corner_valid: Signal<Out, bool>,
+    /// Its column.
     pub corner_x: Signal<Out, Coord>,
+    /// Its row.
     pub corner_y: Signal<Out, Coord>,
+    /// Its score `S`.
     pub corner_score: Signal<Out, Score>,
+    /// One-clock pulse after the frame's last decision.
     pub frame_done: Signal<Out, bool>,
+    /// NC centres of the last finished frame.
     pub stat_pruned: Signal<Out, Bits<COUNT_BITS>>,
+    /// Maximum `q` of the last finished frame.
     pub stat_frame_max: Signal<Out, Q>,
+    /// The `t` that frame used.
     pub stat_prune_threshold: Signal<Out, PruneT>,
     position: PositionCounter,
     window: RowWindow,
