@@ -30,10 +30,12 @@ pub struct BenchResult {
 
 /// The bundled camera image resized to `width x height` (triangle filter).
 pub fn bench_image(width: usize, height: usize) -> Result<Image> {
-    let src = image::load_from_memory(include_bytes!("../fixtures/camera-160x120.png"))?.to_luma8();
-    let src = Image::new(src.width() as usize, src.height() as usize, src.into_raw())
-        .map_err(anyhow::Error::msg)?;
-    crate::io::resize(&src, width, height)
+    crate::io::resize(&camera()?, width, height)
+}
+
+/// The bundled camera fixture (160 x 120, 8-bit gray).
+pub fn camera() -> Result<image::GrayImage> {
+    Ok(image::load_from_memory(include_bytes!("../fixtures/camera-160x120.png"))?.to_luma8())
 }
 
 /// Frames a run uses unless told.

@@ -14,7 +14,6 @@ use crate::design::{Arch, Design, Fraction, Pruning};
 use crate::engine::{self, Engine};
 use crate::model::{self, Corner, Image};
 use anyhow::{Context, Result, bail};
-use image::imageops::FilterType;
 use serde::Serialize;
 use std::path::Path;
 
@@ -210,9 +209,24 @@ fn find_image(dir: &Path, n: usize) -> Result<std::path::PathBuf> {
     bail!("{}: no img{n} (.png, .ppm, .pgm, .jpg)", dir.display())
 }
 
+/// The largest match tolerance: matching is quadratic in it, and beyond a
+/// few pixels any detector repeats.
+pub const MAX_EPSILON: f64 = 16.0;
+
+/// A set is named by its folder's plain name (letters, digits, `-`, `_`),
+/// which also names its report files.
+pub fn check_set_name(name: &str) -> Result<()> {
+    let plain = |c: char| c.is_ascii_alphanumeric() || c == '-' || c == '_';
+    if name.is_empty() || !name.chars().all(plain) {
+        bail!("set '{name}' is not a plain name (letters, digits, - and _: a folder of --dataset)");
+    }
+    Ok(())
+}
+
 /// Loads one set, converted to gray and resized to `size` (`None`: native)
 /// with `image`'s triangle (bilinear) filter.
 pub fn load_set(root: &Path, name: &str, size: Option<(usize, usize)>) -> Result<Set> {
+    check_set_name(name)?;
     let dir = root.join(name);
     if !dir.is_dir() {
         bail!("{}: no such set folder", dir.display());
@@ -221,20 +235,13 @@ pub fn load_set(root: &Path, name: &str, size: Option<(usize, usize)>) -> Result
     let mut orig = Vec::new();
     for n in 1..=6 {
         let path = find_image(&dir, n)?;
-        let gray = image::open(&path)
-            .map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?
-            .to_luma8();
-        orig.push((gray.width() as usize, gray.height() as usize));
-        let (w, h) = size.unwrap_or((gray.width() as usize, gray.height() as usize));
-        let resized = if (w, h) == (gray.width() as usize, gray.height() as usize) {
-            gray
-        } else {
-            image::imageops::resize(&gray, w as u32, h as u32, FilterType::Triangle)
-        };
-        images.push(
-            Image::new(w, h, resized.into_raw())
-                .map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?,
-        );
+        let source = crate::io::load_source(&path)?;
+        let native = (source.width() as usize, source.height() as usize);
+        orig.push(native);
+        let (w, h) = size.unwrap_or(native);
+        crate::params::check_frame_size(w, h)
+            .map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?;
+        images.push(crate::io::resize(&source, w, h)?);
     }
     let mut homographies = Vec::new();
     for n in 2..=6 {

@@ -53,6 +53,11 @@ fn main() -> ExitCode {
             print!("{e}");
             return ExitCode::SUCCESS;
         }
+        Err(e) if e.kind() == clap::error::ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
+            // No command: the usage, as clap formats it.
+            let _ = e.print();
+            return ExitCode::from(2);
+        }
         Err(e) => {
             eprintln!("harris-hdl: {}", one_line(&e).trim_start_matches("error: "));
             return ExitCode::from(2);

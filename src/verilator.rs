@@ -50,36 +50,122 @@ pub fn build_flavour(design: &Design, flavour: Flavour) -> Result<PathBuf> {
     let verilog = export::verilog::verilog(design);
     let mut h = std::collections::hash_map::DefaultHasher::new();
     (&verilog, HARNESS, &version.stdout, flavour).hash(&mut h);
-    let dir = cache_root().join(format!("{top}-{width}x{height}-{:016x}", h.finish()));
-    let binary = dir.join("obj").join("sim");
-    if binary.exists() {
-        return Ok(binary);
+    let name = format!("{top}-{width}x{height}-{:016x}", h.finish());
+    let dir = cached(&name, &["obj/sim"], |dir| {
+        // The export's time scale, so that a VCD's times are in picoseconds.
+        std::fs::write(
+            dir.join(format!("{top}.v")),
+            format!("`timescale 1ns/1ps\n{verilog}"),
+        )?;
+        std::fs::write(dir.join("harness.cpp"), HARNESS)?;
+        let (cov_flag, cov_define): (&[&str], &str) = match flavour {
+            Flavour::Plain => (&[], ""),
+            Flavour::Coverage => (&["--coverage-toggle"], " -DCOVERAGE"),
+            Flavour::CoverageTrace => (&["--coverage-toggle", "--trace"], " -DCOVERAGE -DTRACE"),
+        };
+        let out = harness_build(dir, design, &format!("-O2{cov_define}"))
+            .args(cov_flag)
+            .arg(format!("{top}.v"))
+            .arg("harness.cpp")
+            .output()
+            .context("cannot run verilator")?;
+        if !out.status.success() || !dir.join("obj/sim").exists() {
+            bail!(
+                "verilator could not build {top}: {}",
+                first_error(&out.stderr)
+            );
+        }
+        Ok(())
+    })?;
+    Ok(dir.join("obj").join("sim"))
+}
+
+/// The cache entry `name` under [`cache_root`], built by `build` into an
+/// empty folder when it is missing or incomplete. An entry is complete once
+/// its stamp, written last, records the size and hash of each of `files`
+/// and they still match; it is built in a private folder under a lock and
+/// moved into place whole, so concurrent runs never see half an entry and
+/// never write over a simulator that another run executes.
+pub(crate) fn cached(
+    name: &str,
+    files: &[&str],
+    build: impl FnOnce(&Path) -> Result<()>,
+) -> Result<PathBuf> {
+    cached_in(&cache_root(), name, files, build)
+}
+
+fn cached_in(
+    root: &Path,
+    name: &str,
+    files: &[&str],
+    build: impl FnOnce(&Path) -> Result<()>,
+) -> Result<PathBuf> {
+    let dir = root.join(name);
+    if complete(&dir, files) {
+        return Ok(dir);
     }
-    std::fs::create_dir_all(&dir).with_context(|| format!("cannot create {}", dir.display()))?;
-    // The export's time scale, so that a VCD's times are in picoseconds.
-    std::fs::write(
-        dir.join(format!("{top}.v")),
-        format!("`timescale 1ns/1ps\n{verilog}"),
-    )?;
-    std::fs::write(dir.join("harness.cpp"), HARNESS)?;
-    let (cov_flag, cov_define): (&[&str], &str) = match flavour {
-        Flavour::Plain => (&[], ""),
-        Flavour::Coverage => (&["--coverage-toggle"], " -DCOVERAGE"),
-        Flavour::CoverageTrace => (&["--coverage-toggle", "--trace"], " -DCOVERAGE -DTRACE"),
+    std::fs::create_dir_all(root).with_context(|| format!("cannot create {}", root.display()))?;
+    let lock_path = root.join(format!(".{name}.lock"));
+    let lock = std::fs::File::create(&lock_path)
+        .with_context(|| format!("cannot create {}", lock_path.display()))?;
+    lock.lock()
+        .with_context(|| format!("cannot lock {}", lock_path.display()))?;
+    if complete(&dir, files) {
+        return Ok(dir);
+    }
+    let work = Scratch(root.join(format!(".{name}.build{}", std::process::id())));
+    let _ = std::fs::remove_dir_all(&work.0);
+    std::fs::create_dir_all(&work.0)
+        .with_context(|| format!("cannot create {}", work.0.display()))?;
+    build(&work.0)?;
+    let mut stamp = String::new();
+    for f in files {
+        let (size, hash) = fingerprint(&work.0.join(f))
+            .with_context(|| format!("the build of {name} made no {f}"))?;
+        stamp += &format!("{f} {size} {hash:016x}\n");
+    }
+    std::fs::write(work.0.join(STAMP), stamp)?;
+    if std::fs::symlink_metadata(&dir).is_ok() {
+        let old = Scratch(root.join(format!(".{name}.old{}", std::process::id())));
+        std::fs::rename(&dir, &old.0)
+            .with_context(|| format!("cannot move {} aside", dir.display()))?;
+    }
+    std::fs::rename(&work.0, &dir).with_context(|| format!("cannot create {}", dir.display()))?;
+    Ok(dir)
+}
+
+/// The file a cache entry is complete with, written last.
+const STAMP: &str = "complete";
+
+/// A folder removed when dropped (or already moved away).
+struct Scratch(PathBuf);
+
+impl Drop for Scratch {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_dir_all(&self.0);
+    }
+}
+
+/// Whether the stamp of `dir` lists exactly `files` with their current size and hash.
+fn complete(dir: &Path, files: &[&str]) -> bool {
+    let Ok(stamp) = std::fs::read_to_string(dir.join(STAMP)) else {
+        return false;
     };
-    let out = harness_build(&dir, design, &format!("-O2{cov_define}"))
-        .args(cov_flag)
-        .arg(format!("{top}.v"))
-        .arg("harness.cpp")
-        .output()
-        .context("cannot run verilator")?;
-    if !out.status.success() || !binary.exists() {
-        bail!(
-            "verilator could not build {top}: {}",
-            first_error(&out.stderr)
-        );
-    }
-    Ok(binary)
+    let lines: Vec<&str> = stamp.lines().collect();
+    lines.len() == files.len()
+        && files.iter().zip(&lines).all(|(f, line)| {
+            fingerprint(&dir.join(f))
+                .is_ok_and(|(size, hash)| *line == format!("{f} {size} {hash:016x}"))
+        })
+}
+
+/// A file's size and 64-bit FNV-1a hash.
+fn fingerprint(path: &Path) -> Result<(u64, u64)> {
+    let bytes = std::fs::read(path)?;
+    let hash = bytes.iter().fold(0xcbf2_9ce4_8422_2325u64, |h, &b| {
+        (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3)
+    });
+    Ok((bytes.len() as u64, hash))
 }
 
 /// A `verilator` command that builds `obj/sim` in `dir` around
@@ -143,8 +229,8 @@ pub struct Output {
 /// Runs `inputs` (one per clock, constant threshold `t`) through the
 /// Verilator model of `design` and drains it.
 pub fn run(binary: &Path, design: &Design, inputs: &[StreamIn], t: u32) -> Result<Output> {
-    let dir = tempfile_dir()?;
-    let stim = dir.join("stimulus.hex");
+    let dir = run_dir()?;
+    let stim = dir.0.join("stimulus.hex");
     std::fs::write(&stim, stimulus_hex(inputs))?;
     let out = Command::new(binary)
         .arg(&stim)
@@ -152,12 +238,8 @@ pub fn run(binary: &Path, design: &Design, inputs: &[StreamIn], t: u32) -> Resul
         .arg(design.drain_clocks().to_string())
         .output()
         .with_context(|| format!("cannot run {}", binary.display()))?;
-    let _ = std::fs::remove_dir_all(&dir);
     if !out.status.success() {
-        bail!(
-            "the Verilator model failed: {}",
-            String::from_utf8_lossy(&out.stderr).trim()
-        );
+        bail!("{}", failure(binary, &out));
     }
     parse_events(&String::from_utf8_lossy(&out.stdout), design)
 }
@@ -182,9 +264,9 @@ pub fn run_coverage(
     t: u32,
     extra: &[std::ffi::OsString],
 ) -> Result<Coverage> {
-    let dir = tempfile_dir()?;
-    let stim = dir.join("stimulus.hex");
-    let cov = dir.join("coverage.dat");
+    let dir = run_dir()?;
+    let stim = dir.0.join("stimulus.hex");
+    let cov = dir.0.join("coverage.dat");
     let inputs = crate::sim::frame_inputs(frames, t, || false);
     std::fs::write(&stim, stimulus_hex(&inputs))?;
     let out = Command::new(binary)
@@ -196,12 +278,8 @@ pub fn run_coverage(
         .output()
         .with_context(|| format!("cannot run {}", binary.display()))?;
     let text = std::fs::read_to_string(&cov).unwrap_or_default();
-    let _ = std::fs::remove_dir_all(&dir);
     if !out.status.success() || text.is_empty() {
-        bail!(
-            "the Verilator model failed: {}",
-            String::from_utf8_lossy(&out.stderr).trim()
-        );
+        bail!("{}", failure(binary, &out));
     }
     let stdout = String::from_utf8_lossy(&out.stdout);
     let measured = stdout
@@ -219,7 +297,18 @@ pub fn run_coverage(
     })
 }
 
-fn tempfile_dir() -> Result<PathBuf> {
+/// What went wrong in a simulator run: its error output, else its exit.
+fn failure(binary: &Path, out: &std::process::Output) -> String {
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    let why = match stderr.trim() {
+        "" => out.status.to_string(),
+        s => s.lines().next().unwrap_or(s).to_string(),
+    };
+    format!("the Verilator model {} failed: {why}", binary.display())
+}
+
+/// A private folder for one simulator run, removed afterwards, whatever happens.
+fn run_dir() -> Result<Scratch> {
     let dir = std::env::temp_dir().join(format!(
         "harris-hdl-run-{}-{:?}",
         std::process::id(),
@@ -229,7 +318,7 @@ fn tempfile_dir() -> Result<PathBuf> {
             .as_nanos()
     ));
     std::fs::create_dir_all(&dir).with_context(|| format!("cannot create {}", dir.display()))?;
-    Ok(dir)
+    Ok(Scratch(dir))
 }
 
 fn parse_events(text: &str, design: &Design) -> Result<Output> {
@@ -279,4 +368,65 @@ fn parse_events(text: &str, design: &Design) -> Result<Output> {
         clocks,
         seconds,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::cell::Cell;
+
+    /// Builds entry `e` of `root` with files `a` and `obj/b`; says whether
+    /// it had to build.
+    fn build_or_find(root: &Path) -> bool {
+        let built = Cell::new(false);
+        let dir = cached_in(root, "e", &["a", "obj/b"], |d| {
+            built.set(true);
+            std::fs::write(d.join("a"), b"first file")?;
+            std::fs::create_dir(d.join("obj"))?;
+            std::fs::write(d.join("obj/b"), b"second")?;
+            Ok(())
+        })
+        .unwrap();
+        assert_eq!(std::fs::read(dir.join("a")).unwrap(), b"first file");
+        assert_eq!(std::fs::read(dir.join("obj/b")).unwrap(), b"second");
+        built.get()
+    }
+
+    #[test]
+    fn an_entry_cut_at_any_point_is_rebuilt() {
+        let root = tempfile::tempdir().unwrap();
+        let e = root.path().join("e");
+        assert!(build_or_find(root.path()));
+        assert!(!build_or_find(root.path()), "a complete entry is kept");
+        let cuts: [&dyn Fn(); 8] = [
+            &|| std::fs::remove_file(e.join(STAMP)).unwrap(),
+            &|| std::fs::write(e.join(STAMP), "").unwrap(),
+            &|| {
+                let stamp = std::fs::read_to_string(e.join(STAMP)).unwrap();
+                std::fs::write(e.join(STAMP), stamp.lines().next().unwrap()).unwrap()
+            },
+            &|| std::fs::write(e.join("a"), b"first").unwrap(),
+            &|| std::fs::write(e.join("a"), b"").unwrap(),
+            &|| std::fs::write(e.join("a"), b"first fil3").unwrap(),
+            &|| std::fs::remove_file(e.join("obj/b")).unwrap(),
+            &|| std::fs::remove_dir_all(e.join("obj")).unwrap(),
+        ];
+        for (i, cut) in cuts.iter().enumerate() {
+            cut();
+            assert!(build_or_find(root.path()), "cut {i} is rebuilt");
+            assert!(!build_or_find(root.path()), "cut {i}: then kept");
+        }
+        // A failed build leaves the old entry's place and no scratch folder.
+        std::fs::remove_file(e.join(STAMP)).unwrap();
+        let failed = cached_in(root.path(), "e", &["a"], |_| bail!("no compiler"));
+        assert!(failed.is_err());
+        let names: Vec<String> = std::fs::read_dir(root.path())
+            .unwrap()
+            .map(|d| d.unwrap().file_name().to_string_lossy().into_owned())
+            .collect();
+        assert!(
+            names.iter().all(|n| n == "e" || n.ends_with(".lock")),
+            "{names:?}"
+        );
+    }
 }

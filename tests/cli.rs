@@ -135,7 +135,7 @@ fn human_summary_and_overlay() {
     std::fs::copy(fixture("square.png"), &input).unwrap();
     let inp = input.display().to_string();
     let same = harris(&["detect", &inp, "--overlay", &inp, "--force"]);
-    assert_clean_failure(&same, "input image");
+    assert_clean_failure(&same, "would replace the input");
     assert_eq!(
         std::fs::read(&input).unwrap(),
         std::fs::read(fixture("square.png")).unwrap()

@@ -69,9 +69,12 @@ fn export_noise(arch: Arch, dir: &Path, gaps: &str) {
 
 #[test]
 fn icarus_runs_every_exported_testbench_to_pass() {
+    // All three tops share one folder: each keeps its own data files.
+    let dir = tempfile::tempdir().unwrap();
     for arch in Arch::ALL {
-        let dir = tempfile::tempdir().unwrap();
         export_noise(arch, dir.path(), "0.3");
+    }
+    for arch in Arch::ALL {
         let top = arch.module_name();
         let log = run_ok(
             tool("iverilog")
@@ -83,8 +86,11 @@ fn icarus_runs_every_exported_testbench_to_pass() {
         assert!(!log.contains("warning"), "{arch:?}: iverilog -Wall: {log}");
         let out = run_ok(tool("vvp").current_dir(dir.path()).args(["-n", "tb.vvp"]));
         assert!(out.contains("PASS: "), "{arch:?}: {out}");
+    }
+    for arch in Arch::ALL {
         // The testbench can fail: one wrong expected score is caught.
-        let expected = dir.path().join("expected.hex");
+        let top = arch.module_name();
+        let expected = dir.path().join(format!("expected_{top}.hex"));
         let text = std::fs::read_to_string(&expected).unwrap();
         let mut lines: Vec<String> = text.lines().map(String::from).collect();
         let corner = lines
@@ -95,6 +101,13 @@ fn icarus_runs_every_exported_testbench_to_pass() {
         corner.pop();
         corner.push(flipped);
         std::fs::write(&expected, lines.join("\n") + "\n").unwrap();
+        run_ok(
+            tool("iverilog")
+                .current_dir(dir.path())
+                .args(["-o", "tb.vvp"])
+                .arg(format!("tb_{top}.v"))
+                .arg(format!("{top}.v")),
+        );
         let out = run_ok(tool("vvp").current_dir(dir.path()).args(["-n", "tb.vvp"]));
         assert!(
             out.contains("FAIL") && !out.contains("PASS"),

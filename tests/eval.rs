@@ -108,6 +108,20 @@ fn harris(args: &[&str]) -> std::process::Output {
         .unwrap()
 }
 
+/// `harris-hdl eval ARGS --json`, which must succeed: its object.
+fn eval_json(args: &[&str]) -> serde_json::Value {
+    let mut all = vec!["eval"];
+    all.extend_from_slice(args);
+    all.push("--json");
+    let out = harris(&all);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).unwrap()
+}
+
 fn write_set(dir: &std::path::Path, name: &str) {
     let d = dir.join(name);
     std::fs::create_dir_all(&d).unwrap();
@@ -122,38 +136,98 @@ fn write_set(dir: &std::path::Path, name: &str) {
     }
 }
 
+/// Image `n` of the squares set, `scale` times 64 x 32: two dark squares
+/// of side 10 at (8, 8) and (36, 8) on a bright ground, shifted right by
+/// [`SQUARE_SHIFTS`] `[n-1]`; `H1ton` claims the shift [`CLAIMED`] `[n-2]`.
+fn squares(scale: u32, n: usize) -> image::GrayImage {
+    let (a, b) = SQUARE_SHIFTS[n - 1];
+    image::GrayImage::from_fn(64 * scale, 32 * scale, |x, y| {
+        let inside = |left: u32| {
+            (left * scale..(left + 10) * scale).contains(&x) && (8 * scale..18 * scale).contains(&y)
+        };
+        image::Luma([if inside(8 + a) || inside(36 + b) {
+            30
+        } else {
+            220
+        }])
+    })
+}
+
+/// The true shifts of squares A and B in img1..img6.
+const SQUARE_SHIFTS: [(u32, u32); 6] = [(0, 0), (1, 1), (4, 4), (2, 2), (0, 0), (0, 4)];
+/// The shift each `H1ton` (n = 2..6) claims.
+const CLAIMED: [u32; 5] = [1, 1, 0, 0, 0];
+
+fn write_squares(dir: &std::path::Path, name: &str, scale: u32) {
+    let d = dir.join(name);
+    std::fs::create_dir_all(&d).unwrap();
+    for n in 1..=6 {
+        squares(scale, n)
+            .save(d.join(format!("img{n}.png")))
+            .unwrap();
+    }
+    for n in 2..=6 {
+        let shift = CLAIMED[n - 2] * scale;
+        std::fs::write(
+            d.join(format!("H1to{n}p")),
+            format!("1 0 {shift}\n0 1 0\n0 0 1\n"),
+        )
+        .unwrap();
+    }
+}
+
 #[test]
-fn eval_on_a_small_synthetic_set_and_bad_input() {
+fn eval_on_shifted_squares_worked_out_by_hand() {
+    // Each square has four corners, found at the same offsets from it
+    // wherever it is (the detector is shift-invariant away from the border),
+    // and every image has the same maximum R. Against img1's eight corners,
+    // mapped by the claimed shift, with epsilon = 2.5:
+    // img2: shifted 1, claimed 1: all 8 match, r = 1.
+    // img3: shifted 4, claimed 1: 3 px off, none match, r = 0.
+    // img4: shifted 2, claimed 0: 2 px off, all match, r = 1.
+    // img5: not shifted, claimed 0: r = 1.
+    // img6: A not shifted, B shifted 4, claimed 0: A's 4 match, r = 4/8.
+    let want_r = [1.0, 0.0, 1.0, 1.0, 0.5];
+    let dir = tempfile::tempdir().unwrap();
+    write_squares(dir.path(), "squares", 1);
+    // The same set drawn twice as large, resized back with --size: even
+    // shifts of the large images are whole-pixel shifts of the small ones.
+    write_squares(dir.path(), "large", 2);
+    let root = dir.path().display().to_string();
+    for (set, size) in [("squares", "native"), ("large", "64x32")] {
+        let v = eval_json(&[
+            "--dataset",
+            &root,
+            "--sets",
+            set,
+            "--size",
+            size,
+            "--relative-threshold",
+            "0.5",
+        ]);
+        let r = &v["results"][0];
+        assert_eq!(r["policy"], serde_json::json!({"Relative": 0.5}), "{set}");
+        for arch in 0..3 {
+            let pairs = r["repeatability"][arch].as_array().unwrap();
+            let got: Vec<f64> = pairs.iter().map(|p| p["r"].as_f64().unwrap()).collect();
+            assert_eq!(got, want_r, "{set}, architecture {arch}");
+            for p in pairs {
+                assert_eq!(
+                    (p["n1"].as_u64(), p["n_n"].as_u64()),
+                    (Some(8), Some(8)),
+                    "{set}"
+                );
+            }
+        }
+        assert_eq!(r["corners_img1"], serde_json::json!([8, 8, 8]), "{set}");
+    }
+}
+
+#[test]
+fn eval_bad_input() {
     let dir = tempfile::tempdir().unwrap();
     write_set(dir.path(), "toy");
     let root = dir.path().display().to_string();
-    let out = harris(&[
-        "eval",
-        "--dataset",
-        &root,
-        "--sets",
-        "toy",
-        "--size",
-        "native",
-        "--threshold",
-        "1000",
-        "--json",
-    ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-    let r = &v["results"][0];
-    // Six identical images under the identity: every pair repeats fully.
-    for a in 0..3 {
-        for pair in r["repeatability"][a].as_array().unwrap() {
-            assert_eq!(pair["r"], 1.0);
-        }
-    }
-    assert_eq!(r["delta_proposed"][0], 0.0);
-    assert!(r["corners_img1"][0].as_u64().unwrap() > 5);
     // Bad input: one line, the set named, non-zero exit.
     let fail = |args: &[&str], needle: &str| {
         let out = harris(args);
@@ -222,34 +296,49 @@ fn eval_on_a_small_synthetic_set_and_bad_input() {
 }
 
 #[test]
-fn eval_on_the_paper_sets_when_present() {
+fn eval_on_the_paper_sets() {
     let root =
         std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/data/oxford-affine");
-    if !root.join("ubc/H1to2p").exists() {
-        eprintln!("skipped: {} is not here", root.display());
-        return;
-    }
-    let out = harris(&[
-        "eval",
+    assert!(
+        root.join("ubc/H1to2p").exists(),
+        "the Oxford sets are missing: {} (see the README)",
+        root.display()
+    );
+    let v = eval_json(&[
         "--dataset",
         &root.display().to_string(),
         "--sets",
         "ubc",
         "--threshold",
         "1000000",
-        "--json",
     ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     let r = &v["results"][0];
-    // ubc's homographies are the identity; JPEG compression keeps most corners.
-    assert!(r["repeatability"][0][0]["r"].as_f64().unwrap() > 0.5);
-    let pruned = r["pruned_percent"].as_f64().unwrap();
-    assert!(pruned > 50.0 && pruned < 100.0);
+    // Regression values (ubc at 640 x 480, T = 1000000, the current design;
+    // tests/golden holds every set): a change here is a change of the
+    // detector or of the evaluation, to be explained in its commit.
+    let conventional = r["repeatability"][0].as_array().unwrap();
+    let counts: Vec<[u64; 3]> = conventional
+        .iter()
+        .map(|p| ["n1", "n_n", "repeated"].map(|k| p[k].as_u64().unwrap()))
+        .collect();
+    assert_eq!(
+        counts,
+        [
+            [1967, 1868, 1719],
+            [1967, 1780, 1565],
+            [1967, 1688, 1383],
+            [1967, 1676, 1154],
+            [1967, 1704, 916]
+        ]
+    );
+    // r = repeated / min(n1, n_n).
+    assert_eq!(conventional[0]["r"].as_f64().unwrap(), 1719.0 / 1868.0);
+    assert_eq!(r["corners_img1"], serde_json::json!([1968, 1894, 1966]));
+    // 259112 of the 636 x 476 centres pruned.
+    assert_eq!(
+        r["pruned_percent"].as_f64().unwrap(),
+        100.0 * 259_112.0 / (636.0 * 476.0)
+    );
 }
 
 #[test]
@@ -330,9 +419,24 @@ fn eval_report_with_power_columns() {
         .unwrap()
         .to_rgb8();
     assert_eq!(map.dimensions(), (40, 30));
-    let tinted = map.pixels().filter(|p| p[2] != p[0]).count() as f64;
-    let pruned = v["results"][0]["pruned_percent"].as_f64().unwrap() * 36.0 * 26.0 / 100.0;
-    assert_eq!(tinted, pruned.round());
+    let tinted: Vec<(usize, usize)> = map
+        .enumerate_pixels()
+        .filter(|(_, _, p)| p[2] != p[0])
+        .map(|(x, y, _)| (x as usize, y as usize))
+        .collect();
+    let img1 = harris_hdl::io::load_gray(&dir.path().join("toy/img1.png")).unwrap();
+    let frames = harris_hdl::model::proposed::detect_stream(
+        &[&img1, &img1],
+        1000,
+        harris_hdl::design::Mode::Paper,
+        harris_hdl::design::Fraction::default(),
+    );
+    let pruned: Vec<(usize, usize)> = (2..28)
+        .flat_map(|y| (2..38).map(move |x| (x, y)))
+        .filter(|&(x, y)| frames[1].nc.at(x, y))
+        .collect();
+    assert!(!pruned.is_empty());
+    assert_eq!(tinted, pruned);
     // A second run does not replace the report without --force.
     let before = std::fs::read(out_dir.join("power.png")).unwrap();
     let again = harris(&args);
@@ -342,7 +446,10 @@ fn eval_report_with_power_columns() {
         "{err}"
     );
     assert_eq!(std::fs::read(out_dir.join("power.png")).unwrap(), before);
+    // With --force it is replaced.
+    std::fs::write(out_dir.join("power.png"), b"stale").unwrap();
     let mut forced = args.to_vec();
     forced.push("--force");
     assert!(harris(&forced).status.success());
+    assert_eq!(std::fs::read(out_dir.join("power.png")).unwrap(), before);
 }

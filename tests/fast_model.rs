@@ -17,6 +17,7 @@ fn check(a: &Image, b: &Image, t: u32) {
         ] {
             let want = proposed::detect_stream(&[a, b, a], t, mode, f);
             let got = fast::detect_stream(&[a, b, a], t, mode, f);
+            assert_eq!(got.len(), want.len());
             for (g, w) in got.iter().zip(&want) {
                 assert_eq!(g.corners, w.corners, "{mode:?}");
                 assert_eq!(g.pruning, Some(w.pruning), "{mode:?}");
@@ -35,28 +36,8 @@ fn equal_on_every_fixture() {
 }
 
 fn image() -> impl Strategy<Value = Image> {
-    (7usize..40, 7usize..30, any::<u64>(), 0u8..3).prop_map(|(w, h, seed, kind)| {
-        let mut s = seed | 1;
-        let mut next = move || {
-            s ^= s << 13;
-            s ^= s >> 7;
-            s ^= s << 17;
-            s
-        };
-        let blocks: Vec<u8> = (0..64).map(|_| next() as u8).collect();
-        let mut pixels = Vec::with_capacity(w * h);
-        for y in 0..h {
-            for x in 0..w {
-                pixels.push(match kind {
-                    // Noise, blocky shapes (corners and plateaus), extremes.
-                    0 => next() as u8,
-                    1 => blocks[(x / 3 % 8) + 8 * (y / 3 % 8)],
-                    _ => [0, 255][(next() % 2) as usize],
-                });
-            }
-        }
-        Image::new(w, h, pixels).unwrap()
-    })
+    (7usize..100, 7usize..30, any::<u64>(), 0u8..4)
+        .prop_map(|(w, h, seed, kind)| common::random_image(w, h, seed, kind))
 }
 
 proptest! {

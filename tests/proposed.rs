@@ -294,13 +294,16 @@ fn zeros_really_reach_the_product_stage() {
         let f = &frames[1];
         let (ix, iy) = model::gradients(&img);
         // Expected zero columns on the Product stage's input in the second
-        // frame: the pruned ones and the ones whose gradients are all zero.
-        let mut predicted = 0;
+        // frame, by trigger position: the pruned ones and the ones whose
+        // gradients are all zero.
+        let mut predicted = std::collections::BTreeSet::new();
         for y in 4..img.height {
             for x in 2..img.width {
                 let real_zero =
                     (0..3).all(|k| ix.at(x - 1, y - 3 + k) == 0 && iy.at(x - 1, y - 3 + k) == 0);
-                predicted += usize::from(f.zeroed.at(x - 1, y - 2) || real_zero);
+                if f.zeroed.at(x - 1, y - 2) || real_zero {
+                    predicted.insert((x, y));
+                }
             }
         }
         let mut driver = Driver::new(top(&img, mode));
@@ -312,14 +315,16 @@ fn zeros_really_reach_the_product_stage() {
             },
             harris_hdl::top::latency(Some(mode)) + 1,
         ));
-        let (mut zero_slots, mut slots, mut second) = (0, 0, false);
+        let (mut zeros, mut slots, mut second) = (std::collections::BTreeSet::new(), 0, false);
         for inp in &inputs {
             driver.step(inp);
             let (valid, x, y) = untag(driver.uut().product_tag());
             // Second frame, centre rows 2 ..= H-3 (trigger rows 4 ..).
             if valid && second && y >= 4 {
                 slots += 1;
-                zero_slots += usize::from(driver.uut().product_inputs_zero());
+                if driver.uut().product_inputs_zero() {
+                    zeros.insert((x, y));
+                }
             }
             second |= valid && (x, y) == (img.width - 1, img.height - 1);
         }
@@ -329,9 +334,10 @@ fn zeros_really_reach_the_product_stage() {
             "every column reaches the Product stage once"
         );
         assert_eq!(
-            zero_slots, predicted,
-            "{mode:?}: zero columns on the Product input"
+            zeros, predicted,
+            "{mode:?}: zero columns on the Product input, by position"
         );
+        let zero_slots = zeros.len();
         assert!(
             zero_slots > slots / 2,
             "{mode:?}: most columns are zeros ({zero_slots} of {slots})"

@@ -35,6 +35,9 @@ pub struct BenchArgs {
     /// Also write the benchmark image (the bundled camera, resized) as PNG.
     #[arg(long, value_name = "OUT.png")]
     pub save_image: Option<PathBuf>,
+    /// Replace the --save-image file if it exists.
+    #[arg(long)]
+    pub force: bool,
     #[command(flatten)]
     pub design: DesignArgs,
 }
@@ -42,6 +45,9 @@ pub struct BenchArgs {
 /// Runs and prints the benchmarks.
 pub fn run(args: &BenchArgs) -> Result<()> {
     let (w, h) = args.size;
+    if let Some(out) = &args.save_image {
+        io::Outputs::new([]).check("--save-image", out, args.force)?;
+    }
     let img = harris_hdl::bench::bench_image(w, h)?;
     if let Some(out) = &args.save_image {
         let png = image::GrayImage::from_raw(w as u32, h as u32, img.pixels.clone()).expect("size");
@@ -50,7 +56,7 @@ pub fn run(args: &BenchArgs) -> Result<()> {
             &mut std::io::Cursor::new(&mut bytes),
             image::ImageFormat::Png,
         )?;
-        io::write_new(out, &bytes, true)?;
+        io::write_new(out, &bytes, args.force)?;
     }
     let frames = args
         .frames

@@ -1,7 +1,7 @@
 //! `harris-hdl detect`: the corners of one image on one engine.
 
 use super::DesignArgs;
-use anyhow::{Result, bail};
+use anyhow::Result;
 use harris_hdl::design::{Arch, Pruning};
 use harris_hdl::engine::{self, Engine};
 use harris_hdl::io;
@@ -67,16 +67,9 @@ struct PruningReport {
 
 /// Detects the corners of one image and prints them.
 pub fn run(args: &DetectArgs) -> Result<()> {
+    let mut outputs = io::Outputs::new([args.image.as_path()]);
     if let Some(out) = &args.overlay {
-        if out.exists() && out.canonicalize().ok() == args.image.canonicalize().ok() {
-            bail!("--overlay {} would replace the input image", out.display());
-        }
-        if out.exists() && !args.force {
-            bail!(
-                "{} exists already; pass --force to replace it",
-                out.display()
-            );
-        }
+        outputs.check("--overlay", out, args.force)?;
     }
     let img = io::load_gray(&args.image)?;
     let design = args.design.design(args.arch, img.width, img.height)?;

@@ -12,7 +12,7 @@ pub struct EvalArgs {
     /// Folder with one subfolder per set (img1..img6, H1to2p..H1to6p).
     #[arg(long, value_name = "DIR")]
     pub dataset: PathBuf,
-    /// Sets to evaluate, comma-separated.
+    /// Sets to evaluate, comma-separated folder names (a repeated one counts once).
     #[arg(long, default_value = "bikes,leuven,trees,ubc", value_delimiter = ',')]
     pub sets: Vec<String>,
     /// Size the images are resized to (triangle filter), WIDTHxHEIGHT or
@@ -26,7 +26,7 @@ pub struct EvalArgs {
     /// policies are reported (T = 1000000 and F = 0.01).
     #[arg(long, value_name = "F")]
     pub relative_threshold: Option<f64>,
-    /// Match tolerance in pixels.
+    /// Match tolerance in pixels (0 < epsilon <= 16).
     #[arg(long, default_value_t = 2.5)]
     pub epsilon: f64,
     /// Print exactly one JSON object on stdout.
@@ -68,8 +68,19 @@ pub fn run(args: &EvalArgs) -> Result<()> {
     {
         bail!("--relative-threshold {f} is not a fraction in 0 ..= 1");
     }
-    if args.epsilon.is_nan() || args.epsilon <= 0.0 {
-        bail!("--epsilon {} is not a positive distance", args.epsilon);
+    if !(args.epsilon > 0.0 && args.epsilon <= ev::MAX_EPSILON) {
+        bail!(
+            "--epsilon {} is not a distance in pixels, 0 < epsilon <= {}",
+            args.epsilon,
+            ev::MAX_EPSILON
+        );
+    }
+    let mut set_names: Vec<String> = Vec::new();
+    for name in &args.sets {
+        ev::check_set_name(name)?;
+        if !set_names.contains(name) {
+            set_names.push(name.clone());
+        }
     }
     let mut policies = Vec::new();
     if let Some(t) = args.threshold {
@@ -87,14 +98,8 @@ pub fn run(args: &EvalArgs) -> Result<()> {
         (None, _, Some(_)) => Some(harris_hdl::power::Level::Both),
         (None, _, None) => None,
     };
-    if let Some(dir) = &args.report
-        && dir.join("report.md").exists()
-        && !args.force
-    {
-        bail!(
-            "{} exists already; pass --force to replace it",
-            dir.join("report.md").display()
-        );
+    if let Some(dir) = &args.report {
+        harris_hdl::report::check(dir, &set_names, &policies, level.is_some(), args.force)?;
     }
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
     let power_steps = match level {
@@ -103,14 +108,14 @@ pub fn run(args: &EvalArgs) -> Result<()> {
         Some(_) => 3,
     };
     let bar = super::bar(
-        (args.sets.len() * (policies.len() + power_steps)) as u64,
+        (set_names.len() * (policies.len() + power_steps)) as u64,
         "eval {bar:30} {pos}/{len} {msg} [{elapsed}]",
     );
     let fraction = args.design.prune_fraction;
     let mut results = Vec::new();
     let mut sets = Vec::new();
     let mut power = Vec::new();
-    for name in &args.sets {
+    for name in &set_names {
         bar.set_message(name.clone());
         let set = ev::load_set(&args.dataset, name, size)
             .map_err(|e| anyhow::anyhow!("set {name}: {e:#}"))?;

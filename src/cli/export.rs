@@ -1,7 +1,7 @@
 //! `harris-hdl export`: the Verilog, the Quartus project and a testbench.
 
 use super::DesignArgs;
-use anyhow::{Result, bail};
+use anyhow::Result;
 use harris_hdl::design::Arch;
 use harris_hdl::{export, io};
 use std::path::PathBuf;
@@ -41,7 +41,7 @@ pub struct ExportArgs {
     /// Frames the testbench streams.
     #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u32).range(1..=16))]
     pub frames: u32,
-    /// Probability of an idle clock before each testbench pixel.
+    /// Probability of an idle clock before each testbench pixel (0 ..= 0.9).
     #[arg(long, default_value_t = 0.0)]
     pub gaps: f64,
     /// Replace files in the output folder that an export did not write.
@@ -54,12 +54,9 @@ pub struct ExportArgs {
 /// Writes the export and says where.
 pub fn run(args: &ExportArgs) -> Result<()> {
     let design = args.design.design(args.arch, args.width, args.height)?;
-    if !(0.0..1.0).contains(&args.gaps) {
-        bail!("--gaps {} is not a probability below 1", args.gaps);
-    }
     let source = match &args.image {
-        Some(path) => io::load_gray(path)?,
-        None => harris_hdl::bench::bench_image(160, 120)?,
+        Some(path) => io::load_source(path)?,
+        None => harris_hdl::bench::camera()?,
     };
     let img = io::resize(&source, args.width, args.height)?;
     let pins = match &args.pins {
@@ -88,6 +85,7 @@ pub fn run(args: &ExportArgs) -> Result<()> {
         frames: args.frames as usize,
         gaps: args.gaps,
         force: args.force,
+        inputs: args.image.iter().chain(&args.pins).cloned().collect(),
     })?;
     println!("{} exported to {}:", design.label(), out.display());
     for f in files {

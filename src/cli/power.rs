@@ -50,26 +50,17 @@ pub struct PowerArgs {
 /// Estimates and prints the power table.
 pub fn run(args: &PowerArgs) -> Result<()> {
     if let Some(v) = &args.vcd {
-        if v.exists() && !args.force {
-            bail!("{} exists already; pass --force to replace it", v.display());
-        }
-        let dir = v
-            .parent()
-            .filter(|d| !d.as_os_str().is_empty())
-            .unwrap_or(std::path::Path::new("."));
-        if !dir.is_dir() {
-            bail!("cannot write {}: no folder {}", v.display(), dir.display());
-        }
+        io::Outputs::new([args.image.as_path()]).check("--vcd", v, args.force)?;
     }
     if args.vcd.is_some() && (args.engine != PowerEngine::Verilator || args.level == Level::Gate) {
         bail!(
             "--vcd needs the RTL estimate on Verilator (--engine verilator, --level rtl or both)"
         );
     }
-    let mut img = io::load_gray(&args.image)?;
-    if let Some((w, h)) = args.size {
-        img = io::resize(&img, w, h)?;
-    }
+    let img = match args.size {
+        Some((w, h)) => io::resize(&io::load_source(&args.image)?, w, h)?,
+        None => io::load_gray(&args.image)?,
+    };
     let designs = args
         .design
         .designs(&super::archs(args.arch, args.all), img.width, img.height)?;

@@ -13,15 +13,28 @@ pub const DEVICE: &str = "5CGXFC7C7F23C8";
 /// The default pin map (`synth/pins.toml`).
 pub const DEFAULT_PINS: &str = include_str!("../../synth/pins.toml");
 
-/// The SDC file: the clock, its uncertainty, I/O delays of the stream ports.
-pub fn sdc(ports: &[Port], clock_mhz: f64) -> String {
+/// The SDC file: the clock and its uncertainty; on a board, the stream
+/// ports' I/O delays against a virtual clock of the same period (the clock
+/// of the logic outside the core). An evaluation project has no I/O paths,
+/// every port but the clock being a virtual pin, so it constrains none.
+pub fn sdc(ports: &[Port], clock_mhz: f64, evaluation: bool) -> String {
     let period = 1000.0 / clock_mhz;
     let io = period * 0.2;
     let mut s = format!(
         "# harris-hdl timing constraints: {clock_mhz} MHz.\n\
          create_clock -name clock -period {period:.3} [get_ports {{clock}}]\n\
-         derive_clock_uncertainty\n\
-         # Stream ports: 20 % of the period for the logic outside the core.\n"
+         derive_clock_uncertainty\n"
+    );
+    if evaluation {
+        s += "# Evaluation project: every port but the clock is a virtual pin, so only\n\
+              # register-to-register paths exist and no I/O delay applies.\n";
+        return s;
+    }
+    let _ = writeln!(
+        s,
+        "# Stream ports: timed against a virtual clock of the launching and\n\
+         # capturing logic outside the FPGA, 20 % of the period each.\n\
+         create_clock -name virt_clock -period {period:.3}"
     );
     for p in ports.iter().filter(|p| p.name != "clock") {
         let cmd = if p.input {
@@ -31,7 +44,7 @@ pub fn sdc(ports: &[Port], clock_mhz: f64) -> String {
         };
         let _ = writeln!(
             s,
-            "{cmd} -clock clock {io:.3} [get_ports {{{}{}}}]",
+            "{cmd} -clock virt_clock {io:.3} [get_ports {{{}{}}}]",
             p.name,
             if p.width > 1 { "[*]" } else { "" }
         );
@@ -61,6 +74,32 @@ impl PinMap {
         }
         let raw: Raw = toml::from_str(text)
             .map_err(|e| anyhow::anyhow!("{origin}: not a pin map: {}", e.message()))?;
+        let mut seen: BTreeMap<&str, &str> = BTreeMap::new();
+        for (port, pin) in &raw.pins {
+            if !is_pin_name(pin) {
+                bail!(
+                    "{origin}: pin '{}' of {port} is not a pin name (PIN_ and a row and a column, such as PIN_M9)",
+                    pin.escape_default()
+                );
+            }
+            if let Some(other) = seen.insert(pin, port) {
+                bail!("{origin}: {other} and {port} are both on {pin}");
+            }
+        }
+        for (what, standard) in raw
+            .io_standard
+            .iter()
+            .map(|s| ("io_standard", s))
+            .chain(raw.io_standards.iter().map(|(p, s)| (p.as_str(), s)))
+        {
+            let plain = |c: char| c.is_ascii_alphanumeric() || " .-_".contains(c);
+            if standard.is_empty() || !standard.chars().all(plain) {
+                bail!(
+                    "{origin}: I/O standard '{}' of {what} is not an I/O standard name (such as 3.3-V LVTTL)",
+                    standard.escape_default()
+                );
+            }
+        }
         Ok(Self {
             io_standard: raw.io_standard.unwrap_or_else(|| "3.3-V LVTTL".into()),
             pins: raw.pins,
@@ -105,6 +144,20 @@ impl PinMap {
     }
 }
 
+/// A Cyclone V package pin: `PIN_`, one or two row letters and a column
+/// number (`PIN_M9`, `PIN_AB22`).
+fn is_pin_name(pin: &str) -> bool {
+    let Some(rest) = pin.strip_prefix("PIN_") else {
+        return false;
+    };
+    let letters = rest.chars().take_while(char::is_ascii_uppercase).count();
+    let digits = &rest[letters..];
+    (1..=2).contains(&letters)
+        && (1..=3).contains(&digits.len())
+        && digits.chars().all(|c| c.is_ascii_digit())
+        && !digits.starts_with('0')
+}
+
 /// The files of a Quartus project.
 pub fn qpf(top: &str) -> String {
     format!("QUARTUS_VERSION = \"20.1\"\nPROJECT_REVISION = \"{top}\"\n")
@@ -125,6 +178,7 @@ pub fn qsf(top: &str, ports: &[Port], pins: &PinMap, evaluation: bool) -> String
          # (for example `harris-hdl power --vcd {top}.vcd`).\n\
          set_global_assignment -name POWER_USE_INPUT_FILES ON\n\
          set_global_assignment -name POWER_INPUT_FILE_NAME {top}.vcd -section_id {top}.vcd\n\
+         set_global_assignment -name POWER_INPUT_FILE_TYPE VCD -section_id {top}.vcd\n\
          set_instance_assignment -name POWER_READ_INPUT_FILE {top}.vcd -to {top}\n\
          set_global_assignment -name POWER_DEFAULT_INPUT_IO_TOGGLE_RATE \"12.5 %\"\n",
         mode = if evaluation {

@@ -64,8 +64,19 @@ pub fn model_events(design: &Design, frames: &[&Image], t: u32) -> Vec<Expected>
     out
 }
 
+/// The largest `gaps` of [`stream_inputs`]: on average at most nine idle
+/// clocks per pixel, so the stimulus stays within ten clocks per pixel.
+pub const MAX_GAPS: f64 = 0.9;
+
+/// The testbench's data files for top level `top`: stimulus and expected
+/// events, named per top so that several exports can share a folder.
+pub fn data_files(top: &str) -> (String, String) {
+    (format!("stimulus_{top}.hex"), format!("expected_{top}.hex"))
+}
+
 /// Clock inputs for a testbench or a Verilator run: two clocks of reset,
-/// then the frames, each pixel after idle clocks with probability `gaps`.
+/// then the frames, each pixel after idle clocks with probability `gaps`
+/// (`0 <= gaps <=` [`MAX_GAPS`]).
 pub fn stream_inputs(frames: &[&Image], t: u32, gaps: f64, seed: u64) -> Vec<StreamIn> {
     let mut inputs = vec![
         StreamIn {
@@ -114,8 +125,8 @@ pub fn testbench(
     };
     format!(
         r#"// Self-checking testbench for {top}, written by `harris-hdl export`.
-// Reads stimulus.hex (one line per clock: {{reset, sof, pixel_valid, pixel}})
-// and expected.hex (the model's events, see harris_hdl::export::expected_hex),
+// Reads {stim_file} (one line per clock: {{reset, sof, pixel_valid, pixel}})
+// and {exp_file} (the model's events, see harris_hdl::export::expected_hex),
 // drives the design at 10 ns per clock and compares every event in order.
 // Icarus: iverilog -o tb.vvp tb_{top}.v {top}.v && vvp tb.vvp
 `timescale 1ns/1ps
@@ -134,8 +145,8 @@ module tb_{top};
     );
 
     initial begin
-        $readmemh("stimulus.hex", stim);
-        $readmemh("expected.hex", expected);
+        $readmemh("{stim_file}", stim);
+        $readmemh("{exp_file}", expected);
         cycle = 0; e = 0; errors = 0; frames = 0;
         clock = 0; reset = 1; sof = 0; pixel_valid = 0; pixel = 0;
         threshold = 32'd{t};
@@ -189,6 +200,8 @@ module tb_{top};
 endmodule
 "#,
         drain = design.drain_clocks() + 4,
+        stim_file = data_files(top).0,
+        exp_file = data_files(top).1,
         conn = conn.join(",\n"),
     )
 }

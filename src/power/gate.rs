@@ -135,69 +135,65 @@ pub fn build(design: &Design) -> Result<(PathBuf, PathBuf)> {
         "gate-1",
     )
         .hash(&mut h);
-    let dir = crate::verilator::cache_root()
-        .join(format!("{top}-{width}x{height}-gate-{:016x}", h.finish()));
-    let binary = dir.join("obj").join("sim");
-    let json = dir.join("net.json");
-    if binary.exists() && json.exists() {
-        return Ok((binary, json));
-    }
-    std::fs::create_dir_all(&dir).with_context(|| format!("cannot create {}", dir.display()))?;
-    std::fs::write(dir.join("top.v"), &verilog)?;
-    // The stages: the top's direct children keep their own module.
-    let prefix = format!("module {top}$");
-    let stages: Vec<String> = verilog
-        .lines()
-        .filter_map(|l| l.strip_prefix(&prefix))
-        .filter_map(|l| l.split_once('(').map(|(m, _)| m))
-        .filter(|m| !m.contains('$'))
-        .map(|m| format!("{top}${m}"))
-        .collect();
-    let script = format!(
-        "read_verilog top.v; hierarchy -top {top}; setattr -mod -set keep_hierarchy 1 {}; \
-         synth_intel_alm -family cyclonev -top {top}; \
-         rename -hide w:* i:* %d o:* %d; rename -enumerate -pattern n_%; \
-         write_json net.json; write_verilog -noattr net.v",
-        stages.join(" ")
-    );
-    let out = Command::new("yosys")
-        .current_dir(&dir)
-        .args(["-q", "-p", &script])
-        .output()
-        .context("cannot run yosys")?;
-    if !out.status.success() {
-        let log = String::from_utf8_lossy(&out.stderr);
-        bail!(
-            "yosys failed on {top}: {}",
-            log.lines()
-                .find(|l| l.contains("ERROR"))
-                .unwrap_or("no message")
+    let name = format!("{top}-{width}x{height}-gate-{:016x}", h.finish());
+    let dir = crate::verilator::cached(&name, &["obj/sim", "net.json"], |dir| {
+        std::fs::write(dir.join("top.v"), &verilog)?;
+        // The stages: the top's direct children keep their own module.
+        let prefix = format!("module {top}$");
+        let stages: Vec<String> = verilog
+            .lines()
+            .filter_map(|l| l.strip_prefix(&prefix))
+            .filter_map(|l| l.split_once('(').map(|(m, _)| m))
+            .filter(|m| !m.contains('$'))
+            .map(|m| format!("{top}${m}"))
+            .collect();
+        let script = format!(
+            "read_verilog top.v; hierarchy -top {top}; setattr -mod -set keep_hierarchy 1 {}; \
+             synth_intel_alm -family cyclonev -top {top}; \
+             rename -hide w:* i:* %d o:* %d; rename -enumerate -pattern n_%; \
+             write_json net.json; write_verilog -noattr net.v",
+            stages.join(" ")
         );
-    }
-    std::fs::write(dir.join("m10k_sim.v"), M10K_MODEL)?;
-    std::fs::write(dir.join("harness.cpp"), HARNESS)?;
-    // Coverage of the netlist's nets, not of the cells' insides.
-    let mut vlt = String::from("`verilator_config\nlint_off\n");
-    for m in CELL_MODELS {
-        vlt += &format!("coverage_off -file \"{}\"\n", cells.join(m).display());
-    }
-    vlt += "coverage_off -file \"*m10k_sim.v\"\n";
-    std::fs::write(dir.join("cells.vlt"), vlt)?;
-    // -O1 keeps the C++ of the flat netlist quick to compile.
-    let out = crate::verilator::harness_build(&dir, design, "-O1 -DCOVERAGE")
-        .args(["-Wno-UNOPTFLAT", "-Wno-MULTIDRIVEN", "--coverage-toggle"])
-        .args(["cells.vlt", "net.v"])
-        .args(CELL_MODELS.map(|m| cells.join(m)))
-        .args(["m10k_sim.v", "harness.cpp"])
-        .output()
-        .context("cannot run verilator")?;
-    if !out.status.success() || !binary.exists() {
-        bail!(
-            "verilator could not build the netlist of {top}: {}",
-            crate::verilator::first_error(&out.stderr)
-        );
-    }
-    Ok((binary, json))
+        let out = Command::new("yosys")
+            .current_dir(dir)
+            .args(["-q", "-p", &script])
+            .output()
+            .context("cannot run yosys")?;
+        if !out.status.success() {
+            let log = String::from_utf8_lossy(&out.stderr);
+            bail!(
+                "yosys failed on {top}: {}",
+                log.lines()
+                    .find(|l| l.contains("ERROR"))
+                    .unwrap_or("no message")
+            );
+        }
+        std::fs::write(dir.join("m10k_sim.v"), M10K_MODEL)?;
+        std::fs::write(dir.join("harness.cpp"), HARNESS)?;
+        // Coverage of the netlist's nets, not of the cells' insides.
+        let mut vlt = String::from("`verilator_config\nlint_off\n");
+        for m in CELL_MODELS {
+            vlt += &format!("coverage_off -file \"{}\"\n", cells.join(m).display());
+        }
+        vlt += "coverage_off -file \"*m10k_sim.v\"\n";
+        std::fs::write(dir.join("cells.vlt"), vlt)?;
+        // -O1 keeps the C++ of the flat netlist quick to compile.
+        let out = crate::verilator::harness_build(dir, design, "-O1 -DCOVERAGE")
+            .args(["-Wno-UNOPTFLAT", "-Wno-MULTIDRIVEN", "--coverage-toggle"])
+            .args(["cells.vlt", "net.v"])
+            .args(CELL_MODELS.map(|m| cells.join(m)))
+            .args(["m10k_sim.v", "harness.cpp"])
+            .output()
+            .context("cannot run verilator")?;
+        if !out.status.success() || !dir.join("obj/sim").exists() {
+            bail!(
+                "verilator could not build the netlist of {top}: {}",
+                crate::verilator::first_error(&out.stderr)
+            );
+        }
+        Ok(())
+    })?;
+    Ok((dir.join("obj").join("sim"), dir.join("net.json")))
 }
 
 /// Runs `img` as two identical frames through the netlist of `arch`,

@@ -309,12 +309,17 @@ pub fn verilator_toggles(
         Flavour::Coverage
     };
     let binary = crate::verilator::build_flavour(design, flavour)?;
+    // The harness writes the VCD beside its place, moved there once complete.
+    let staged = vcd.map(crate::io::Staged::new).transpose()?;
     let mut extra = Vec::new();
-    if let Some(v) = vcd {
-        extra.push(v.as_os_str().to_owned());
+    if let Some(v) = &staged {
+        extra.push(v.tmp().as_os_str().to_owned());
         extra.push(((1e6 / clock_mhz).round() as u64).to_string().into());
     }
     let cov = crate::verilator::run_coverage(&binary, design, &[img, img], t, &extra)?;
+    if let Some(v) = staged {
+        v.commit(true)?;
+    }
     Ok((parse_coverage(&cov.text), cov.measured))
 }
 

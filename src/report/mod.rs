@@ -150,17 +150,46 @@ pub fn table_four(power: &[(String, Vec<ArchPower>)]) -> String {
     s
 }
 
-/// Writes `report.md` and its plots into `dir` (created if missing);
+fn pruning_file(set: &str) -> String {
+    format!("pruning-{set}.png")
+}
+
+fn stage_file(set: &str) -> String {
+    format!("power-stages-{set}.png")
+}
+
+/// Creates `dir` if missing and checks every file a report of `sets` under
+/// `policies` (with power or not) writes into it, before anything is
+/// computed or written: existing files are replaced only with `force`.
+pub fn check(
+    dir: &Path,
+    sets: &[String],
+    policies: &[Policy],
+    power: bool,
+    force: bool,
+) -> Result<()> {
+    if dir.exists() && !dir.is_dir() {
+        anyhow::bail!("--report {} is not a folder", dir.display());
+    }
+    std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
+    let mut names: Vec<String> = policies.iter().map(|&p| policy_file(p)).collect();
+    names.extend(sets.iter().map(|s| pruning_file(s)));
+    if power {
+        names.push("power.png".into());
+        names.extend(sets.iter().map(|s| stage_file(s)));
+    }
+    names.push("report.md".into());
+    let mut outputs = crate::io::Outputs::new([]);
+    for name in names {
+        outputs.check("--report", &dir.join(name), force)?;
+    }
+    Ok(())
+}
+
+/// Writes `report.md` and its plots into `dir` after [`check`]ing them all;
 /// existing files are replaced only with `force`. Returns the files written.
 pub fn write(dir: &Path, inp: &Inputs, force: bool) -> Result<Vec<PathBuf>> {
-    std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
     let md_path = dir.join("report.md");
-    if md_path.exists() && !force {
-        anyhow::bail!(
-            "{} exists already; pass --force to replace it",
-            md_path.display()
-        );
-    }
     let mut files: Vec<(String, Vec<u8>)> = Vec::new();
     let mut policies: Vec<Policy> = Vec::new();
     for r in inp.results {
@@ -195,7 +224,7 @@ pub fn write(dir: &Path, inp: &Inputs, force: bool) -> Result<Vec<PathBuf>> {
     md += "\nPruning maps (pruned centres tinted blue):\n\n";
     for set in inp.sets {
         let t = crate::eval::threshold_for(&set.images[0], policies[0]);
-        let name = format!("pruning-{}.png", set.name);
+        let name = pruning_file(&set.name);
         let _ = writeln!(md, "![{} pruning]({name})", set.name);
         files.push((name, pruning_map(set, t, inp.fraction)?));
     }
@@ -212,7 +241,7 @@ pub fn write(dir: &Path, inp: &Inputs, force: bool) -> Result<Vec<PathBuf>> {
         md += "![power](power.png)\n\n";
         files.push(("power.png".into(), power_plot(inp.power, inp.clock_mhz)?));
         for (set, results) in inp.power {
-            let name = format!("power-stages-{set}.png");
+            let name = stage_file(set);
             let _ = writeln!(md, "![{set} per stage]({name})");
             files.push((name, stage_plot(set, results)?));
         }
@@ -223,13 +252,8 @@ pub fn write(dir: &Path, inp: &Inputs, force: bool) -> Result<Vec<PathBuf>> {
             md += "\n";
         }
     }
-    // Nothing is written when something would be replaced without --force.
-    if !force && let Some((name, _)) = files.iter().find(|(n, _)| dir.join(n).exists()) {
-        anyhow::bail!(
-            "{} exists already; pass --force to replace it",
-            dir.join(name).display()
-        );
-    }
+    let names: Vec<String> = inp.sets.iter().map(|s| s.name.clone()).collect();
+    check(dir, &names, &policies, !inp.power.is_empty(), force)?;
     let mut written = Vec::new();
     for (name, bytes) in files {
         let path = dir.join(name);

@@ -61,7 +61,8 @@ fn port<'a>(all: &'a [Port], name: &str) -> &'a Port {
 /// Verilog in Icarus, and asserts equal outputs after every vector. A
 /// clocked block (`clock` drives its `clock` input) samples each vector at
 /// one rising edge and is read after it; a combinational one (`None`) is
-/// read once its outputs have settled.
+/// read once its outputs have settled. Returns the outputs, for checks
+/// against values worked out by hand.
 pub fn check<B: Block>(
     mut uut: B,
     inputs: &[&str],
@@ -70,7 +71,7 @@ pub fn check<B: Block>(
     vectors: &[Vec<u64>],
     set: impl Fn(&mut B, &[u64]),
     get: impl Fn(&B) -> Vec<u64>,
-) {
+) -> Vec<Vec<u64>> {
     uut.connect_all();
     let verilog = generate_verilog(&uut);
     let all = ports(&verilog, "top");
@@ -178,6 +179,7 @@ pub fn check<B: Block>(
             native[i], verilog_out[i]
         );
     }
+    native
 }
 
 fn mask(bits: usize) -> u64 {

@@ -44,3 +44,35 @@ pub fn all_fixtures() -> Vec<(String, Image)> {
 pub fn twos(v: i64, n: usize) -> u64 {
     (v as u64) & ((1u64 << n) - 1)
 }
+
+/// A random `w x h` image of one of four kinds: 0 noise, 1 blocky shapes
+/// (corners and plateaus), 2 extremes (0 and 255), 3 flat with a few small
+/// blocks (runs of pruned columns longer than the fast model's chunks).
+pub fn random_image(w: usize, h: usize, seed: u64, kind: u8) -> Image {
+    let mut s = seed | 1;
+    let mut next = move || {
+        s ^= s << 13;
+        s ^= s >> 7;
+        s ^= s << 17;
+        s
+    };
+    let blocks: Vec<u8> = (0..64).map(|_| next() as u8).collect();
+    let mut pixels = Vec::with_capacity(w * h);
+    for y in 0..h {
+        for x in 0..w {
+            pixels.push(match kind {
+                // Noise, blocky shapes (corners and plateaus), extremes.
+                0 => next() as u8,
+                1 => blocks[(x / 3 % 8) + 8 * (y / 3 % 8)],
+                // Flat with a few small blocks: runs of pruned columns
+                // longer than the fast model's 16-column chunks.
+                3 => {
+                    let b = blocks[(x / 5 % 8) + 8 * (y / 5 % 8)];
+                    if b > 230 { b } else { 90 }
+                }
+                _ => [0, 255][(next() % 2) as usize],
+            });
+        }
+    }
+    Image::new(w, h, pixels).unwrap()
+}
