@@ -201,7 +201,8 @@ fn latency_is_fixed_with_and_without_gaps() {
         }
         assert!(corners > 10);
     }
-    assert_eq!(LATENCY, 11);
+    // The input registers (1) and the five stages with their row buffers (11).
+    assert_eq!(LATENCY, 12);
 }
 
 #[test]

@@ -22,6 +22,7 @@ pub enum Part {
 pub type Parts = &'static [(&'static str, Part)];
 
 pub mod arith;
+pub mod boundary;
 pub mod gradient;
 pub mod ncdzp;
 pub mod nms;

@@ -1,7 +1,7 @@
 //! The conventional architecture: the five stages in a row.
 //!
 //! ```text
-//! pixel ─► RowWindow ─► Gradient ─► Product ─► Smoothing ─► Response ─► Nms ─► corner events
+//! pixel ─► InputRegs ─► RowWindow ─► Gradient ─► Product ─► Smoothing ─► Response ─► Nms ─► corner events
 //!          (4 rows)     (3 pairs)    (9 muls)   (3 x 3x3)    (+ T)       (2 rows)
 //! ```
 //!
@@ -20,6 +20,10 @@
 //! - `frame_done` out, 1 bit: a one-clock pulse one clock after the frame's
 //!   last decision; no event of the frame comes after it.
 //!
+//! Every input port is registered before the pipeline sees it
+//! ([`crate::stages::boundary`]), and every output port comes from a
+//! register of its stage.
+//!
 //! Latency: the decision for `(x, y)` is completed by the pixel `(x+3, y+3)`
 //! (the 5x3 window is centred one column behind the incoming pixel, so that
 //! is the column after the last pixel the decision depends on, `(x+2, y+3)`);
@@ -30,6 +34,7 @@
 use super::{impl_stream_top, member};
 use crate::params::check_frame_size;
 use crate::stages::{
+    boundary::{self, InputRegs},
     gradient::{self, Gradient},
     nms::{self, Nms},
     position::{self, PositionCounter},
@@ -43,7 +48,8 @@ use crate::stages::{
 use rust_hdl::prelude::*;
 
 /// Clocks from the pixel that completes a decision to its `corner_valid`.
-pub const LATENCY: usize = window::LATENCY
+pub const LATENCY: usize = boundary::LATENCY
+    + window::LATENCY
     + gradient::LATENCY
     + product::LATENCY
     + smoothing::LATENCY
@@ -52,6 +58,7 @@ pub const LATENCY: usize = window::LATENCY
 
 /// Every sub-block with its stage, for the power estimate.
 pub const STAGES: super::Stages = &[
+    member("inputs", "control", &[]),
     member("position", "row buffers and window", position::PARTS),
     member("window", "row buffers and window", window::PARTS),
     member("gradient", "gradient", gradient::PARTS),
@@ -87,6 +94,7 @@ pub struct HarrisConventional {
     pub corner_score: Signal<Out, Score>,
     /// One-clock pulse after the frame's last decision.
     pub frame_done: Signal<Out, bool>,
+    inputs: InputRegs,
     position: PositionCounter,
     window: RowWindow,
     gradient: Gradient,
@@ -116,6 +124,7 @@ impl HarrisConventional {
             corner_y: Default::default(),
             corner_score: Default::default(),
             frame_done: Default::default(),
+            inputs: Default::default(),
             position: PositionCounter::new(width, height),
             window: Default::default(),
             gradient: Default::default(),
@@ -133,6 +142,13 @@ impl Logic for HarrisConventional {
     #[hdl_gen]
     fn update(&mut self) {
         dff_setup!(self, clock, done);
+        // Every input port is registered first (see stages::boundary).
+        self.inputs.clock.next = self.clock.val();
+        self.inputs.reset.next = self.reset.val();
+        self.inputs.pixel.next = self.pixel.val();
+        self.inputs.pixel_valid.next = self.pixel_valid.val();
+        self.inputs.sof.next = self.sof.val();
+        self.inputs.threshold.next = self.threshold.val();
         self.position.clock.next = self.clock.val();
         self.window.clock.next = self.clock.val();
         self.gradient.clock.next = self.clock.val();
@@ -140,18 +156,18 @@ impl Logic for HarrisConventional {
         self.smoothing.clock.next = self.clock.val();
         self.response.clock.next = self.clock.val();
         self.nms.clock.next = self.clock.val();
-        self.position.reset.next = self.reset.val();
-        self.window.reset.next = self.reset.val();
-        self.gradient.reset.next = self.reset.val();
-        self.product.reset.next = self.reset.val();
-        self.smoothing.reset.next = self.reset.val();
-        self.response.reset.next = self.reset.val();
-        self.nms.reset.next = self.reset.val();
+        self.position.reset.next = self.inputs.reset_q.val();
+        self.window.reset.next = self.inputs.reset_q.val();
+        self.gradient.reset.next = self.inputs.reset_q.val();
+        self.product.reset.next = self.inputs.reset_q.val();
+        self.smoothing.reset.next = self.inputs.reset_q.val();
+        self.response.reset.next = self.inputs.reset_q.val();
+        self.nms.reset.next = self.inputs.reset_q.val();
         // Input handshake -> tags.
-        self.position.valid.next = self.pixel_valid.val();
-        self.position.sof.next = self.sof.val();
+        self.position.valid.next = self.inputs.pixel_valid_q.val();
+        self.position.sof.next = self.inputs.sof_q.val();
         // Row buffers and window.
-        self.window.pixel.next = self.pixel.val();
+        self.window.pixel.next = self.inputs.pixel_q.val();
         self.window.tag_in.next = self.position.tag.val();
         // Gradient Computation.
         for i in 0..15 {
@@ -175,7 +191,7 @@ impl Logic for HarrisConventional {
         self.response.a.next = self.smoothing.a.val();
         self.response.b.next = self.smoothing.b.val();
         self.response.c.next = self.smoothing.c.val();
-        self.response.threshold.next = self.threshold.val();
+        self.response.threshold.next = self.inputs.threshold_q.val();
         self.response.tag_in.next = self.smoothing.tag_out.val();
         // Non-Maximal Suppression.
         self.nms.score.next = self.response.score.val();
@@ -186,7 +202,7 @@ impl Logic for HarrisConventional {
         self.corner_score.next = self.nms.corner_score.val();
         // End of frame.
         self.done.d.next = self.nms.tag_out.val() == self.last.val();
-        self.done.clear.next = self.reset.val();
+        self.done.clear.next = self.inputs.reset_q.val();
         self.frame_done.next = self.done.q.val();
     }
 }

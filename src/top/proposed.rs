@@ -4,7 +4,7 @@
 //! puts them (marked `PROPOSED` in `update`):
 //!
 //! ```text
-//! pixel ─► RowWindow ─► Gradient ─► NCDZP ─► Product ─► Smoothing ─► RPG ─► Response ─► Nms ─► corner events
+//! pixel ─► InputRegs ─► RowWindow ─► Gradient ─► NCDZP ─► Product ─► Smoothing ─► RPG ─► Response ─► Nms ─► corner events
 //!                                    │ zeros for pruned columns             ▲ a=b=c=0 at NC centres
 //!                                    └────────────── NC flag ───────────────┘
 //! ```
@@ -23,6 +23,7 @@ use super::{impl_stream_top, member};
 use crate::design::{Fraction, Mode};
 use crate::params::{COUNT_BITS, check_frame_size};
 use crate::stages::{
+    boundary::InputRegs,
     gradient::{self, Gradient},
     ncdzp::{self, Ncdzp, PruneT, Q},
     nms::{self, Nms},
@@ -39,6 +40,7 @@ use rust_hdl::prelude::*;
 
 /// Every sub-block with its stage, for the power estimate.
 pub const STAGES: super::Stages = &[
+    member("inputs", "control", &[]),
     member("position", "row buffers and window", position::PARTS),
     member("window", "row buffers and window", window::PARTS),
     member("gradient", "gradient", gradient::PARTS),
@@ -82,6 +84,7 @@ pub struct HarrisProposed {
     pub stat_frame_max: Signal<Out, Q>,
     /// The `t` that frame used.
     pub stat_prune_threshold: Signal<Out, PruneT>,
+    inputs: InputRegs,
     position: PositionCounter,
     window: RowWindow,
     gradient: Gradient,
@@ -121,6 +124,7 @@ impl HarrisProposed {
             stat_pruned: Default::default(),
             stat_frame_max: Default::default(),
             stat_prune_threshold: Default::default(),
+            inputs: Default::default(),
             position: PositionCounter::new(width, height),
             window: Default::default(),
             gradient: Default::default(),
@@ -163,6 +167,13 @@ impl Logic for HarrisProposed {
     #[hdl_gen]
     fn update(&mut self) {
         dff_setup!(self, clock, done);
+        // Every input port is registered first (see stages::boundary).
+        self.inputs.clock.next = self.clock.val();
+        self.inputs.reset.next = self.reset.val();
+        self.inputs.pixel.next = self.pixel.val();
+        self.inputs.pixel_valid.next = self.pixel_valid.val();
+        self.inputs.sof.next = self.sof.val();
+        self.inputs.threshold.next = self.threshold.val();
         self.position.clock.next = self.clock.val();
         self.window.clock.next = self.clock.val();
         self.gradient.clock.next = self.clock.val();
@@ -172,19 +183,19 @@ impl Logic for HarrisProposed {
         self.rpg.clock.next = self.clock.val();
         self.response.clock.next = self.clock.val();
         self.nms.clock.next = self.clock.val();
-        self.position.reset.next = self.reset.val();
-        self.window.reset.next = self.reset.val();
-        self.gradient.reset.next = self.reset.val();
-        self.ncdzp.reset.next = self.reset.val();
-        self.product.reset.next = self.reset.val();
-        self.smoothing.reset.next = self.reset.val();
-        self.response.reset.next = self.reset.val();
-        self.nms.reset.next = self.reset.val();
+        self.position.reset.next = self.inputs.reset_q.val();
+        self.window.reset.next = self.inputs.reset_q.val();
+        self.gradient.reset.next = self.inputs.reset_q.val();
+        self.ncdzp.reset.next = self.inputs.reset_q.val();
+        self.product.reset.next = self.inputs.reset_q.val();
+        self.smoothing.reset.next = self.inputs.reset_q.val();
+        self.response.reset.next = self.inputs.reset_q.val();
+        self.nms.reset.next = self.inputs.reset_q.val();
         // Input handshake -> tags.
-        self.position.valid.next = self.pixel_valid.val();
-        self.position.sof.next = self.sof.val();
+        self.position.valid.next = self.inputs.pixel_valid_q.val();
+        self.position.sof.next = self.inputs.sof_q.val();
         // Row buffers and window.
-        self.window.pixel.next = self.pixel.val();
+        self.window.pixel.next = self.inputs.pixel_q.val();
         self.window.tag_in.next = self.position.tag.val();
         // Gradient Computation.
         for i in 0..15 {
@@ -219,7 +230,7 @@ impl Logic for HarrisProposed {
         self.response.a.next = self.rpg.a.val();
         self.response.b.next = self.rpg.b.val();
         self.response.c.next = self.rpg.c.val();
-        self.response.threshold.next = self.threshold.val();
+        self.response.threshold.next = self.inputs.threshold_q.val();
         self.response.tag_in.next = self.smoothing.tag_out.val();
         // Non-Maximal Suppression.
         self.nms.score.next = self.response.score.val();
@@ -230,7 +241,7 @@ impl Logic for HarrisProposed {
         self.corner_score.next = self.nms.corner_score.val();
         // End of frame, and (PROPOSED) its pruning statistics.
         self.done.d.next = self.nms.tag_out.val() == self.last.val();
-        self.done.clear.next = self.reset.val();
+        self.done.clear.next = self.inputs.reset_q.val();
         self.frame_done.next = self.done.q.val();
         self.stat_pruned.next = self.ncdzp.stat_pruned.val();
         self.stat_frame_max.next = self.ncdzp.stat_frame_max.val();

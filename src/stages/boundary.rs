@@ -1,0 +1,78 @@
+//! The core's input registers, shared by every top level.
+//!
+//! - Formula: each output is its input one clock earlier (`q <= d`).
+//! - Inputs: `reset`, `sof`, `pixel_valid` 1 bit each, `pixel` 8 bits
+//!   unsigned, `threshold` 32 bits unsigned: the top level's input ports.
+//! - Outputs: the same widths, registered; the pipeline sees only these, so
+//!   no input pin drives logic (the row-buffer addresses, the 34-bit
+//!   threshold compare) directly. The outputs of every stage that leaves the
+//!   core (NMS events, `frame_done`, NCDZP's statistics) are registered by
+//!   their stage.
+//! - Latency 1, included in the top level's latency.
+//! - Border rule: none; the registers hold no state of a frame. They have no
+//!   reset of their own: the registered `reset` is the pipeline's reset, one
+//!   clock after the port's, together with the pixels.
+
+use super::response::Score;
+use super::window::Pixel;
+use rust_hdl::prelude::*;
+
+/// Clocks from an input port to the pipeline.
+pub const LATENCY: usize = 1;
+
+/// The input registers (see the module doc).
+#[derive(LogicBlock, Default)]
+pub struct InputRegs {
+    /// The clock.
+    pub clock: Signal<In, Clock>,
+    /// The `reset` port.
+    pub reset: Signal<In, bool>,
+    /// The `pixel` port.
+    pub pixel: Signal<In, Pixel>,
+    /// The `pixel_valid` port.
+    pub pixel_valid: Signal<In, bool>,
+    /// The `sof` port.
+    pub sof: Signal<In, bool>,
+    /// The `threshold` port.
+    pub threshold: Signal<In, Score>,
+    /// `reset`, registered.
+    pub reset_q: Signal<Out, bool>,
+    /// `pixel`, registered.
+    pub pixel_q: Signal<Out, Pixel>,
+    /// `pixel_valid`, registered.
+    pub pixel_valid_q: Signal<Out, bool>,
+    /// `sof`, registered.
+    pub sof_q: Signal<Out, bool>,
+    /// `threshold`, registered.
+    pub threshold_q: Signal<Out, Score>,
+    reset_r: DFF<bool>,
+    pixel_r: DFF<Pixel>,
+    pixel_valid_r: DFF<bool>,
+    sof_r: DFF<bool>,
+    threshold_r: DFF<Score>,
+}
+
+impl Logic for InputRegs {
+    #[hdl_gen]
+    fn update(&mut self) {
+        dff_setup!(
+            self,
+            clock,
+            reset_r,
+            pixel_r,
+            pixel_valid_r,
+            sof_r,
+            threshold_r
+        );
+        self.reset_r.d.next = self.reset.val();
+        self.pixel_r.d.next = self.pixel.val();
+        self.pixel_valid_r.d.next = self.pixel_valid.val();
+        self.sof_r.d.next = self.sof.val();
+        self.threshold_r.d.next = self.threshold.val();
+        self.reset_q.next = self.reset_r.q.val();
+        self.pixel_q.next = self.pixel_r.q.val();
+        self.pixel_valid_q.next = self.pixel_valid_r.q.val();
+        self.sof_q.next = self.sof_r.q.val();
+        self.threshold_q.next = self.threshold_r.q.val();
+    }
+}
