@@ -93,6 +93,11 @@ impl Fraction {
         Ok(Self { num })
     }
 
+    /// The fraction's value, `num / 4096`.
+    pub fn value(self) -> f64 {
+        f64::from(self.num) / f64::from(1u32 << FRAC_SHIFT)
+    }
+
     /// The fraction nearest `f`: `num = round(f * 4096)`; `f` must lie
     /// strictly between 0 and 1 and not round to 0 or 4096.
     pub fn from_f64(f: f64) -> Result<Self, String> {

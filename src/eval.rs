@@ -311,6 +311,44 @@ pub struct SetResult {
     pub pruned_percent: f64,
 }
 
+/// One point of the prune-fraction sweep (`eval --prune-fractions`): one
+/// set under one fraction, from [`evaluate`] and, when power is measured,
+/// the power estimate of img1.
+#[derive(Clone, Debug, Serialize)]
+pub struct SweepPoint {
+    pub set: String,
+    /// The fraction the hardware uses, `fraction_num / 4096`.
+    pub fraction: f64,
+    pub fraction_num: u32,
+    /// Share of pruned centres on img1 (proposed, steady state), percent.
+    pub pruned_percent: f64,
+    /// Mean and maximum over the five pairs of `|r_proposed - r_conventional|`.
+    pub delta_mean: f64,
+    pub delta_max: f64,
+    /// Power saving against the conventional architecture of proposed and
+    /// proposed-exact, percent, at the level in `power_level`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub saving_percent: Option<[f64; 2]>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub power_level: Option<&'static str>,
+}
+
+impl SweepPoint {
+    /// The point of `r`, evaluated under `fraction`, without power yet.
+    pub fn new(r: &SetResult, fraction: Fraction) -> Self {
+        Self {
+            set: r.set.clone(),
+            fraction: fraction.value(),
+            fraction_num: fraction.num(),
+            pruned_percent: r.pruned_percent,
+            delta_mean: r.delta_proposed[2],
+            delta_max: r.delta_proposed[0],
+            saving_percent: None,
+            power_level: None,
+        }
+    }
+}
+
 fn stats(d: &[f64]) -> [f64; 3] {
     let max = d.iter().copied().fold(0.0, f64::max);
     let min = d.iter().copied().fold(f64::INFINITY, f64::min);

@@ -122,6 +122,31 @@ fn eval_json(args: &[&str]) -> serde_json::Value {
     serde_json::from_slice(&out.stdout).unwrap()
 }
 
+/// `harris-hdl power IMG --all` at the RTL level on the native engine,
+/// T = 1000, with `extra` options: its object.
+fn rtl_power_json(img: &str, extra: &[&str]) -> serde_json::Value {
+    let mut args = vec![
+        "power",
+        img,
+        "--all",
+        "--engine",
+        "rtl",
+        "--level",
+        "rtl",
+        "--threshold",
+        "1000",
+        "--json",
+    ];
+    args.extend_from_slice(extra);
+    let out = harris(&args);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).unwrap()
+}
+
 fn write_set(dir: &std::path::Path, name: &str) {
     let d = dir.join(name);
     std::fs::create_dir_all(&d).unwrap();
@@ -375,20 +400,7 @@ fn eval_report_with_power_columns() {
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     // The power columns are those `power` gives for img1 on its own.
     let img1 = dir.path().join("toy/img1.png").display().to_string();
-    let alone = harris(&[
-        "power",
-        &img1,
-        "--all",
-        "--engine",
-        "rtl",
-        "--level",
-        "rtl",
-        "--threshold",
-        "1000",
-        "--json",
-    ]);
-    assert!(alone.status.success());
-    let alone: serde_json::Value = serde_json::from_slice(&alone.stdout).unwrap();
+    let alone = rtl_power_json(&img1, &[]);
     let (set, power) = (&v["power"][0][0], &v["power"][0][1]);
     assert_eq!(set, "toy");
     assert_eq!(power, &alone["results"]);
@@ -452,4 +464,64 @@ fn eval_report_with_power_columns() {
     forced.push("--force");
     assert!(harris(&forced).status.success());
     assert_eq!(std::fs::read(out_dir.join("power.png")).unwrap(), before);
+}
+
+#[test]
+fn prune_fraction_sweep_agrees_with_single_runs() {
+    let dir = tempfile::tempdir().unwrap();
+    write_squares(dir.path(), "squares", 1);
+    let root = dir.path().display().to_string();
+    let report = dir.path().join("report");
+    let base = [
+        "--dataset",
+        &root,
+        "--sets",
+        "squares",
+        "--size",
+        "native",
+        "--threshold",
+        "1000",
+    ];
+    let mut args = base.to_vec();
+    args.extend([
+        "--prune-fractions",
+        "0.05,0.5",
+        "--power",
+        "rtl",
+        "--power-engine",
+        "rtl",
+        "--report",
+    ]);
+    let r = report.display().to_string();
+    args.push(&r);
+    let v = eval_json(&args);
+    let sweep = v["sweep"].as_array().unwrap();
+    assert_eq!(sweep.len(), 2);
+    let img1 = dir.path().join("squares/img1.png").display().to_string();
+    for (point, (f, num)) in sweep.iter().zip([("0.05", 205), ("0.5", 2048)]) {
+        assert_eq!(point["set"], "squares");
+        assert_eq!(point["fraction_num"], num);
+        assert_eq!(point["power_level"], "rtl");
+        // The same figures as a run at that fraction alone.
+        let mut single = base.to_vec();
+        single.extend(["--no-power", "--prune-fraction", f]);
+        let alone = &eval_json(&single)["results"][0];
+        assert_eq!(point["pruned_percent"], alone["pruned_percent"], "F = {f}");
+        assert_eq!(point["delta_max"], alone["delta_proposed"][0], "F = {f}");
+        assert_eq!(point["delta_mean"], alone["delta_proposed"][2], "F = {f}");
+        let power = rtl_power_json(&img1, &["--prune-fraction", f]);
+        for a in 0..2 {
+            assert_eq!(
+                point["saving_percent"][a],
+                power["results"][a + 1]["rtl_reduction_percent"],
+                "F = {f}"
+            );
+        }
+    }
+    // A larger fraction prunes at least as much.
+    assert!(sweep[1]["pruned_percent"].as_f64() >= sweep[0]["pruned_percent"].as_f64());
+    let md = std::fs::read_to_string(report.join("report.md")).unwrap();
+    assert!(md.contains("prune-fraction sweep") && md.contains("fraction-sweep.png"));
+    let plot = image::open(report.join("fraction-sweep.png")).unwrap();
+    assert_eq!(plot.width(), 1120);
 }

@@ -48,6 +48,11 @@ pub struct EvalArgs {
     /// Write a Markdown report with PNG plots into this folder.
     #[arg(long, value_name = "OUT_DIR")]
     pub report: Option<PathBuf>,
+    /// Also sweep these prune fractions (comma-separated, each 0 < F < 1):
+    /// per set and fraction, the pruned share, the mean and maximum
+    /// |delta r| of the proposed architecture and, with power, its saving.
+    #[arg(long, value_name = "F,F,...", value_delimiter = ',', value_parser = super::parse_fraction)]
+    pub prune_fractions: Vec<harris_hdl::design::Fraction>,
     /// Replace the files of an earlier report.
     #[arg(long)]
     pub force: bool,
@@ -99,7 +104,14 @@ pub fn run(args: &EvalArgs) -> Result<()> {
         (None, _, None) => None,
     };
     if let Some(dir) = &args.report {
-        harris_hdl::report::check(dir, &set_names, &policies, level.is_some(), args.force)?;
+        harris_hdl::report::check(
+            dir,
+            &set_names,
+            &policies,
+            level.is_some(),
+            !args.prune_fractions.is_empty(),
+            args.force,
+        )?;
     }
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
     let power_steps = match level {
@@ -107,14 +119,16 @@ pub fn run(args: &EvalArgs) -> Result<()> {
         Some(harris_hdl::power::Level::Both) => 6,
         Some(_) => 3,
     };
+    let sweep_steps = args.prune_fractions.len() * (1 + power_steps);
     let bar = super::bar(
-        (set_names.len() * (policies.len() + power_steps)) as u64,
+        (set_names.len() * (policies.len() + power_steps + sweep_steps)) as u64,
         "eval {bar:30} {pos}/{len} {msg} [{elapsed}]",
     );
     let fraction = args.design.prune_fraction;
     let mut results = Vec::new();
     let mut sets = Vec::new();
     let mut power = Vec::new();
+    let mut sweep = Vec::new();
     for name in &set_names {
         bar.set_message(name.clone());
         let set = ev::load_set(&args.dataset, name, size)
@@ -145,6 +159,37 @@ pub fn run(args: &EvalArgs) -> Result<()> {
             bar.inc(1);
             power.push((name.clone(), p));
         }
+        for &f in &args.prune_fractions {
+            bar.set_message(format!("{name}: F = {}", f.value()));
+            let r = ev::evaluate(&set, policies[0], args.epsilon, f, threads);
+            bar.inc(1);
+            let mut point = ev::SweepPoint::new(&r, f);
+            if let Some(level) = level {
+                let img = &set.images[0];
+                let designs =
+                    DesignArgs { prune_fraction: f }.designs(&Arch::ALL, img.width, img.height)?;
+                let settings = power::Settings {
+                    level,
+                    clock_mhz: args.clock_mhz,
+                    engine: args.power_engine,
+                    vcd: None,
+                };
+                let t = ev::threshold_for(img, policies[0]);
+                let p = power::compare(img, &designs, t, settings, |_| bar.inc(1))
+                    .map_err(|e| anyhow::anyhow!("set {name}: {e:#}"))?;
+                let gate = level != power::Level::Rtl;
+                let saving = |a: &power::ArchPower| {
+                    if gate {
+                        a.gate_reduction_percent
+                    } else {
+                        a.rtl_reduction_percent
+                    }
+                };
+                point.saving_percent = saving(&p[1]).zip(saving(&p[2])).map(|(a, b)| [a, b]);
+                point.power_level = Some(if gate { "gate" } else { "rtl" });
+            }
+            sweep.push(point);
+        }
         sets.push(set);
     }
     bar.finish_and_clear();
@@ -164,16 +209,18 @@ pub fn run(args: &EvalArgs) -> Result<()> {
                 power: &power,
                 clock_mhz: args.clock_mhz,
                 fraction,
+                sweep: &sweep,
             },
             args.force,
         )?;
         eprintln!("wrote {} files into {}", written.len(), dir.display());
     }
     if args.json {
-        println!(
-            "{}",
-            serde_json::json!({ "epsilon": args.epsilon, "size": args.size, "results": results, "power": power })
-        );
+        let mut v = serde_json::json!({ "epsilon": args.epsilon, "size": args.size, "results": results, "power": power });
+        if !sweep.is_empty() {
+            v["sweep"] = serde_json::to_value(&sweep)?;
+        }
+        println!("{v}");
         return Ok(());
     }
     use harris_hdl::report;
@@ -193,6 +240,13 @@ pub fn run(args: &EvalArgs) -> Result<()> {
             args.clock_mhz
         );
         println!("{}", report::table_four(&power));
+    }
+    if !sweep.is_empty() {
+        println!(
+            "Prune-fraction sweep, img1, {}:",
+            report::policy_label(policies[0])
+        );
+        println!("{}", report::sweep_table(&sweep));
     }
     Ok(())
 }

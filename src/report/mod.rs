@@ -6,10 +6,10 @@
 
 mod plots;
 
-pub use plots::{power_plot, pruning_map, repeatability_plot, stage_plot};
+pub use plots::{power_plot, pruning_map, repeatability_plot, stage_plot, sweep_plot};
 
 use crate::design::{Arch, Fraction};
-use crate::eval::{Policy, Set, SetResult};
+use crate::eval::{Policy, Set, SetResult, SweepPoint};
 use crate::power::ArchPower;
 use anyhow::{Context, Result};
 use std::fmt::Write;
@@ -67,6 +67,8 @@ pub struct Inputs<'a> {
     pub clock_mhz: f64,
     /// The pruning fraction of the proposed architectures.
     pub fraction: Fraction,
+    /// The prune-fraction sweep, when asked for.
+    pub sweep: &'a [SweepPoint],
 }
 
 pub fn policy_label(p: Policy) -> String {
@@ -111,6 +113,34 @@ pub fn table_two(results: &[SetResult], policy: Policy) -> String {
     s
 }
 
+/// The prune-fraction sweep: per set and fraction, the pruned share, the
+/// repeatability change and the power saving.
+pub fn sweep_table(points: &[SweepPoint]) -> String {
+    let level = points.iter().find_map(|p| p.power_level).unwrap_or("none");
+    let mut s = format!(
+        "| set | F (num/4096) | pruned | mean abs(dr) | max abs(dr) | saving, proposed ({level}) | saving, exact ({level}) |\n|---|---:|---:|---:|---:|---:|---:|\n"
+    );
+    for p in points {
+        let saving = |i: usize| {
+            p.saving_percent
+                .map_or("-".into(), |v| format!("{:.2} %", v[i]))
+        };
+        let _ = writeln!(
+            s,
+            "| {} | {:.4} ({}) | {:.2} % | {:.5} | {:.5} | {} | {} |",
+            p.set,
+            p.fraction,
+            p.fraction_num,
+            p.pruned_percent,
+            p.delta_mean,
+            p.delta_max,
+            saving(0),
+            saving(1)
+        );
+    }
+    s
+}
+
 /// Table IV, ours (RTL and gate level) beside the paper's.
 pub fn table_four(power: &[(String, Vec<ArchPower>)]) -> String {
     let mut s = String::from(
@@ -150,6 +180,8 @@ pub fn table_four(power: &[(String, Vec<ArchPower>)]) -> String {
     s
 }
 
+const SWEEP_FILE: &str = "fraction-sweep.png";
+
 fn pruning_file(set: &str) -> String {
     format!("pruning-{set}.png")
 }
@@ -159,13 +191,15 @@ fn stage_file(set: &str) -> String {
 }
 
 /// Creates `dir` if missing and checks every file a report of `sets` under
-/// `policies` (with power or not) writes into it, before anything is
-/// computed or written: existing files are replaced only with `force`.
+/// `policies` (with power or not, with a prune-fraction sweep or not)
+/// writes into it, before anything is computed or written: existing files
+/// are replaced only with `force`.
 pub fn check(
     dir: &Path,
     sets: &[String],
     policies: &[Policy],
     power: bool,
+    sweep: bool,
     force: bool,
 ) -> Result<()> {
     if dir.exists() && !dir.is_dir() {
@@ -177,6 +211,9 @@ pub fn check(
     if power {
         names.push("power.png".into());
         names.extend(sets.iter().map(|s| stage_file(s)));
+    }
+    if sweep {
+        names.push(SWEEP_FILE.into());
     }
     names.push("report.md".into());
     let mut outputs = crate::io::Outputs::new([]);
@@ -253,7 +290,26 @@ pub fn write(dir: &Path, inp: &Inputs, force: bool) -> Result<Vec<PathBuf>> {
         }
     }
     let names: Vec<String> = inp.sets.iter().map(|s| s.name.clone()).collect();
-    check(dir, &names, &policies, !inp.power.is_empty(), force)?;
+    if !inp.sweep.is_empty() {
+        md += "## Choosing the fraction: the prune-fraction sweep\n\n";
+        let _ = writeln!(
+            md,
+            "img1 of each set, {}; power at {} MHz. A larger fraction prunes more and saves more power, at the cost of repeatability.\n",
+            policy_label(policies[0]),
+            inp.clock_mhz
+        );
+        md += &sweep_table(inp.sweep);
+        let _ = writeln!(md, "\n![fraction sweep]({SWEEP_FILE})\n");
+        files.push((SWEEP_FILE.into(), sweep_plot(inp.sweep)?));
+    }
+    check(
+        dir,
+        &names,
+        &policies,
+        !inp.power.is_empty(),
+        !inp.sweep.is_empty(),
+        force,
+    )?;
     let mut written = Vec::new();
     for (name, bytes) in files {
         let path = dir.join(name);

@@ -2,16 +2,17 @@
 
 use super::policy_label;
 use crate::design::{Arch, Fraction, Mode};
-use crate::eval::{Policy, Set, SetResult};
+use crate::eval::{Policy, Set, SetResult, SweepPoint};
 use crate::power::ArchPower;
 use anyhow::{Context, Result};
 use plotters::prelude::*;
 
 const FONT: &[u8] = include_bytes!("../../assets/DejaVuSans-subset.ttf");
-const COLORS: [RGBColor; 3] = [
+const COLORS: [RGBColor; 4] = [
     RGBColor(31, 119, 180),
     RGBColor(255, 127, 14),
     RGBColor(44, 160, 44),
+    RGBColor(214, 39, 40),
 ];
 
 /// Draws into an RGB buffer of `size` and encodes it as PNG.
@@ -34,6 +35,38 @@ fn png(
 
 fn plot_err<E: std::fmt::Debug>(e: E) -> anyhow::Error {
     anyhow::anyhow!("cannot draw the plot: {e:?}")
+}
+
+/// A chart with two `f64` axes, drawn into a PNG buffer.
+type Chart<'a, 'b> = ChartContext<
+    'a,
+    BitMapBackend<'b>,
+    Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
+>;
+
+/// A labelled line through `pts` with a dot at each point.
+fn line(chart: &mut Chart, pts: &[(f64, f64)], color: RGBColor, label: &str) -> Result<()> {
+    chart
+        .draw_series(LineSeries::new(pts.to_vec(), color.stroke_width(2)))
+        .map_err(plot_err)?
+        .label(label)
+        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], color.stroke_width(2)));
+    chart
+        .draw_series(pts.iter().map(|&p| Circle::new(p, 4, color.filled())))
+        .map_err(plot_err)?;
+    Ok(())
+}
+
+/// The legend of the lines, at `position`.
+fn legend<'b>(chart: &mut Chart<'b, 'b>, position: SeriesLabelPosition) -> Result<()> {
+    chart
+        .configure_series_labels()
+        .position(position)
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .label_font(("sans-serif", 14))
+        .draw()
+        .map_err(plot_err)
 }
 
 /// Repeatability against image index, one panel per set, three lines.
@@ -73,25 +106,9 @@ pub fn repeatability_plot(results: &[SetResult], policy: Policy) -> Result<Vec<u
                 // A small sideways shift keeps equal lines apart.
                 let dx = (a as f64 - 1.0) * 0.04;
                 let shifted: Vec<(f64, f64)> = pts.iter().map(|&(x, y)| (x + dx, y)).collect();
-                chart
-                    .draw_series(LineSeries::new(shifted.clone(), color.stroke_width(2)))
-                    .map_err(plot_err)?
-                    .label(*name)
-                    .legend(move |(x, y)| {
-                        PathElement::new(vec![(x, y), (x + 18, y)], color.stroke_width(2))
-                    });
-                chart
-                    .draw_series(shifted.iter().map(|&p| Circle::new(p, 4, color.filled())))
-                    .map_err(plot_err)?;
+                line(&mut chart, &shifted, color, name)?;
             }
-            chart
-                .configure_series_labels()
-                .position(SeriesLabelPosition::LowerLeft)
-                .background_style(WHITE.mix(0.85))
-                .border_style(BLACK)
-                .label_font(("sans-serif", 14))
-                .draw()
-                .map_err(plot_err)?;
+            legend(&mut chart, SeriesLabelPosition::LowerLeft)?;
         }
         root.present().map_err(plot_err)
     })
@@ -278,6 +295,59 @@ pub fn stage_plot(set: &str, results: &[ArchPower]) -> Result<Vec<u8>> {
             &labels,
             &values,
         )?;
+        root.present().map_err(plot_err)
+    })
+}
+
+/// A panel of the sweep plot: its title and the value it shows.
+type Panel = (&'static str, fn(&SweepPoint) -> Option<f64>);
+
+/// The prune-fraction sweep: power saving of the proposed architecture and
+/// mean repeatability change against the fraction, one line per set.
+pub fn sweep_plot(points: &[SweepPoint]) -> Result<Vec<u8>> {
+    let mut sets: Vec<&str> = Vec::new();
+    for p in points {
+        if !sets.contains(&p.set.as_str()) {
+            sets.push(&p.set);
+        }
+    }
+    let f_max = points.iter().map(|p| p.fraction).fold(0.0, f64::max) * 1.1;
+    let panels: [Panel; 2] = [
+        ("power saving, proposed (%)", |p| {
+            p.saving_percent.map(|v| v[0])
+        }),
+        ("mean abs(dr), proposed", |p| Some(p.delta_mean)),
+    ];
+    png((1120, 420), |root| {
+        root.fill(&WHITE).map_err(plot_err)?;
+        for (area, (desc, value)) in root.split_evenly((1, 2)).iter().zip(panels) {
+            let values: Vec<f64> = points.iter().filter_map(value).collect();
+            let top = values.iter().copied().fold(0.0, f64::max).max(1e-6) * 1.2;
+            let bottom = values.iter().copied().fold(0.0, f64::min).min(0.0) * 1.2;
+            let mut chart = ChartBuilder::on(area)
+                .caption(desc, ("sans-serif", 18))
+                .margin(12)
+                .x_label_area_size(36)
+                .y_label_area_size(56)
+                .build_cartesian_2d(0f64..f_max.max(1e-3), bottom..top)
+                .map_err(plot_err)?;
+            chart
+                .configure_mesh()
+                .x_desc("prune fraction F")
+                .y_desc(desc)
+                .draw()
+                .map_err(plot_err)?;
+            for (k, set) in sets.iter().enumerate() {
+                let color = COLORS[k % COLORS.len()];
+                let pts: Vec<(f64, f64)> = points
+                    .iter()
+                    .filter(|p| p.set == *set)
+                    .filter_map(|p| value(p).map(|v| (p.fraction, v)))
+                    .collect();
+                line(&mut chart, &pts, color, set)?;
+            }
+            legend(&mut chart, SeriesLabelPosition::UpperLeft)?;
+        }
         root.present().map_err(plot_err)
     })
 }
