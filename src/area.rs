@@ -79,13 +79,16 @@ pub fn synthesise(design: &Design) -> Result<Area> {
     let stat = std::fs::read_to_string(dir.join("stat.txt")).unwrap_or_default();
     let _ = std::fs::remove_dir_all(&dir);
     if !out.status.success() || stat.is_empty() {
-        let log = String::from_utf8_lossy(&out.stderr);
-        bail!(
-            "yosys failed on {top}: {}",
-            log.lines()
-                .find(|l| l.contains("ERROR"))
-                .unwrap_or("no message")
-        );
+        bail!("yosys failed on {top}: {}", yosys_error(&out.stderr));
     }
     Ok(parse_stat(design.arch().name(), &stat))
+}
+
+/// The first line of yosys's error output that names an error.
+pub(crate) fn yosys_error(stderr: &[u8]) -> String {
+    String::from_utf8_lossy(stderr)
+        .lines()
+        .find(|l| l.contains("ERROR"))
+        .unwrap_or("no message")
+        .to_string()
 }

@@ -43,6 +43,18 @@ fn assert_ok(out: &Output) -> String {
     String::from_utf8_lossy(&out.stdout).into_owned()
 }
 
+/// `harris-hdl export --width 16 --height 12 EXTRA...`
+fn export16(extra: &[&str]) -> Output {
+    let mut args = vec!["export", "--width", "16", "--height", "12"];
+    args.extend_from_slice(extra);
+    harris(&args)
+}
+
+/// Makes a FIFO at `path`.
+fn mkfifo(path: &Path) {
+    assert!(Command::new("mkfifo").arg(path).status().unwrap().success());
+}
+
 /// A copy of a fixture in `dir`, with a hard link and a symbolic link to it.
 fn input_and_links(dir: &Path) -> [PathBuf; 3] {
     let input = dir.join("in.png");
@@ -99,18 +111,7 @@ fn no_output_option_replaces_an_input() {
     std::fs::create_dir(&out).unwrap();
     let top_v = out.join("harris_conventional.v");
     symlink(&input, &top_v).unwrap();
-    let export = harris(&[
-        "export",
-        "--width",
-        "16",
-        "--height",
-        "12",
-        "--image",
-        &inp,
-        "--out",
-        &s(&out),
-        "--force",
-    ]);
+    let export = export16(&["--image", &inp, "--out", &s(&out), "--force"]);
     assert_clean_failure(&export, "would replace the input");
     assert_eq!(std::fs::read(&input).unwrap(), original);
     assert!(std::fs::symlink_metadata(&top_v).unwrap().is_symlink());
@@ -124,13 +125,7 @@ fn no_output_option_replaces_an_input() {
 fn no_output_option_replaces_a_special_file() {
     let dir = tempfile::tempdir().unwrap();
     let fifo = dir.path().join("fifo");
-    assert!(
-        Command::new("mkfifo")
-            .arg(&fifo)
-            .status()
-            .unwrap()
-            .success()
-    );
+    mkfifo(&fifo);
     let null = dir.path().join("null");
     symlink("/dev/null", &null).unwrap();
     let sub = dir.path().join("sub");
@@ -162,17 +157,8 @@ fn no_output_option_replaces_a_special_file() {
     let out = dir.path().join("out");
     std::fs::create_dir(&out).unwrap();
     let qsf = out.join("harris_conventional.qsf");
-    assert!(Command::new("mkfifo").arg(&qsf).status().unwrap().success());
-    let export = harris(&[
-        "export",
-        "--width",
-        "16",
-        "--height",
-        "12",
-        "--out",
-        &s(&out),
-        "--force",
-    ]);
+    mkfifo(&qsf);
+    let export = export16(&["--out", &s(&out), "--force"]);
     assert_clean_failure(&export, "not a regular file");
     assert!(std::fs::metadata(&qsf).unwrap().file_type().is_fifo());
     assert_eq!(
@@ -184,7 +170,7 @@ fn no_output_option_replaces_a_special_file() {
     let report = dir.path().join("report");
     std::fs::create_dir(&report).unwrap();
     let md = report.join("report.md");
-    assert!(Command::new("mkfifo").arg(&md).status().unwrap().success());
+    mkfifo(&md);
     let eval = eval_toy(&data, &["--report", &s(&report), "--force"]);
     assert_clean_failure(&eval, "not a regular file");
     assert_eq!(
@@ -274,18 +260,7 @@ fn a_missing_output_folder_is_refused_before_any_work() {
     // Folders the command makes itself: a file in their way is refused.
     let file = dir.path().join("file");
     std::fs::write(&file, b"x").unwrap();
-    assert_clean_failure(
-        &harris(&[
-            "export",
-            "--width",
-            "16",
-            "--height",
-            "12",
-            "--out",
-            &s(&file),
-        ]),
-        "not a folder",
-    );
+    assert_clean_failure(&export16(&["--out", &s(&file)]), "not a folder");
     let data = toy_dataset(dir.path());
     assert_clean_failure(&eval_toy(&data, &["--report", &s(&file)]), "not a folder");
     assert_eq!(std::fs::read(&file).unwrap(), b"x");
@@ -405,17 +380,7 @@ fn image_sizes_are_checked_from_the_header_and_on_the_simulated_size() {
     .save(&wide)
     .unwrap();
     let out = dir.path().join("tb");
-    assert_ok(&harris(&[
-        "export",
-        "--width",
-        "16",
-        "--height",
-        "12",
-        "--image",
-        &s(&wide),
-        "--out",
-        &s(&out),
-    ]));
+    assert_ok(&export16(&["--image", &s(&wide), "--out", &s(&out)]));
     let text = assert_ok(&harris(&[
         "power",
         &s(&wide),
@@ -440,30 +405,11 @@ fn image_sizes_are_checked_from_the_header_and_on_the_simulated_size() {
 fn gaps_and_epsilon_are_bounded() {
     let dir = tempfile::tempdir().unwrap();
     for gaps in ["0.99999", "0.91", "1", "-0.1", "nan", "inf"] {
-        let out = harris(&[
-            "export",
-            "--width",
-            "16",
-            "--height",
-            "12",
-            &format!("--gaps={gaps}"),
-            "--out",
-            &s(dir.path()),
-        ]);
+        let out = export16(&[&format!("--gaps={gaps}"), "--out", &s(dir.path())]);
         assert_clean_failure(&out, "0 ..= 0.9");
     }
     assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 0);
-    assert_ok(&harris(&[
-        "export",
-        "--width",
-        "16",
-        "--height",
-        "12",
-        "--gaps",
-        "0.9",
-        "--out",
-        &s(dir.path()),
-    ]));
+    assert_ok(&export16(&["--gaps", "0.9", "--out", &s(dir.path())]));
     for eps in ["inf", "1e9", "16.5", "nan", "0", "-1"] {
         let out = harris(&[
             "eval",
@@ -588,18 +534,7 @@ fn pin_maps_are_checked_before_they_reach_the_tcl() {
     let out = s(&dir.path().join("out"));
     let export = |text: &str| {
         std::fs::write(&pins, text).unwrap();
-        harris(&[
-            "export",
-            "--width",
-            "16",
-            "--height",
-            "12",
-            "--pins",
-            &s(&pins),
-            "--evaluation",
-            "--out",
-            &out,
-        ])
+        export16(&["--pins", &s(&pins), "--evaluation", "--out", &out])
     };
     assert_clean_failure(
         &export("[pins]\nclock = \"PIN_M9\"\nreset = \"PIN_M9\"\n"),

@@ -160,12 +160,9 @@ pub fn build(design: &Design) -> Result<(PathBuf, PathBuf)> {
             .output()
             .context("cannot run yosys")?;
         if !out.status.success() {
-            let log = String::from_utf8_lossy(&out.stderr);
             bail!(
                 "yosys failed on {top}: {}",
-                log.lines()
-                    .find(|l| l.contains("ERROR"))
-                    .unwrap_or("no message")
+                crate::area::yosys_error(&out.stderr)
             );
         }
         std::fs::write(dir.join("m10k_sim.v"), M10K_MODEL)?;
