@@ -61,7 +61,7 @@ pub fn synthesise(design: &Design) -> Result<Area> {
         bail!("yosys is not installed (Debian: apt-get install yosys)");
     }
     let top = design.module_name();
-    let (width, height) = design.size();
+    let (width, height) = design.max_size();
     let dir = std::env::temp_dir().join(format!(
         "harris-hdl-area-{}-{top}-{width}x{height}",
         std::process::id()

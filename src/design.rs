@@ -135,8 +135,9 @@ pub struct Pruning {
     pub prune_threshold: u32,
 }
 
-/// One detector: architecture, frame size and pruning fraction, valid by
-/// construction.
+/// One detector: architecture, the largest frame it takes and pruning
+/// fraction, valid by construction. Frames of any size from 7 x 7 up to
+/// that maximum go through it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct Design {
     arch: Arch,
@@ -146,8 +147,8 @@ pub struct Design {
 }
 
 impl Design {
-    /// A design for `width x height` frames, checked against the limits of
-    /// the row buffers and counters.
+    /// A design for frames of up to `width x height`, checked against the
+    /// limits of the counters (7 ..= 4096 a side).
     pub fn new(
         arch: Arch,
         width: usize,
@@ -178,9 +179,14 @@ impl Design {
         self.arch.mode()
     }
 
-    /// Frame width and height.
-    pub fn size(&self) -> (usize, usize) {
+    /// The largest frame: the depth of the row buffers.
+    pub fn max_size(&self) -> (usize, usize) {
         (self.width, self.height)
+    }
+
+    /// Checks that a `width x height` frame fits the design.
+    pub fn check_fits(&self, width: usize, height: usize) -> Result<(), String> {
+        crate::params::check_fits(width, height, self.width, self.height)
     }
 
     /// The pruning fraction (used by the proposed architectures only).
@@ -197,12 +203,6 @@ impl Design {
     /// The Verilog module name of the top level.
     pub fn module_name(&self) -> &'static str {
         self.arch.module_name()
-    }
-
-    /// Centre positions of a frame, `(W-4) * (H-4)`: where smoothing,
-    /// response and the NC decision exist.
-    pub fn centres(&self) -> u64 {
-        ((self.width - 4) * (self.height - 4)) as u64
     }
 
     /// A short label: `proposed 640x480`, with the fraction where it is not

@@ -52,8 +52,21 @@ pub struct Run {
     pub clocks: Option<u64>,
 }
 
-/// Streams `frames` back to back from reset through `design` on `engine`
-/// at threshold `t`; `progress` gets the clock count of RTL runs.
+/// Idle clocks of the source: before each pixel it idles one clock with
+/// probability `p` (`0 <= p <=` [`crate::export::testbench::MAX_GAPS`]),
+/// drawn from `seed`. The corners do not depend on them; the model ignores
+/// them.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Gaps {
+    /// Probability of an idle clock before each pixel.
+    pub p: f64,
+    /// Seed of the draws.
+    pub seed: u64,
+}
+
+/// Streams `frames` (each of any size the design takes) back to back from
+/// reset through `design` on `engine` at threshold `t`, one pixel per
+/// clock; `progress` gets the clock count of RTL runs.
 pub fn run(
     engine: Engine,
     design: &Design,
@@ -61,13 +74,24 @@ pub fn run(
     t: u32,
     progress: &mut dyn FnMut(u64),
 ) -> Result<Run> {
-    if let Some(img) = frames.iter().find(|i| (i.width, i.height) != design.size()) {
-        let (w, h) = design.size();
-        bail!(
-            "frame is {} x {}, the design is for {w} x {h}",
-            img.width,
-            img.height
-        );
+    run_with_gaps(engine, design, frames, t, Gaps::default(), progress)
+}
+
+/// [`run`] with idle clocks between the pixels.
+pub fn run_with_gaps(
+    engine: Engine,
+    design: &Design,
+    frames: &[&Image],
+    t: u32,
+    gaps: Gaps,
+    progress: &mut dyn FnMut(u64),
+) -> Result<Run> {
+    let mut rng = sim::Rng::new(gaps.seed);
+    let mut inputs = || sim::frame_inputs(frames, t, || gaps.p > 0.0 && rng.chance(gaps.p));
+    for img in frames {
+        if let Err(e) = design.check_fits(img.width, img.height) {
+            bail!("{e}");
+        }
     }
     let run = match engine {
         Engine::Model => {
@@ -81,7 +105,7 @@ pub fn run(
         }
         Engine::Rtl => {
             let mut driver = Driver::new(Top::new(design));
-            let inputs = sim::frame_inputs(frames, t, || false);
+            let inputs = inputs();
             let start = Instant::now();
             let events = sim::run(
                 &mut driver,
@@ -98,7 +122,7 @@ pub fn run(
         }
         Engine::Verilator => {
             let binary = crate::verilator::build(design)?;
-            let inputs = sim::frame_inputs(frames, t, || false);
+            let inputs = inputs();
             let out = crate::verilator::run(&binary, design, &inputs, t)?;
             Run {
                 frames: out.frames,

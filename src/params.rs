@@ -57,17 +57,27 @@ pub const R_BITS: usize = 34;
 /// Bits of a thresholded score `S` and of the threshold `T` (unsigned).
 pub const SCORE_BITS: usize = 32;
 
-/// Address bits of a row buffer: rows of up to `2^ADDR_BITS` pixels.
-pub const ADDR_BITS: usize = 10;
-/// Bits of a pixel coordinate (`x`, `y`) in the stream and the corner events.
-pub const COORD_BITS: usize = 10;
-/// A stream tag: `valid` in bit 0, `x` in bits 1..=10, `y` in bits 11..=20.
-pub const TAG_BITS: usize = 1 + 2 * COORD_BITS;
+/// Bits of a pixel coordinate (`x`, `y`) in the stream, the corner events
+/// and the `width`/`height` ports: frames of up to `2^COORD_BITS` a side.
+/// It is fixed by the largest size a core may be built for, [`MAX_SIDE`]:
+/// a coordinate width that followed each build's `--max-size` would make
+/// every stage generic over it, for two bits of each tag register.
+pub const COORD_BITS: usize = 12;
+/// Bits of the `width` and `height` ports (7 ..= 4096 needs one more bit
+/// than a coordinate).
+pub const SIZE_BITS: usize = COORD_BITS + 1;
+/// Address bits of a row buffer (its depth is the build's maximum width).
+pub const ADDR_BITS: usize = COORD_BITS;
+/// Bit of a tag that marks a row's last pixel (`x == W-1`).
+pub const TAG_EOL: usize = 1 + 2 * COORD_BITS;
+/// Bit of a tag that marks a frame's last pixel (`(W-1, H-1)`).
+pub const TAG_EOF: usize = TAG_EOL + 1;
+/// A stream tag: `valid` in bit 0, `x` in bits 1..=12, `y` in bits
+/// 13..=24, end of row in bit 25, end of frame in bit 26.
+pub const TAG_BITS: usize = TAG_EOF + 1;
 
-/// Widest image the row buffers hold.
-pub const MAX_WIDTH: usize = 1 << ADDR_BITS;
-/// Tallest image the row counter holds.
-pub const MAX_HEIGHT: usize = 1 << COORD_BITS;
+/// The largest side of a frame any core may be built for.
+pub const MAX_SIDE: usize = 1 << COORD_BITS;
 /// Smallest image with one non-maximal-suppression decision (at (3, 3)).
 pub const MIN_SIDE: usize = 7;
 
@@ -79,22 +89,32 @@ pub const THRESHOLD_MAX: u64 = (1u64 << SCORE_BITS) - 1;
 /// Gaussian weights, row by row; they add up to `1 << GAUSS_SHIFT`.
 pub const GAUSS: [[i64; 3]; 3] = [[1, 2, 1], [2, 4, 2], [1, 2, 1]];
 
-/// Checks that `width x height` is a frame size the hardware supports.
+/// Checks that `width x height` is a size a core may be built for, or a
+/// frame a core built for the largest size can take.
 pub fn check_frame_size(width: usize, height: usize) -> Result<(), String> {
+    check_fits(width, height, MAX_SIDE, MAX_SIDE)
+}
+
+/// Checks that a `width x height` frame fits a core built for
+/// `max_width x max_height`.
+pub fn check_fits(
+    width: usize,
+    height: usize,
+    max_width: usize,
+    max_height: usize,
+) -> Result<(), String> {
     if width < MIN_SIDE || height < MIN_SIDE {
         return Err(format!(
             "image is {width} x {height}; the detector needs at least {MIN_SIDE} x {MIN_SIDE}"
         ));
     }
-    if width > MAX_WIDTH {
-        return Err(format!(
-            "image is {width} pixels wide; the row buffers ({ADDR_BITS} address bits) hold at most {MAX_WIDTH}"
-        ));
-    }
-    if height > MAX_HEIGHT {
-        return Err(format!(
-            "image is {height} rows tall; the row counter ({COORD_BITS} bits) counts at most {MAX_HEIGHT}"
-        ));
+    if width > max_width || height > max_height {
+        let what = if (max_width, max_height) == (MAX_SIDE, MAX_SIDE) {
+            format!("the detector takes at most {MAX_SIDE} x {MAX_SIDE}")
+        } else {
+            format!("the core is built for at most {max_width} x {max_height} (--max-size)")
+        };
+        return Err(format!("image is {width} x {height}; {what}"));
     }
     Ok(())
 }
@@ -122,6 +142,9 @@ const _: () = {
     assert!(r_max < 1 << SCORE_BITS);
     assert!(ADDR_BITS <= COORD_BITS);
     assert!(TAG_BITS <= 32);
+    // hdl_gen needs literal bit numbers: these are the ones it uses.
+    assert!(TAG_EOL == 25 && TAG_EOF == 26 && COORD_BITS == 12 && SIZE_BITS == 13);
+    assert!(MAX_SIDE < 1 << SIZE_BITS);
 };
 
 // ------------------------------------------------- proposed architecture
@@ -141,8 +164,8 @@ pub const FRAC_NUM_BITS: usize = 12;
 pub const FRAC_SHIFT: usize = 12;
 /// Bits of the `stat_prune_threshold` port (`t`, zero-extended).
 pub const PRUNE_T_BITS: usize = 32;
-/// Bits of the per-frame count of pruned centres (`1020^2 < 2^20`).
-pub const COUNT_BITS: usize = 20;
+/// Bits of the per-frame count of pruned centres (`4092^2 < 2^24`).
+pub const COUNT_BITS: usize = 2 * COORD_BITS;
 
 const _: () = {
     let colsum = 3 * PIXEL_MAX;
@@ -153,5 +176,5 @@ const _: () = {
     assert!(FRAC_NUM_BITS <= FRAC_SHIFT);
     assert!((((1i64 << Q_BITS) - 1) * ((1 << FRAC_NUM_BITS) - 1)) >> FRAC_SHIFT < 1 << Q_BITS);
     assert!(Q_BITS <= PRUNE_T_BITS);
-    assert!(((MAX_WIDTH - 4) * (MAX_HEIGHT - 4)) < 1 << COUNT_BITS);
+    assert!(((MAX_SIDE - 4) * (MAX_SIDE - 4)) < 1 << COUNT_BITS);
 };

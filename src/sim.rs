@@ -77,12 +77,12 @@ pub fn run<T: StreamTop>(
 ) -> Vec<Event> {
     let mut events = Vec::new();
     let mut done = 0;
-    let mut last = StreamIn::default();
-    let record = |out: StreamOut,
-                  pruning: Option<Pruning>,
-                  cycle: u64,
-                  events: &mut Vec<Event>,
-                  done: &mut usize| {
+    let mut sizes = FrameSizes::default();
+    // One clock: its input, and the events after its edge.
+    let mut step = |driver: &mut Driver<T>, inp: &StreamIn, done: &mut usize| {
+        sizes.offer(inp);
+        let out = driver.step(inp);
+        let cycle = driver.cycle;
         if out.corner_valid {
             events.push(Event::Corner {
                 cycle,
@@ -94,14 +94,17 @@ pub fn run<T: StreamTop>(
             });
         }
         if out.frame_done {
+            let pruning = driver.uut().pruning().map(|p| Pruning {
+                centres: sizes.finished(),
+                ..p
+            });
             events.push(Event::FrameDone { cycle, pruning });
             *done += 1;
         }
     };
+    let mut last = StreamIn::default();
     for inp in inputs {
-        let out = driver.step(&inp);
-        let pruning = out.frame_done.then(|| driver.uut().pruning()).flatten();
-        record(out, pruning, driver.cycle, &mut events, &mut done);
+        step(driver, &inp, &mut done);
         last = inp;
         if driver.cycle.is_multiple_of(4096) {
             progress(driver.cycle);
@@ -117,12 +120,40 @@ pub fn run<T: StreamTop>(
         if done >= frames {
             break;
         }
-        let out = driver.step(&idle);
-        let pruning = out.frame_done.then(|| driver.uut().pruning()).flatten();
-        record(out, pruning, driver.cycle, &mut events, &mut done);
+        step(driver, &idle, &mut done);
     }
     progress(driver.cycle);
     events
+}
+
+/// The sizes of the frames an input stream starts, in order, for the
+/// centre count of each finished frame's statistics (the hardware reports
+/// the pruned count; the count of centres follows from the frame's size).
+/// A frame starts with a valid pixel with `sof`; `reset` forgets the frames
+/// in flight.
+#[derive(Clone, Debug, Default)]
+pub struct FrameSizes {
+    started: std::collections::VecDeque<(usize, usize)>,
+}
+
+impl FrameSizes {
+    /// Notes the input of one clock.
+    pub fn offer(&mut self, inp: &StreamIn) {
+        if inp.reset {
+            self.started.clear();
+        } else if inp.pixel_valid && inp.sof {
+            self.started
+                .push_back((usize::from(inp.width), usize::from(inp.height)));
+        }
+    }
+
+    /// The centre count, `(W-4) * (H-4)`, of the oldest unfinished frame,
+    /// which has just finished.
+    pub fn finished(&mut self) -> u64 {
+        self.started.pop_front().map_or(0, |(w, h)| {
+            (w.saturating_sub(4) * h.saturating_sub(4)) as u64
+        })
+    }
 }
 
 /// Splits events into frames at each `frame_done`; a trailing unfinished
@@ -193,6 +224,8 @@ pub fn frame_inputs(
                 sof: i == 0,
                 reset: false,
                 threshold,
+                width: img.width as u16,
+                height: img.height as u16,
             });
         }
     }
@@ -221,13 +254,11 @@ pub fn run_frames<T: StreamTop>(
     threshold: u32,
     progress: impl FnMut(u64),
 ) -> Result<Vec<Frame>> {
-    let (w, h) = uut.frame_size();
-    if let Some(img) = frames.iter().find(|i| (i.width, i.height) != (w, h)) {
-        bail!(
-            "frame is {} x {}, the top level was built for {w} x {h}",
-            img.width,
-            img.height
-        );
+    let (w, h) = uut.max_size();
+    for img in frames {
+        if let Err(e) = crate::params::check_fits(img.width, img.height, w, h) {
+            bail!("{e}");
+        }
     }
     let drain = uut.drain_clocks();
     let mut driver = Driver::new(uut);

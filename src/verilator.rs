@@ -46,7 +46,7 @@ pub fn build_flavour(design: &Design, flavour: Flavour) -> Result<PathBuf> {
             anyhow::anyhow!("verilator is not installed (Debian: apt-get install verilator)")
         })?;
     let top = design.module_name();
-    let (width, height) = design.size();
+    let (width, height) = design.max_size();
     let verilog = export::verilog::verilog(design);
     let mut h = std::collections::hash_map::DefaultHasher::new();
     (&verilog, HARNESS, &version.stdout, flavour).hash(&mut h);
@@ -241,7 +241,7 @@ pub fn run(binary: &Path, design: &Design, inputs: &[StreamIn], t: u32) -> Resul
     if !out.status.success() {
         bail!("{}", failure(binary, &out));
     }
-    parse_events(&String::from_utf8_lossy(&out.stdout), design)
+    parse_events(&String::from_utf8_lossy(&out.stdout), design, inputs)
 }
 
 /// What a coverage build measured: the toggle coverage file's text, the
@@ -289,7 +289,7 @@ pub fn run_coverage(
                 .and_then(|n| n.trim().parse().ok())
         })
         .context("the harness did not say how many clocks it measured")?;
-    let frames = parse_events(&stdout, design)?.frames;
+    let frames = parse_events(&stdout, design, &inputs)?.frames;
     Ok(Coverage {
         text,
         measured,
@@ -321,8 +321,10 @@ fn run_dir() -> Result<Scratch> {
     Ok(Scratch(dir))
 }
 
-fn parse_events(text: &str, design: &Design) -> Result<Output> {
+fn parse_events(text: &str, design: &Design, inputs: &[StreamIn]) -> Result<Output> {
     let stats = design.mode().is_some();
+    let mut sizes = crate::sim::FrameSizes::default();
+    let mut offered = 0;
     let mut frames = Vec::new();
     let mut corners = Vec::new();
     let (mut clocks, mut seconds) = (0, 0.0);
@@ -339,19 +341,29 @@ fn parse_events(text: &str, design: &Design) -> Result<Output> {
                 y: n(2)? as usize,
                 score: n(3)? as u32,
             }),
-            Some(&"F") => frames.push(Frame {
-                corners: std::mem::take(&mut corners),
-                pruning: if stats {
-                    Some(Pruning {
-                        centres: design.centres(),
-                        pruned: n(1)?,
-                        frame_max: n(2)? as u32,
-                        prune_threshold: n(3)? as u32,
-                    })
-                } else {
-                    None
-                },
-            }),
+            Some(&"F") => {
+                // `F clock [pruned frame_max t]`: the frame ended at the edge
+                // that took input `clock`.
+                let clock = (n(1)? as usize + 1).min(inputs.len());
+                for inp in &inputs[offered.min(clock)..clock] {
+                    sizes.offer(inp);
+                }
+                offered = offered.max(clock);
+                let centres = sizes.finished();
+                frames.push(Frame {
+                    corners: std::mem::take(&mut corners),
+                    pruning: if stats {
+                        Some(Pruning {
+                            centres,
+                            pruned: n(2)?,
+                            frame_max: n(3)? as u32,
+                            prune_threshold: n(4)? as u32,
+                        })
+                    } else {
+                        None
+                    },
+                })
+            }
             Some(&"clocks") => clocks = n(1)?,
             Some(&"measured") => {}
             Some(&"seconds") => {

@@ -6,9 +6,11 @@
 //   Built with -DCOVERAGE (and --coverage-toggle), it zeroes the toggle
 //   counts at the first frame_done and writes them to COVERAGE.dat at the
 //   end, so they cover the frames after the first.
-//   STIMULUS.hex: one line per clock, {reset, sof, pixel_valid, pixel} in
-//   hex (`//` lines ignored), as `harris-hdl export` writes it.
-// output, one line per event:  C x y score  |  F pruned frame_max t,
+//   STIMULUS.hex: one line per clock, {width, height, reset, sof,
+//   pixel_valid, pixel} (13, 13, 1, 1, 1, 8 bits) in hex (`//` lines
+//   ignored), as `harris-hdl export` writes it.
+// output, one line per event:  C x y score  |  F clock [pruned frame_max t]
+// (`clock`: the index of the clock whose edge ended the frame),
 // then `clocks N` and `seconds S` (the clock loop alone).
 #include TOP_HEADER
 #include "verilated.h"
@@ -35,11 +37,11 @@ int main(int argc, char** argv) {
         std::perror(argv[1]);
         return 2;
     }
-    std::vector<unsigned> stim;
+    std::vector<unsigned long long> stim;
     char line[256];
     while (std::fgets(line, sizeof line, f)) {
         if (line[0] == '/' || line[0] == '\n') continue;
-        stim.push_back(static_cast<unsigned>(std::strtoul(line, nullptr, 16)));
+        stim.push_back(std::strtoull(line, nullptr, 16));
     }
     std::fclose(f);
     const unsigned threshold = static_cast<unsigned>(std::strtoul(argv[2], nullptr, 10));
@@ -68,8 +70,10 @@ int main(int argc, char** argv) {
 #endif
     const auto start = std::chrono::steady_clock::now();
     for (size_t i = 0; i < stim.size() + drain; ++i) {
-        const unsigned w = i < stim.size() ? stim[i] : 0;
+        const unsigned long long w = i < stim.size() ? stim[i] : 0;
         top.clock = 0;
+        top.width = (w >> 24) & 0x1fff;
+        top.height = (w >> 11) & 0x1fff;
         top.reset = (w >> 10) & 1;
         top.sof = (w >> 9) & 1;
         top.pixel_valid = (w >> 8) & 1;
@@ -104,10 +108,10 @@ int main(int argc, char** argv) {
             }
 #endif
 #ifdef HAS_STATS
-            std::printf("F %u %u %u\n", (unsigned)top.stat_pruned, (unsigned)top.stat_frame_max,
+            std::printf("F %zu %u %u %u\n", i, (unsigned)top.stat_pruned, (unsigned)top.stat_frame_max,
                         (unsigned)top.stat_prune_threshold);
 #else
-            std::printf("F\n");
+            std::printf("F %zu\n", i);
 #endif
         }
     }

@@ -31,7 +31,7 @@ fn alm_estimate_follows_the_packing_rule() {
 #[test]
 fn area_of_every_architecture_as_json() {
     let out = Command::new(env!("CARGO_BIN_EXE_harris-hdl"))
-        .args(["area", "--all", "--json", "--width", "37", "--height", "23"])
+        .args(["area", "--all", "--json", "--max-size", "640x23"])
         .output()
         .unwrap();
     assert!(
@@ -46,7 +46,8 @@ fn area_of_every_architecture_as_json() {
     let archs: Vec<&str> = r.iter().map(|x| x["arch"].as_str().unwrap()).collect();
     assert_eq!(archs, ["conventional", "proposed", "proposed-exact"]);
     for x in r {
-        // Row buffers became block RAM: 4 pixel rows and 2 score rows of 32 bits (4 M10K each).
+        // Row buffers 640 deep became block RAM: 4 pixel rows (one M10K
+        // each) and 2 score rows of 32 bits (4 M10K each).
         assert_eq!(x["m10k"], 12, "{x}");
         assert!(x["dsp"].as_u64().unwrap() >= 5, "{x}");
         assert!(x["alm_estimate"].as_u64().unwrap() > 300, "{x}");

@@ -164,10 +164,15 @@ fn bad_input_gets_one_line_and_a_nonzero_exit() {
     // Too small, too wide.
     write_png(Path::new(&p("tiny.png")), 6, 20);
     assert_clean_failure(&harris(&["detect", &p("tiny.png")]), "at least 7 x 7");
-    write_png(Path::new(&p("wide.png")), 1025, 8);
+    write_png(Path::new(&p("wide.png")), 4097, 8);
     assert_clean_failure(
         &harris(&["detect", &p("wide.png"), "--engine", "rtl"]),
-        "at most 1024",
+        "at most 4096",
+    );
+    // Larger than the core's --max-size.
+    assert_clean_failure(
+        &harris(&["detect", &fixture("noise.png"), "--max-size", "16x16"]),
+        "--max-size",
     );
     // Unknown option values.
     let img = fixture("square.png");

@@ -49,10 +49,8 @@ fn export_noise(arch: Arch, dir: &Path, gaps: &str) {
         "export",
         "--arch",
         arch.name(),
-        "--width",
-        "37",
-        "--height",
-        "23",
+        "--max-size",
+        "37x23",
         "--image",
         &fixture("noise.png"),
         "--gaps",
@@ -172,10 +170,8 @@ fn quartus_files_evaluate_in_tclsh() {
             "export",
             "--arch",
             arch.name(),
-            "--width",
-            "37",
-            "--height",
-            "23",
+            "--max-size",
+            "37x23",
             "--clock-mhz",
             "80",
             "--out",
@@ -198,6 +194,8 @@ fn quartus_files_evaluate_in_tclsh() {
                 "pixel_valid",
                 "sof",
                 "threshold",
+                "width",
+                "height",
                 "corner_valid"
             ]),
             "{names:?}"
@@ -229,10 +227,8 @@ fn quartus_files_evaluate_in_tclsh() {
             "export",
             "--arch",
             arch.name(),
-            "--width",
-            "37",
-            "--height",
-            "23",
+            "--max-size",
+            "37x23",
             "--pins",
             &pins.display().to_string(),
             "--out",
@@ -267,9 +263,9 @@ fn assert_clean_failure(out: &Output, needle: &str) {
     assert!(!err.contains("panicked"));
 }
 
-/// `harris-hdl export --width 37 --height 23 ARGS...`
+/// `harris-hdl export --max-size 37x23 ARGS...`
 fn export37(args: &[&str]) -> Output {
-    let mut all = vec!["export", "--width", "37", "--height", "23"];
+    let mut all = vec!["export", "--max-size", "37x23"];
     all.extend_from_slice(args);
     harris(&all)
 }
@@ -280,11 +276,11 @@ fn bad_export_options_get_one_line() {
     let d = |n: &str| dir.path().join(n).display().to_string();
     assert_clean_failure(&harris(&["export", "--arch", "fancy"]), "possible values");
     assert_clean_failure(
-        &harris(&["export", "--width", "2000", "--out", &d("a")]),
-        "at most 1024",
+        &harris(&["export", "--max-size", "5000x100", "--out", &d("a")]),
+        "at most 4096",
     );
     assert_clean_failure(
-        &harris(&["export", "--height", "5", "--out", &d("a")]),
+        &harris(&["export", "--max-size", "100x5", "--out", &d("a")]),
         "at least 7 x 7",
     );
     std::fs::write(d("missing.toml"), "[pins]\nclock = \"PIN_M9\"\n").unwrap();

@@ -314,9 +314,9 @@ fn eval_bad_input() {
             "--sets",
             "toy",
             "--size",
-            "2000x100",
+            "5000x100",
         ],
-        "at most 1024",
+        "at most 4096",
     );
 }
 

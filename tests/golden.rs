@@ -141,10 +141,8 @@ fn export_testbench_data() {
             "export",
             "--arch",
             arch,
-            "--width",
-            "24",
-            "--height",
-            "16",
+            "--max-size",
+            "24x16",
             "--image",
             "fixtures/noise.png",
             "--gaps",
@@ -187,8 +185,6 @@ fn area_json() {
     }
     check(
         "area-32x24.json",
-        &run(&args(&[
-            "area", "--all", "--width", "32", "--height", "24", "--json",
-        ])),
+        &run(&args(&["area", "--all", "--max-size", "32x24", "--json"])),
     );
 }

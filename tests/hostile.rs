@@ -43,9 +43,9 @@ fn assert_ok(out: &Output) -> String {
     String::from_utf8_lossy(&out.stdout).into_owned()
 }
 
-/// `harris-hdl export --width 16 --height 12 EXTRA...`
+/// `harris-hdl export --max-size 16x12 EXTRA...`
 fn export16(extra: &[&str]) -> Output {
-    let mut args = vec!["export", "--width", "16", "--height", "12"];
+    let mut args = vec!["export", "--max-size", "16x12"];
     args.extend_from_slice(extra);
     harris(&args)
 }
@@ -354,17 +354,15 @@ fn image_sizes_are_checked_from_the_header_and_on_the_simulated_size() {
     let h = s(&huge);
     // 400 MiB of address space would not hold the 400 MB frame.
     let detect = harris_limited(400, &["detect", &h]);
-    assert_clean_failure(&detect, "at most 1024");
+    assert_clean_failure(&detect, "at most 4096");
     let power = harris_limited(400, &["power", &h, "--size", "16x12", "--level", "rtl"]);
     assert_clean_failure(&power, "at most 8192 pixels a side");
     let export = harris_limited(
         400,
         &[
             "export",
-            "--width",
-            "16",
-            "--height",
-            "12",
+            "--max-size",
+            "16x12",
             "--image",
             &h,
             "--out",
@@ -374,7 +372,7 @@ fn image_sizes_are_checked_from_the_header_and_on_the_simulated_size() {
     assert_clean_failure(&export, "at most 8192 pixels a side");
     // A source wider than the hardware is fine when it is resized first.
     let wide = dir.path().join("wide.png");
-    image::GrayImage::from_fn(1200, 20, |x, y| {
+    image::GrayImage::from_fn(5000, 20, |x, y| {
         image::Luma([((x * 7 + y * 13) % 256) as u8])
     })
     .save(&wide)
@@ -396,7 +394,7 @@ fn image_sizes_are_checked_from_the_header_and_on_the_simulated_size() {
     // ... and refused when it is simulated as it is.
     assert_clean_failure(
         &harris(&["power", &s(&wide), "--level", "rtl"]),
-        "at most 1024",
+        "at most 4096",
     );
 }
 

@@ -12,7 +12,7 @@ use harris_hdl::model::{self, Image};
 use harris_hdl::sim::{self, Driver, Rng, frame_inputs, frame_results};
 use harris_hdl::stages::arith::sign_extend;
 use harris_hdl::stages::ncdzp::Ncdzp;
-use harris_hdl::stages::tag::{tag, untag};
+use harris_hdl::stages::tag::{tag, tag_ends, untag};
 use harris_hdl::top::{HarrisConventional, HarrisProposed, StreamIn};
 use rust_hdl::prelude::*;
 
@@ -43,8 +43,7 @@ fn hw_frames(results: Vec<model::Frame>) -> Vec<(Vec<model::Corner>, Pruning)> {
 /// reset before frame `reset_before`, and checks every column NCDZP passes
 /// on and the statistics of every frame against the model.
 fn check_ncdzp(frames: &[&Image], mode: Mode, reset_before: usize, gaps: f64, seed: u64) {
-    let (w, h) = (frames[0].width, frames[0].height);
-    let mut uut = Ncdzp::new(w, h, mode, Fraction::default());
+    let mut uut = Ncdzp::new(mode, Fraction::default());
     uut.connect_all();
     let mut rng = Rng::new(seed);
     let mut m_prev = 0;
@@ -60,6 +59,7 @@ fn check_ncdzp(frames: &[&Image], mode: Mode, reset_before: usize, gaps: f64, se
         tick!(*uut);
     };
     for (n, img) in frames.iter().enumerate() {
+        let (w, h) = (img.width, img.height);
         if n == reset_before {
             tick(&mut uut, tag(false, 0, 0), [(0, 0); 3], true);
             m_prev = 0;
@@ -89,7 +89,8 @@ fn check_ncdzp(frames: &[&Image], mode: Mode, reset_before: usize, gaps: f64, se
                     let col = if zero { [(0, 0); 3] } else { cols };
                     expected.push_back((x, y, col, nc));
                 }
-                tick(&mut uut, tag(true, x, y), cols, false);
+                let (eol, eof) = (x + 1 == w, x + 1 == w && y + 1 == h);
+                tick(&mut uut, tag_ends(true, x, y, eol, eof), cols, false);
                 check_out(&uut, &mut expected, &mut checked);
             }
         }
@@ -120,7 +121,8 @@ fn check_ncdzp(frames: &[&Image], mode: Mode, reset_before: usize, gaps: f64, se
         );
         m_prev = f.pruning.frame_max;
     }
-    assert!(checked >= frames.len() * (w - 2) * h);
+    let columns: usize = frames.iter().map(|f| (f.width - 2) * f.height).sum();
+    assert!(checked >= columns);
 }
 
 type Expected = std::collections::VecDeque<(usize, usize, [(i32, i32); 3], bool)>;
@@ -152,7 +154,8 @@ fn check_out(uut: &Ncdzp, expected: &mut Expected, checked: &mut usize) {
 fn ncdzp_alone_matches_model_across_frames_and_reset() {
     let camera = fixture("camera-160x120.png");
     let small = Image::from_fn(40, 30, |x, y| camera.at(x + 50, y + 40));
-    let other = Image::from_fn(40, 30, |x, y| camera.at(x + 10, y + 70));
+    // Another size: the ends of rows and frames come in the tags.
+    let other = Image::from_fn(37, 23, |x, y| camera.at(x + 10, y + 70));
     for mode in MODES {
         // Frames 1 and 2 use the maximum of the frame before; the reset
         // before frame 3 returns M_prev to 0.

@@ -17,7 +17,7 @@ fn row_window_holds_the_5x3_neighbourhood_of_each_pixel() {
     let (w, h) = (12, 9);
     let mut rng = Rng::new(1);
     let img = model::Image::from_fn(w, h, |x, y| ((x * 37 + y * 91 + x * y) % 256) as u8);
-    let mut uut = window::RowWindow::default();
+    let mut uut = window::RowWindow::new(w);
     uut.connect_all();
     let mut sent = Vec::new(); // tag presented at each clock
     let mut checked = 0;
@@ -272,7 +272,7 @@ fn collect(uut: &nms::Nms, cycle: u64, got: &mut Vec<(usize, usize, u32, u64)>) 
 fn nms_matches_model_with_ties_gaps_and_two_frames() {
     let (w, h) = (16, 12);
     let mut rng = Rng::new(6);
-    let mut uut = nms::Nms::default();
+    let mut uut = nms::Nms::new(w);
     uut.connect_all();
     for frame in 0..3 {
         // Few distinct values make plateaus and ties; frame 2 is one 3x2 plateau.

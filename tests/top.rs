@@ -96,6 +96,7 @@ fn reset_mid_frame_then_a_clean_frame() {
             sof: true,
             reset: true,
             threshold: T,
+            ..Default::default()
         });
     }
     let mut rng = Rng::new(9);
@@ -207,13 +208,13 @@ fn latency_is_fixed_with_and_without_gaps() {
 
 #[test]
 fn new_rejects_sizes_the_hardware_cannot_hold() {
-    let err = HarrisConventional::new(1025, 100).err().unwrap();
-    assert!(err.contains("1024"), "{err}");
+    let err = HarrisConventional::new(4097, 100).err().unwrap();
+    assert!(err.contains("4096"), "{err}");
     let err = HarrisConventional::new(6, 100).err().unwrap();
     assert!(err.contains("7 x 7"), "{err}");
-    let err = HarrisConventional::new(100, 1025).err().unwrap();
-    assert!(err.contains("1024"), "{err}");
-    assert!(HarrisConventional::new(1024, 1024).is_ok());
+    let err = HarrisConventional::new(100, 4097).err().unwrap();
+    assert!(err.contains("4096"), "{err}");
+    assert!(HarrisConventional::new(4096, 4096).is_ok());
 }
 
 #[test]
@@ -229,6 +230,8 @@ fn the_top_level_generates_checked_verilog() {
         "sof",
         "reset",
         "threshold",
+        "width",
+        "height",
         "corner_valid",
         "corner_x",
         "corner_y",
@@ -242,9 +245,10 @@ fn the_top_level_generates_checked_verilog() {
             "{port}"
         );
     }
-    // Row buffers are memories, not flip-flop chains, and start empty.
-    assert_eq!(v.matches("reg[7:0] mem[1023:0]").count(), 4);
-    assert_eq!(v.matches("reg[31:0] mem[1023:0]").count(), 2);
+    // Row buffers are memories as deep as the widest frame, not flip-flop
+    // chains, and start empty.
+    assert_eq!(v.matches("reg [7:0] mem [0:63];").count(), 4);
+    assert_eq!(v.matches("reg [31:0] mem [0:63];").count(), 2);
     assert!(!v.contains("mem[0] ="), "no RAM initialisation");
 }
 

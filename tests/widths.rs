@@ -153,11 +153,11 @@ fn worst_case_images_are_exact_in_the_exported_verilog_of_every_architecture() {
 
 #[test]
 fn the_widest_frame_is_exact_in_verilator() {
-    // 1024 wide: the row buffers' last address, 1023, and the widest x.
+    // 4096 wide: the row buffers' last address, 4095, and the widest x.
     // A flat background with a bright block every 64 columns, the last one
     // against the right border.
-    let img = Image::from_fn(MAX_WIDTH, 9, |x, y| {
-        if (x % 64 >= 56 || x >= MAX_WIDTH - 12) && (3..6).contains(&y) {
+    let img = Image::from_fn(MAX_SIDE, 9, |x, y| {
+        if (x % 64 >= 56 || x >= MAX_SIDE - 12) && (3..6).contains(&y) {
             230
         } else {
             40 + (x % 3) as u8
@@ -165,10 +165,10 @@ fn the_widest_frame_is_exact_in_verilator() {
     });
     for arch in [Arch::Conventional, Arch::ProposedExact] {
         let design = Design::with_size(arch, img.width, img.height).unwrap();
-        let frames = exact_on_every_engine(&design, &[&img, &img], 100_000, "1024 x 9");
+        let frames = exact_on_every_engine(&design, &[&img, &img], 100_000, "4096 x 9");
         // Corners out to the last columns, and (proposed) pruning at work.
         let last = frames.last().unwrap();
-        assert!(last.corners.iter().any(|c| c.x > 1000), "{arch:?}");
+        assert!(last.corners.iter().any(|c| c.x > 4000), "{arch:?}");
         if let Some(p) = last.pruning {
             assert!(p.pruned > 0 && p.pruned < p.centres, "{p:?}");
         }

@@ -13,12 +13,10 @@ pub struct AreaArgs {
     /// All three architectures.
     #[arg(long)]
     pub all: bool,
-    /// Frame width the hardware is built for.
-    #[arg(long, default_value_t = 640)]
-    pub width: usize,
-    /// Frame height the hardware is built for.
-    #[arg(long, default_value_t = 480)]
-    pub height: usize,
+    /// The largest frame the core takes, WIDTHxHEIGHT (the depth of the
+    /// row buffers; 640x480 is the paper's).
+    #[arg(long, value_name = "WxH", default_value = "640x480", value_parser = super::parse_size)]
+    pub max_size: (usize, usize),
     /// Print exactly one JSON object on stdout.
     #[arg(long)]
     pub json: bool,
@@ -28,9 +26,11 @@ pub struct AreaArgs {
 
 /// Synthesises and prints the area table.
 pub fn run(args: &AreaArgs) -> Result<()> {
-    let designs =
-        args.design
-            .designs(&super::archs(args.arch, args.all), args.width, args.height)?;
+    let designs = args.design.designs(
+        &super::archs(args.arch, args.all),
+        args.max_size.0,
+        args.max_size.1,
+    )?;
     let bar = super::bar(designs.len() as u64, "yosys {bar:20} {pos}/{len} {msg}");
     let mut results = Vec::new();
     for d in &designs {
@@ -44,8 +44,8 @@ pub fn run(args: &AreaArgs) -> Result<()> {
         return Ok(());
     }
     println!(
-        "yosys synth_intel_alm -family cyclonev, {} x {} frames:",
-        args.width, args.height
+        "yosys synth_intel_alm -family cyclonev, frames up to {} x {}:",
+        args.max_size.0, args.max_size.1
     );
     println!("| architecture | ALMs (estimate) | LUT cells | FFs | M10K | DSP blocks |");
     println!("|---|---|---|---|---|---|");

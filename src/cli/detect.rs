@@ -1,21 +1,25 @@
-//! `harris-hdl detect`: the corners of one image on one engine.
+//! `harris-hdl detect`: the corners of images streamed through one core on
+//! one engine.
 
 use super::DesignArgs;
 use anyhow::Result;
-use harris_hdl::design::{Arch, Pruning};
+use harris_hdl::design::{Arch, Design, Pruning};
 use harris_hdl::engine::{self, Engine};
+use harris_hdl::export::testbench::MAX_GAPS;
 use harris_hdl::io;
-use harris_hdl::model::Corner;
+use harris_hdl::model::{Corner, Frame, Image};
 use indicatif::ProgressBar;
 use serde::Serialize;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 /// Options of `detect`.
 #[derive(clap::Args)]
 pub struct DetectArgs {
-    /// Image to read (PNG, JPEG, PGM/PPM); converted to 8-bit gray.
-    pub image: PathBuf,
+    /// Images to read (PNG, JPEG, PGM/PPM), converted to 8-bit gray; several
+    /// stream back to back through one core, as video.
+    #[arg(required = true, num_args = 1..)]
+    pub images: Vec<PathBuf>,
     /// What computes the corners: the integer model, or the native
     /// simulation of the rust-hdl top level.
     #[arg(long, value_enum, default_value_t = Engine::Model)]
@@ -24,17 +28,30 @@ pub struct DetectArgs {
     /// one in the paper's mode or in the exact mode.
     #[arg(long, value_enum, default_value_t = Arch::Conventional)]
     pub arch: Arch,
-    /// Proposed architectures: report a single frame after reset instead of
-    /// the second of two identical frames (steady state, as with video).
+    /// Proposed architectures: start from reset with the first image
+    /// instead of after one unreported copy of it (steady state, as with
+    /// video: each frame prunes with the previous frame's maximum).
     #[arg(long)]
     pub cold: bool,
+    /// The largest frame the core takes, WIDTHxHEIGHT [default: the
+    /// largest width and height of the images].
+    #[arg(long, value_name = "WxH", value_parser = super::parse_size)]
+    pub max_size: Option<(usize, usize)>,
+    /// Probability that the source idles one clock before each pixel
+    /// (0 ..= 0.9; the corners do not change; the model ignores it).
+    #[arg(long, value_name = "P", default_value_t = 0.0)]
+    pub gaps: f64,
+    /// Seed of the idle clocks.
+    #[arg(long, value_name = "N", default_value_t = 1)]
+    pub seed: u64,
     /// Corner threshold T: a corner needs a response R > T (0 ..= 4294967295).
     #[arg(long, default_value_t = 1_000_000)]
     pub threshold: u32,
-    /// Print exactly one JSON object on stdout instead of the summary.
+    /// Print one JSON object per image on stdout, one per line, instead of
+    /// the summary.
     #[arg(long)]
     pub json: bool,
-    /// Write the image with the corners marked to this PNG file.
+    /// Write the image with the corners marked to this PNG file (one image).
     #[arg(long, value_name = "OUT.png")]
     pub overlay: Option<PathBuf>,
     /// Replace the overlay file if it exists.
@@ -65,16 +82,48 @@ struct PruningReport {
     fraction_num: u32,
 }
 
-/// Detects the corners of one image and prints them.
+/// Detects the corners of each image and prints them.
 pub fn run(args: &DetectArgs) -> Result<()> {
-    let mut outputs = io::Outputs::new([args.image.as_path()]);
+    let mut outputs = io::Outputs::new(args.images.iter().map(PathBuf::as_path));
     if let Some(out) = &args.overlay {
+        if args.images.len() > 1 {
+            anyhow::bail!(
+                "--overlay takes one image; {} were given",
+                args.images.len()
+            );
+        }
         outputs.check("--overlay", out, args.force)?;
     }
-    let img = io::load_gray(&args.image)?;
-    let design = args.design.design(args.arch, img.width, img.height)?;
+    if !(0.0..=MAX_GAPS).contains(&args.gaps) {
+        anyhow::bail!(
+            "--gaps {} is not a probability in 0 ..= {MAX_GAPS}",
+            args.gaps
+        );
+    }
+    let images = args
+        .images
+        .iter()
+        .map(|p| io::load_gray(p))
+        .collect::<Result<Vec<_>>>()?;
+    let (w, h) = args.max_size.unwrap_or_else(|| {
+        let w = images.iter().map(|i| i.width).max().unwrap_or(0);
+        let h = images.iter().map(|i| i.height).max().unwrap_or(0);
+        (w, h)
+    });
+    let design = args.design.design(args.arch, w, h)?;
+    for (img, path) in images.iter().zip(&args.images) {
+        design
+            .check_fits(img.width, img.height)
+            .map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?;
+    }
+    // The proposed architectures start in steady state: one unreported copy
+    // of the first image first, unless --cold.
+    let warm = engine::frames_streamed(&design, args.cold) - 1;
+    let frames: Vec<&Image> = std::iter::repeat_n(&images[0], warm)
+        .chain(&images)
+        .collect();
     let start = Instant::now();
-    let clocks = (img.width * img.height * engine::frames_streamed(&design, args.cold)) as u64;
+    let clocks: u64 = frames.iter().map(|i| (i.width * i.height) as u64).sum();
     let bar = match args.engine {
         Engine::Rtl => super::bar(
             clocks,
@@ -82,19 +131,38 @@ pub fn run(args: &DetectArgs) -> Result<()> {
         ),
         Engine::Model | Engine::Verilator => ProgressBar::hidden(),
     };
-    let result = engine::detect(
+    let gaps = engine::Gaps {
+        p: args.gaps,
+        seed: args.seed,
+    };
+    let run = engine::run_with_gaps(
         args.engine,
         &design,
-        &img,
+        &frames,
         args.threshold,
-        args.cold,
+        gaps,
         &mut |c| bar.set_position(c.min(clocks)),
     )?;
     bar.finish_and_clear();
-    let corners = result.corners;
     let seconds = start.elapsed().as_secs_f64();
+    for ((img, path), result) in images.iter().zip(&args.images).zip(&run.frames[warm..]) {
+        report(args, &design, img, path, result, seconds)?;
+    }
+    Ok(())
+}
+
+/// Prints the result of one image (and writes its overlay).
+fn report(
+    args: &DetectArgs,
+    design: &Design,
+    img: &Image,
+    path: &Path,
+    result: &Frame,
+    seconds: f64,
+) -> Result<()> {
+    let corners = &result.corners;
     if let Some(out) = &args.overlay {
-        io::write_new(out, &io::overlay_png(&img, &corners)?, args.force)?;
+        io::write_new(out, &io::overlay_png(img, corners)?, args.force)?;
     }
     if args.json {
         let report = DetectReport {
@@ -103,7 +171,7 @@ pub fn run(args: &DetectArgs) -> Result<()> {
             arch: args.arch.name(),
             engine: args.engine.name(),
             threshold: args.threshold,
-            corners: &corners,
+            corners,
             pruning: result.pruning.map(|stats| PruningReport {
                 stats,
                 fraction_num: design.fraction().num(),
@@ -113,7 +181,7 @@ pub fn run(args: &DetectArgs) -> Result<()> {
     } else {
         println!(
             "{}: {} x {}, {} architecture, {} engine, T = {}: {} corners in {:.3} s",
-            args.image.display(),
+            path.display(),
             img.width,
             img.height,
             args.arch.name(),

@@ -12,12 +12,14 @@ pub struct ExportArgs {
     /// Architecture.
     #[arg(long, value_enum, default_value_t = Arch::Conventional)]
     pub arch: Arch,
-    /// Frame width the hardware is built for (7 ..= 1024).
-    #[arg(long, default_value_t = 640)]
-    pub width: usize,
-    /// Frame height the hardware is built for (7 ..= 1024).
-    #[arg(long, default_value_t = 480)]
-    pub height: usize,
+    /// The largest frame the core takes, WIDTHxHEIGHT (each side 7 ..= 4096;
+    /// the depth of the row buffers).
+    #[arg(long, value_name = "WxH", default_value = "1920x1080", value_parser = super::parse_size)]
+    pub max_size: (usize, usize),
+    /// Frame sizes of the testbench, streamed in turn [default: 160x120,
+    /// 97x71 and 7x7, each cut to the maximum].
+    #[arg(long, value_name = "WxH,...", value_delimiter = ',', value_parser = super::parse_size)]
+    pub tb_sizes: Vec<(usize, usize)>,
     /// Clock frequency of the timing constraints.
     #[arg(long, default_value_t = 65.0)]
     pub clock_mhz: f64,
@@ -31,15 +33,16 @@ pub struct ExportArgs {
     /// Output folder [default: synth/out/ARCH-WxH].
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
-    /// Image for the testbench, resized to the frame size
+    /// Image for the testbench, resized to each of its frame sizes
     /// [default: the bundled camera fixture].
     #[arg(long, value_name = "IMAGE")]
     pub image: Option<PathBuf>,
     /// Threshold T of the testbench.
     #[arg(long, default_value_t = 1_000_000)]
     pub threshold: u32,
-    /// Frames the testbench streams.
-    #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u32).range(1..=16))]
+    /// Frames the testbench streams, back to back, cycling through the
+    /// testbench sizes.
+    #[arg(long, default_value_t = 4, value_parser = clap::value_parser!(u32).range(1..=16))]
     pub frames: u32,
     /// Probability of an idle clock before each testbench pixel (0 ..= 0.9).
     #[arg(long, default_value_t = 0.0)]
@@ -53,12 +56,31 @@ pub struct ExportArgs {
 
 /// Writes the export and says where.
 pub fn run(args: &ExportArgs) -> Result<()> {
-    let design = args.design.design(args.arch, args.width, args.height)?;
+    let (mw, mh) = args.max_size;
+    let design = args.design.design(args.arch, mw, mh)?;
+    let sizes = if args.tb_sizes.is_empty() {
+        [(160, 120), (97, 71), (7, 7)]
+            .map(|(w, h)| (w.min(mw), h.min(mh)))
+            .to_vec()
+    } else {
+        args.tb_sizes.clone()
+    };
+    for &(w, h) in &sizes {
+        design
+            .check_fits(w, h)
+            .map_err(|e| anyhow::anyhow!("--tb-sizes: {e}"))?;
+    }
     let source = match &args.image {
         Some(path) => io::load_source(path)?,
         None => harris_hdl::bench::camera()?,
     };
-    let img = io::resize(&source, args.width, args.height)?;
+    let mut images = Vec::new();
+    for &(w, h) in &sizes {
+        images.push(io::resize(&source, w, h)?);
+    }
+    let frames = (0..args.frames as usize)
+        .map(|k| images[k % images.len()].clone())
+        .collect();
     let pins = match &args.pins {
         Some(p) => (
             std::fs::read_to_string(p)
@@ -80,9 +102,8 @@ pub fn run(args: &ExportArgs) -> Result<()> {
         pins,
         evaluation: args.evaluation || args.pins.is_none(),
         out: out.clone(),
-        image: img,
+        frames,
         threshold: args.threshold,
-        frames: args.frames as usize,
         gaps: args.gaps,
         force: args.force,
         inputs: args.image.iter().chain(&args.pins).cloned().collect(),

@@ -43,12 +43,10 @@ pub struct ExportOptions {
     pub evaluation: bool,
     /// Output folder.
     pub out: PathBuf,
-    /// Testbench image (of the design's size).
-    pub image: Image,
+    /// The testbench's frames, streamed back to back (each fits the design).
+    pub frames: Vec<Image>,
     /// Threshold of the testbench.
     pub threshold: u32,
-    /// Frames the testbench streams.
-    pub frames: usize,
     /// Probability of an idle clock before each testbench pixel.
     pub gaps: f64,
     /// Replace files in `out` that an export did not write.
@@ -101,7 +99,7 @@ pub fn export(o: &ExportOptions) -> Result<Vec<PathBuf>> {
         let path = o.out.join(name);
         outputs.check("--out", &path, o.force || made_by_export(&path))?;
     }
-    let frames = vec![&o.image; o.frames];
+    let frames: Vec<&Image> = o.frames.iter().collect();
     let inputs = stream_inputs(&frames, o.threshold, o.gaps, 1);
     let events = model_events(&o.design, &frames, o.threshold);
     let what = o.design.label();
@@ -134,7 +132,7 @@ pub fn export(o: &ExportOptions) -> Result<Vec<PathBuf>> {
 
 /// Where `export` writes by default.
 pub fn default_out(design: &Design) -> PathBuf {
-    let (w, h) = design.size();
+    let (w, h) = design.max_size();
     Path::new("synth")
         .join("out")
         .join(format!("{}-{w}x{h}", design.arch().name()))

@@ -8,15 +8,18 @@ use crate::sim::{self, Rng};
 use crate::top::StreamIn;
 use std::fmt::Write as _;
 
-/// Stimulus of a testbench: one line per clock, `{reset, sof, pixel_valid, pixel}` in hex.
+/// Stimulus of a testbench: one line per clock, `{width, height, reset,
+/// sof, pixel_valid, pixel}` (13, 13, 1, 1, 1 and 8 bits) in hex.
 pub fn stimulus_hex(inputs: &[StreamIn]) -> String {
-    let mut s = String::with_capacity(inputs.len() * 4);
+    let mut s = String::with_capacity(inputs.len() * 10);
     for i in inputs {
-        let word = (u32::from(i.reset) << 10)
-            | (u32::from(i.sof) << 9)
-            | (u32::from(i.pixel_valid) << 8)
-            | u32::from(i.pixel);
-        let _ = writeln!(s, "{word:03x}");
+        let word = (u64::from(i.width & 0x1fff) << 24)
+            | (u64::from(i.height & 0x1fff) << 11)
+            | (u64::from(i.reset) << 10)
+            | (u64::from(i.sof) << 9)
+            | (u64::from(i.pixel_valid) << 8)
+            | u64::from(i.pixel);
+        let _ = writeln!(s, "{word:010x}");
     }
     s
 }
@@ -31,15 +34,15 @@ pub enum Expected {
 }
 
 /// Expected events, 96-bit hex words: kind in bits 95..88 (1 corner, 2
-/// frame done); a corner has `x` in 51..42, `y` in 41..32, score in 31..0;
-/// a frame done has the pruned count in 74..55, the frame maximum in 54..32
+/// frame done); a corner has `x` in 55..44, `y` in 43..32, score in 31..0;
+/// a frame done has the pruned count in 78..55, the frame maximum in 54..32
 /// and `t` in 31..0.
 pub fn expected_hex(events: &[Expected]) -> String {
     let mut s = String::new();
     for e in events {
         let word: u128 = match *e {
             Expected::Corner(c) => {
-                (1u128 << 88) | ((c.x as u128) << 42) | ((c.y as u128) << 32) | c.score as u128
+                (1u128 << 88) | ((c.x as u128) << 44) | ((c.y as u128) << 32) | c.score as u128
             }
             Expected::FrameDone(p) => {
                 let p = p.unwrap_or_default();
@@ -116,16 +119,16 @@ pub fn testbench(
         conn.push(format!("        .{0}({0})", p.name));
     }
     let stats_check = if has_stats {
-        "            if ({stat_pruned, stat_frame_max, stat_prune_threshold} !== want[74:0]) begin\n\
+        "            if ({stat_pruned, stat_frame_max, stat_prune_threshold} !== want[78:0]) begin\n\
                         errors = errors + 1;\n\
-                        $display(\"FAIL: frame %0d statistics %0d %0d %0d, expected %0d %0d %0d\", frames, stat_pruned, stat_frame_max, stat_prune_threshold, want[74:55], want[54:32], want[31:0]);\n\
+                        $display(\"FAIL: frame %0d statistics %0d %0d %0d, expected %0d %0d %0d\", frames, stat_pruned, stat_frame_max, stat_prune_threshold, want[78:55], want[54:32], want[31:0]);\n\
                     end\n"
     } else {
         ""
     };
     format!(
         r#"// Self-checking testbench for {top}, written by `harris-hdl export`.
-// Reads {stim_file} (one line per clock: {{reset, sof, pixel_valid, pixel}})
+// Reads {stim_file} (one line per clock: {{width, height, reset, sof, pixel_valid, pixel}})
 // and {exp_file} (the model's events, see harris_hdl::export::expected_hex),
 // drives the design at 10 ns per clock and compares every event in order.
 // Icarus: iverilog -o tb.vvp tb_{top}.v {top}.v && vvp tb.vvp
@@ -135,7 +138,7 @@ module tb_{top};
     localparam N_EXPECTED = {expected_len};
     localparam DRAIN = {drain};
 {decl}
-    reg [10:0] stim [0:N_STIM-1];
+    reg [36:0] stim [0:N_STIM-1];
     reg [95:0] expected [0:N_EXPECTED-1];
     reg [95:0] want;
     integer cycle, e, errors, frames;
@@ -148,7 +151,7 @@ module tb_{top};
         $readmemh("{stim_file}", stim);
         $readmemh("{exp_file}", expected);
         cycle = 0; e = 0; errors = 0; frames = 0;
-        clock = 0; reset = 1; sof = 0; pixel_valid = 0; pixel = 0;
+        clock = 0; reset = 1; sof = 0; pixel_valid = 0; pixel = 0; width = 0; height = 0;
         threshold = 32'd{t};
     end
 
@@ -159,10 +162,10 @@ module tb_{top};
     always @(negedge clock) begin
         if (corner_valid === 1'b1) begin
             want = (e < N_EXPECTED) ? expected[e] : 96'd0;
-            if (want[95:88] !== 8'd1 || {{corner_x, corner_y, corner_score}} !== want[51:0]) begin
+            if (want[95:88] !== 8'd1 || {{corner_x, corner_y, corner_score}} !== want[55:0]) begin
                 errors = errors + 1;
                 $display("FAIL: corner (%0d, %0d) score %0d at event %0d, expected kind %0d (%0d, %0d) score %0d",
-                         corner_x, corner_y, corner_score, e, want[95:88], want[51:42], want[41:32], want[31:0]);
+                         corner_x, corner_y, corner_score, e, want[95:88], want[55:44], want[43:32], want[31:0]);
             end
             e = e + 1;
         end else if (corner_valid !== 1'b0) begin
@@ -182,9 +185,9 @@ module tb_{top};
             $display("FAIL: frame_done is %b at clock %0d", frame_done, cycle);
         end
         if (cycle < N_STIM) begin
-            {{reset, sof, pixel_valid, pixel}} = stim[cycle];
+            {{width, height, reset, sof, pixel_valid, pixel}} = stim[cycle];
         end else begin
-            {{reset, sof, pixel_valid, pixel}} = 11'd0;
+            {{width, height, reset, sof, pixel_valid, pixel}} = 37'd0;
         end
         cycle = cycle + 1;
         if (cycle == N_STIM + DRAIN) begin

@@ -41,10 +41,7 @@ impl Port {
 pub fn ports(verilog: &str, module: &str) -> Vec<Port> {
     let start = verilog.find(&format!("module {module}(")).unwrap_or(0);
     let body = &verilog[start..];
-    let end = body
-        .find("// Constant declarations")
-        .or_else(|| body.find("// Stub signals"))
-        .unwrap_or(body.len());
+    let end = body.find("endmodule").unwrap_or(body.len());
     body[..end]
         .lines()
         .filter_map(|l| {

@@ -9,7 +9,11 @@
 //! `write_verilog` (to simulate). Verilator compiles the netlist with the
 //! cell models of `<yosys>/share/yosys/intel_alm/common` and this crate's
 //! own M10K model (`synth/cells/m10k_sim.v`: yosys's does not elaborate in
-//! Verilator 5.006), with toggle coverage on the netlist's nets only. The
+//! Verilator 5.006), with toggle coverage on the netlist's nets only. Every
+//! row buffer is mapped to M10K (`-nolutram`): yosys would put a row buffer
+//! of a small build (under about 64 pixels) into MLAB memory, which has no
+//! model here; at the frame sizes the figures are given for (640 and more)
+//! yosys chooses M10K anyway. The
 //! run is checked against the model: the netlist must find the same
 //! corners, or no figure is given.
 //!
@@ -123,7 +127,7 @@ fn tool_version(tool: &str) -> Result<Vec<u8>> {
 pub fn build(design: &Design) -> Result<(PathBuf, PathBuf)> {
     let cells = cell_dir()?;
     let top = design.module_name();
-    let (width, height) = design.size();
+    let (width, height) = design.max_size();
     let verilog = crate::export::verilog::verilog(design);
     let mut h = std::collections::hash_map::DefaultHasher::new();
     (
@@ -132,7 +136,7 @@ pub fn build(design: &Design) -> Result<(PathBuf, PathBuf)> {
         M10K_MODEL,
         tool_version("yosys")?,
         tool_version("verilator")?,
-        "gate-1",
+        "gate-2",
     )
         .hash(&mut h);
     let name = format!("{top}-{width}x{height}-gate-{:016x}", h.finish());
@@ -149,7 +153,7 @@ pub fn build(design: &Design) -> Result<(PathBuf, PathBuf)> {
             .collect();
         let script = format!(
             "read_verilog top.v; hierarchy -top {top}; setattr -mod -set keep_hierarchy 1 {}; \
-             synth_intel_alm -family cyclonev -top {top}; \
+             synth_intel_alm -family cyclonev -nolutram -top {top}; \
              rename -hide w:* i:* %d o:* %d; rename -enumerate -pattern n_%; \
              write_json net.json; write_verilog -noattr net.v",
             stages.join(" ")

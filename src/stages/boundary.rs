@@ -2,7 +2,8 @@
 //!
 //! - Formula: each output is its input one clock earlier (`q <= d`).
 //! - Inputs: `reset`, `sof`, `pixel_valid` 1 bit each, `pixel` 8 bits
-//!   unsigned, `threshold` 32 bits unsigned: the top level's input ports.
+//!   unsigned, `width`, `height` 13 bits unsigned, `threshold` 32 bits
+//!   unsigned: the top level's input ports.
 //! - Outputs: the same widths, registered; the pipeline sees only these, so
 //!   no input pin drives logic (the row-buffer addresses, the 34-bit
 //!   threshold compare) directly. The outputs of every stage that leaves the
@@ -14,6 +15,7 @@
 //!   clock after the port's, together with the pixels.
 
 use super::response::Score;
+use super::tag::Size;
 use super::window::Pixel;
 use rust_hdl::prelude::*;
 
@@ -35,6 +37,10 @@ pub struct InputRegs {
     pub sof: Signal<In, bool>,
     /// The `threshold` port.
     pub threshold: Signal<In, Score>,
+    /// The `width` port.
+    pub width: Signal<In, Size>,
+    /// The `height` port.
+    pub height: Signal<In, Size>,
     /// `reset`, registered.
     pub reset_q: Signal<Out, bool>,
     /// `pixel`, registered.
@@ -45,11 +51,17 @@ pub struct InputRegs {
     pub sof_q: Signal<Out, bool>,
     /// `threshold`, registered.
     pub threshold_q: Signal<Out, Score>,
+    /// `width`, registered.
+    pub width_q: Signal<Out, Size>,
+    /// `height`, registered.
+    pub height_q: Signal<Out, Size>,
     reset_r: DFF<bool>,
     pixel_r: DFF<Pixel>,
     pixel_valid_r: DFF<bool>,
     sof_r: DFF<bool>,
     threshold_r: DFF<Score>,
+    width_r: DFF<Size>,
+    height_r: DFF<Size>,
 }
 
 impl Logic for InputRegs {
@@ -62,7 +74,9 @@ impl Logic for InputRegs {
             pixel_r,
             pixel_valid_r,
             sof_r,
-            threshold_r
+            threshold_r,
+            width_r,
+            height_r
         );
         self.reset_r.d.next = self.reset.val();
         self.pixel_r.d.next = self.pixel.val();
@@ -74,5 +88,9 @@ impl Logic for InputRegs {
         self.pixel_valid_q.next = self.pixel_valid_r.q.val();
         self.sof_q.next = self.sof_r.q.val();
         self.threshold_q.next = self.threshold_r.q.val();
+        self.width_r.d.next = self.width.val();
+        self.height_r.d.next = self.height.val();
+        self.width_q.next = self.width_r.q.val();
+        self.height_q.next = self.height_r.q.val();
     }
 }

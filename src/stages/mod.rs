@@ -28,6 +28,7 @@ pub mod ncdzp;
 pub mod nms;
 pub mod position;
 pub mod product;
+pub mod ram;
 pub mod reg;
 pub mod response;
 pub mod rpg;

@@ -17,7 +17,7 @@
 //!   centre domain: NC), in the slots of the next row's first two pixels,
 //!   which start no column of any centre: nothing waits for the next row.
 //! - Widths (unsigned): `|Ix|` 8 bits, column sums 10, `a'`, `c'` 12, `q`
-//!   and `t` 23 (`num` 12, the `>> 12` is wiring), pruned count 20.
+//!   and `t` 23 (`num` 12, the `>> 12` is wiring), pruned count 24.
 //! - Output: the column with its tag (its trigger, as from Gradient
 //!   Computation), `nc_out` (the NC flag of that slot's centre, for RPG) and
 //!   the frame statistics `stat_*`, set at each frame's last centre.
@@ -140,8 +140,6 @@ pub struct Ncdzp {
     pub(crate) exact: Constant<bool>,
     flush_len: Constant<Bits<2>>,
     num: Constant<Bits<{ FRAC_NUM_BITS + 1 }>>,
-    last_x: Constant<Coord>,
-    last: Constant<Tag>,
     c2: Constant<Coord>,
     c3: Constant<Coord>,
     c4: Constant<Coord>,
@@ -155,8 +153,9 @@ pub struct Ncdzp {
 }
 
 impl Ncdzp {
-    /// The stage for `width x height` frames.
-    pub fn new(width: usize, height: usize, mode: Mode, fraction: Fraction) -> Self {
+    /// The stage in `mode` with pruning `fraction` (frames of any size: the
+    /// ends of rows and frames come in the tags).
+    pub fn new(mode: Mode, fraction: Fraction) -> Self {
         let exact = mode == Mode::Exact;
         Self {
             clock: Default::default(),
@@ -226,8 +225,6 @@ impl Ncdzp {
             exact: Constant::new(exact),
             flush_len: Constant::new(if exact { 2 } else { 1 }.into()),
             num: Constant::new(u64::from(fraction.num()).into()),
-            last_x: Constant::new((width as u64 - 1).into()),
-            last: Constant::new(super::tag::tag(true, width - 1, height - 1)),
             c2: Constant::new(2.into()),
             c3: Constant::new(3.into()),
             c4: Constant::new(4.into()),
@@ -454,7 +451,7 @@ impl Logic for Ncdzp {
         if self.flush.q.val() != self.zero2.val() {
             self.flush.d.next = self.flush.q.val() - self.one2.val();
         }
-        if self.arrival.val() & (self.s2_xy.x.val() == self.last_x.val()) {
+        if self.arrival.val() & self.s2_xy.eol.val() {
             self.flush.d.next = self.flush_len.val();
         }
         // Frame statistics: maximum q and pruned count over the centres.
@@ -477,7 +474,7 @@ impl Logic for Ncdzp {
         if self.arrival.val() & self.centre.val() {
             self.m_cur.d.next = self.m_next.val();
             self.count.d.next = self.count_next.val();
-            if self.s2_tag.q.val() == self.last.val() {
+            if self.s2_xy.eof.val() {
                 self.m_prev.d.next = self.m_next.val();
                 self.stat_max_r.d.next = self.m_next.val();
                 self.stat_pruned_r.d.next = self.count_next.val();

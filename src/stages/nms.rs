@@ -6,20 +6,21 @@
 //!   down-right): a plateau gives exactly one corner, its last pixel.
 //! - Input: `score` (`S`, 32-bit unsigned) of the centre `(x-2, y-2)` of the
 //!   trigger `(x, y)` in `tag_in`.
-//! - Storage: two row buffers of scores, `RAM<Bits<32>, 10>` built empty
-//!   (block RAM), addressed by the trigger column; a 3x3 window of registers.
-//! - Output: `corner_valid` with `corner_x = x-3`, `corner_y = y-3` (10 bits
+//! - Storage: two row buffers of scores ([`LineRam`], 32 bits, as deep as
+//!   the build's maximum width), addressed by the trigger column; a 3x3
+//!   window of registers.
+//! - Output: `corner_valid` with `corner_x = x-3`, `corner_y = y-3` (12 bits
 //!   each) and `corner_score` (32 bits), registered.
 //! - Latency 3: row-buffer read, window shift, decision register.
 //! - Border rule: decisions at `3 <= x-3 <= W-4`, `3 <= y-3 <= H-4`, that is
 //!   for triggers with `x >= 6` and `y >= 6`; their windows hold scores of
 //!   the centre domain only, written in this frame.
 
+use super::ram::LineRam;
 use super::reg::ClearDff;
 use super::response::Score;
 use super::tag::{Coord, Tag, TagFields, TagPipe};
 use super::{Part, Parts};
-use crate::params::ADDR_BITS;
 use rust_hdl::prelude::*;
 
 /// Clocks from a score to the decision it completes.
@@ -55,7 +56,7 @@ pub struct Nms {
     pub corner_score: Signal<Out, Score>,
     /// The tag of the output slot.
     pub tag_out: Signal<Out, Tag>,
-    rows: [RAM<Score, ADDR_BITS>; 2],
+    rows: [LineRam<Score>; 2],
     score_d: DFF<Score>,
     /// `[row * 3 + col]`, rows `y-2 ..= y`, oldest column first.
     win: [DFF<Score>; 9],
@@ -75,8 +76,10 @@ pub struct Nms {
     zero: Constant<Score>,
 }
 
-impl Default for Nms {
-    fn default() -> Self {
+impl Nms {
+    /// The stage for rows of up to `max_width` pixels (the depth of its
+    /// row buffers).
+    pub fn new(max_width: usize) -> Self {
         Self {
             clock: Default::default(),
             reset: Default::default(),
@@ -87,7 +90,7 @@ impl Default for Nms {
             corner_y: Default::default(),
             corner_score: Default::default(),
             tag_out: Default::default(),
-            rows: std::array::from_fn(|_| RAM::new(Default::default())),
+            rows: std::array::from_fn(|_| LineRam::new(max_width)),
             score_d: Default::default(),
             win: std::array::from_fn(|_| Default::default()),
             is_max: Default::default(),
@@ -120,8 +123,7 @@ impl Logic for Nms {
         self.score_d.d.next = self.score.val();
         // Clock 1: read the scores of the two rows above.
         for k in 0..2 {
-            self.rows[k].read_clock.next = self.clock.val();
-            self.rows[k].write_clock.next = self.clock.val();
+            self.rows[k].clock.next = self.clock.val();
             self.rows[k].read_address.next = self.in_xy.x.val();
             self.rows[k].write_address.next = self.tap0_xy.x.val();
             self.rows[k].write_enable.next = self.tags.taps[0].val().get_bit(0);

@@ -1,16 +1,24 @@
 //! Position counter: turns the input handshake into stream tags.
 //!
 //! - Inputs: `valid` (`pixel_valid`), `sof` (start of frame, qualified by
-//!   `valid`), synchronous active-high `reset`.
-//! - Output: `tag`, combinational: `valid` and the `(x, y)` of the pixel on
-//!   the input in this clock. `sof` forces `(0, 0)`; otherwise the position
-//!   follows the previous valid pixel in raster order and wraps to `(0, 0)`
-//!   after `(W-1, H-1)`, so back-to-back frames need no `sof`.
+//!   `valid`), `width` and `height` (13 bits unsigned, 7 ..= the build's
+//!   maximum; taken with each frame's first pixel), synchronous active-high
+//!   `reset`.
+//! - Output: `tag`, combinational: `valid`, the `(x, y)` of the pixel on the
+//!   input in this clock, and its end-of-row (`x == W-1`) and end-of-frame
+//!   (`(W-1, H-1)`) bits, set on valid slots only. `sof` forces `(0, 0)`;
+//!   otherwise the position follows the previous valid pixel in raster order
+//!   and wraps to `(0, 0)` after `(W-1, H-1)`, so back-to-back frames need
+//!   no `sof`.
+//! - Frame size: at position `(0, 0)` the counter takes `W-1` and `H-1` from
+//!   the ports and keeps them (registers `last_x`, `last_y`) for the rest of
+//!   the frame, so frames of any size follow each other, and a port that
+//!   changes mid-frame changes nothing until the next frame. This is the one
+//!   block that knows the frame size: every later stage reads the tags.
 //! - Latency 0; `reset` returns the count to `(0, 0)`.
 
-use super::tag::{Coord, Tag, TagJoin};
+use super::tag::{Coord, Size, Tag, TagJoin};
 use super::{Part, Parts};
-use crate::params::COORD_BITS;
 use rust_hdl::prelude::*;
 
 /// The sub-blocks that are not plain data path (see [`Part`]).
@@ -27,37 +35,54 @@ pub struct PositionCounter {
     pub valid: Signal<In, bool>,
     /// This pixel is the first of a frame (ignored unless `valid`).
     pub sof: Signal<In, bool>,
+    /// Width of the frame that starts with this pixel.
+    pub width: Signal<In, Size>,
+    /// Height of the frame that starts with this pixel.
+    pub height: Signal<In, Size>,
     /// Tag of the pixel on the input.
     pub tag: Signal<Out, Tag>,
     next_x: DFF<Coord>,
     next_y: DFF<Coord>,
+    last_x: DFF<Coord>,
+    last_y: DFF<Coord>,
     x: Signal<Local, Coord>,
     y: Signal<Local, Coord>,
-    last_x: Constant<Coord>,
-    last_y: Constant<Coord>,
+    lx: Signal<Local, Coord>,
+    ly: Signal<Local, Coord>,
+    w_m1: Signal<Local, Size>,
+    h_m1: Signal<Local, Size>,
+    eol: Signal<Local, bool>,
     zero: Constant<Coord>,
     one: Constant<Coord>,
+    one_size: Constant<Size>,
     tag_join: TagJoin,
 }
 
-impl PositionCounter {
-    /// A counter for `width x height` frames (sizes checked by the top level).
-    pub fn new(width: usize, height: usize) -> Self {
+impl Default for PositionCounter {
+    fn default() -> Self {
         Self {
             clock: Default::default(),
-            tag_join: Default::default(),
             reset: Default::default(),
             valid: Default::default(),
             sof: Default::default(),
+            width: Default::default(),
+            height: Default::default(),
             tag: Default::default(),
             next_x: Default::default(),
             next_y: Default::default(),
+            last_x: Default::default(),
+            last_y: Default::default(),
             x: Default::default(),
             y: Default::default(),
-            last_x: Constant::new((width as u64 - 1).into()),
-            last_y: Constant::new((height as u64 - 1).into()),
+            lx: Default::default(),
+            ly: Default::default(),
+            w_m1: Default::default(),
+            h_m1: Default::default(),
+            eol: Default::default(),
             zero: Constant::new(0.into()),
             one: Constant::new(1.into()),
+            one_size: Constant::new(1.into()),
+            tag_join: Default::default(),
         }
     }
 }
@@ -65,17 +90,29 @@ impl PositionCounter {
 impl Logic for PositionCounter {
     #[hdl_gen]
     fn update(&mut self) {
-        dff_setup!(self, clock, next_x, next_y);
+        dff_setup!(self, clock, next_x, next_y, last_x, last_y);
         self.x.next = self.next_x.q.val();
         self.y.next = self.next_y.q.val();
         if self.sof.val() {
             self.x.next = self.zero.val();
             self.y.next = self.zero.val();
         }
+        // The frame's size: from the ports at (0, 0), then held.
+        self.lx.next = self.last_x.q.val();
+        self.ly.next = self.last_y.q.val();
+        self.w_m1.next = self.width.val() - self.one_size.val();
+        self.h_m1.next = self.height.val() - self.one_size.val();
+        if (self.x.val() == self.zero.val()) & (self.y.val() == self.zero.val()) {
+            self.lx.next = bit_cast::<12, 13>(self.w_m1.val());
+            self.ly.next = bit_cast::<12, 13>(self.h_m1.val());
+        }
+        self.eol.next = self.x.val() == self.lx.val();
         if self.valid.val() {
-            if self.x.val() == self.last_x.val() {
+            self.last_x.d.next = self.lx.val();
+            self.last_y.d.next = self.ly.val();
+            if self.eol.val() {
                 self.next_x.d.next = self.zero.val();
-                if self.y.val() == self.last_y.val() {
+                if self.y.val() == self.ly.val() {
                     self.next_y.d.next = self.zero.val();
                 } else {
                     self.next_y.d.next = self.y.val() + self.one.val();
@@ -92,8 +129,9 @@ impl Logic for PositionCounter {
         self.tag_join.valid.next = self.valid.val();
         self.tag_join.x.next = self.x.val();
         self.tag_join.y.next = self.y.val();
+        self.tag_join.eol.next = self.valid.val() & self.eol.val();
+        self.tag_join.eof.next =
+            self.valid.val() & self.eol.val() & (self.y.val() == self.ly.val());
         self.tag.next = self.tag_join.tag.val();
     }
 }
-
-const _: () = assert!(COORD_BITS == 10);

@@ -1,8 +1,8 @@
 //! Row buffers and the 5x3 pixel window (feeds Gradient Computation).
 //!
 //! - Input: `pixel` (8-bit unsigned) with its `tag_in` (trigger `(x, y)`).
-//! - Storage: four row buffers, rust-hdl `RAM<Bits<8>, 10>` built empty so
-//!   that synthesis infers block RAM (one M10K each on Cyclone V). Row buffer
+//! - Storage: four row buffers ([`LineRam`], 8 bits, as deep as the build's
+//!   maximum width: one M10K each up to 1024 pixels, two up to 2048). Row buffer
 //!   `k` holds row `y-1-k`; a pixel read from buffer `k` is written to buffer
 //!   `k+1` at the same address one clock later, the incoming pixel to buffer 0.
 //! - Output: `window[r * 3 + c]`, rows `r = 0..5` are image rows `y-4 ..= y`,
@@ -16,9 +16,10 @@
 //!   unwritten words; every result computed from those lies outside the
 //!   centre domain and is masked downstream, so no decision reads them.
 
+use super::ram::LineRam;
 use super::tag::{Tag, TagFields, TagPipe};
 use super::{Part, Parts};
-use crate::params::{ADDR_BITS, PIXEL_BITS};
+use crate::params::PIXEL_BITS;
 use rust_hdl::prelude::*;
 
 /// A gray pixel.
@@ -50,7 +51,7 @@ pub struct RowWindow {
     pub window: [Signal<Out, Pixel>; 15],
     /// Tag of the trigger pixel of `window`.
     pub tag_out: Signal<Out, Tag>,
-    rows: [RAM<Pixel, ADDR_BITS>; 4],
+    rows: [LineRam<Pixel>; 4],
     pixel_d: DFF<Pixel>,
     win: [DFF<Pixel>; 15],
     tags: TagPipe<LATENCY>,
@@ -59,8 +60,10 @@ pub struct RowWindow {
     tap0_xy: TagFields,
 }
 
-impl Default for RowWindow {
-    fn default() -> Self {
+impl RowWindow {
+    /// The stage for rows of up to `max_width` pixels (the depth of its
+    /// row buffers).
+    pub fn new(max_width: usize) -> Self {
         Self {
             clock: Default::default(),
             reset: Default::default(),
@@ -68,8 +71,7 @@ impl Default for RowWindow {
             tag_in: Default::default(),
             window: std::array::from_fn(|_| Default::default()),
             tag_out: Default::default(),
-            // Built empty, so that they become block RAM.
-            rows: std::array::from_fn(|_| RAM::new(Default::default())),
+            rows: std::array::from_fn(|_| LineRam::new(max_width)),
             pixel_d: Default::default(),
             win: std::array::from_fn(|_| Default::default()),
             tags: Default::default(),
@@ -91,8 +93,7 @@ impl Logic for RowWindow {
         self.pixel_d.d.next = self.pixel.val();
         // Clock 1: read column x of the rows above; write one clock later.
         for k in 0..4 {
-            self.rows[k].read_clock.next = self.clock.val();
-            self.rows[k].write_clock.next = self.clock.val();
+            self.rows[k].clock.next = self.clock.val();
             self.rows[k].read_address.next = self.in_xy.x.val();
             self.rows[k].write_address.next = self.tap0_xy.x.val();
             self.rows[k].write_enable.next = self.tags.taps[0].val().get_bit(0);

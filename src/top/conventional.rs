@@ -14,7 +14,11 @@
 //! - `sof` in, 1 bit: high with the first pixel of a frame; resynchronises
 //!   the position. Frames may also follow each other without it.
 //! - `threshold` in, 32 bits unsigned: `T`, sampled each clock.
-//! - `corner_valid` out, 1 bit, with `corner_x`, `corner_y` (10 bits each)
+//! - `width`, `height` in, 13 bits unsigned each: the size of the frame that
+//!   starts, 7 ..= the size the core was built for (its maximum), taken with
+//!   each frame's first pixel (see [`crate::stages::position`]); frames of
+//!   different sizes may follow each other back to back.
+//! - `corner_valid` out, 1 bit, with `corner_x`, `corner_y` (12 bits each)
 //!   and `corner_score` (32 bits): one corner event per clock at most, in
 //!   raster order.
 //! - `frame_done` out, 1 bit: a one-clock pulse one clock after the frame's
@@ -42,7 +46,7 @@ use crate::stages::{
     reg::ClearDff,
     response::{self, Response, Score},
     smoothing::{self, Smoothing},
-    tag::{self, Coord, Tag},
+    tag::{Coord, Size},
     window::{self, Pixel, RowWindow},
 };
 use rust_hdl::prelude::*;
@@ -84,6 +88,10 @@ pub struct HarrisConventional {
     pub sof: Signal<In, bool>,
     /// The threshold `T`, sampled each clock.
     pub threshold: Signal<In, Score>,
+    /// Width of the frame that starts, taken with its first pixel.
+    pub width: Signal<In, Size>,
+    /// Height of the frame that starts, taken with its first pixel.
+    pub height: Signal<In, Size>,
     /// A corner event, in raster order.
     pub corner_valid: Signal<Out, bool>,
     /// Its column.
@@ -103,13 +111,15 @@ pub struct HarrisConventional {
     response: Response,
     nms: Nms,
     done: ClearDff<bool>,
-    /// The tag of a frame's last pixel, `(W-1, H-1)`.
-    last: Constant<Tag>,
+    /// The largest frame the core takes (its row buffers' depth).
+    _max_size: (usize, usize),
 }
 
 impl HarrisConventional {
-    /// A detector for `width x height` frames; fails with a clear message
-    /// for sizes the row buffers and counters cannot hold.
+    /// A detector for frames of up to `width x height` (the depth of its
+    /// row buffers); fails with a clear message for sizes beyond 4096 x 4096
+    /// or below 7 x 7. Each frame's own size comes on the `width` and
+    /// `height` ports.
     pub fn new(width: usize, height: usize) -> Result<Self, String> {
         check_frame_size(width, height)?;
         Ok(Self {
@@ -119,21 +129,23 @@ impl HarrisConventional {
             pixel_valid: Default::default(),
             sof: Default::default(),
             threshold: Default::default(),
+            width: Default::default(),
+            height: Default::default(),
             corner_valid: Default::default(),
             corner_x: Default::default(),
             corner_y: Default::default(),
             corner_score: Default::default(),
             frame_done: Default::default(),
             inputs: Default::default(),
-            position: PositionCounter::new(width, height),
-            window: Default::default(),
+            position: Default::default(),
+            window: RowWindow::new(width),
             gradient: Default::default(),
             product: Default::default(),
             smoothing: Default::default(),
             response: Default::default(),
-            nms: Default::default(),
+            nms: Nms::new(width),
             done: Default::default(),
-            last: Constant::new(tag::tag(true, width - 1, height - 1)),
+            _max_size: (width, height),
         })
     }
 }
@@ -149,6 +161,8 @@ impl Logic for HarrisConventional {
         self.inputs.pixel_valid.next = self.pixel_valid.val();
         self.inputs.sof.next = self.sof.val();
         self.inputs.threshold.next = self.threshold.val();
+        self.inputs.width.next = self.width.val();
+        self.inputs.height.next = self.height.val();
         self.position.clock.next = self.clock.val();
         self.window.clock.next = self.clock.val();
         self.gradient.clock.next = self.clock.val();
@@ -166,6 +180,8 @@ impl Logic for HarrisConventional {
         // Input handshake -> tags.
         self.position.valid.next = self.inputs.pixel_valid_q.val();
         self.position.sof.next = self.inputs.sof_q.val();
+        self.position.width.next = self.inputs.width_q.val();
+        self.position.height.next = self.inputs.height_q.val();
         // Row buffers and window.
         self.window.pixel.next = self.inputs.pixel_q.val();
         self.window.tag_in.next = self.position.tag.val();
@@ -201,7 +217,8 @@ impl Logic for HarrisConventional {
         self.corner_y.next = self.nms.corner_y.val();
         self.corner_score.next = self.nms.corner_score.val();
         // End of frame.
-        self.done.d.next = self.nms.tag_out.val() == self.last.val();
+        // The decision of the frame's last pixel (valid, end of frame).
+        self.done.d.next = self.nms.tag_out.val().get_bit(0) & self.nms.tag_out.val().get_bit(26);
         self.done.clear.next = self.inputs.reset_q.val();
         self.frame_done.next = self.done.q.val();
     }

@@ -30,7 +30,7 @@ pub enum Top {
 impl Top {
     /// Builds the top level of `design`.
     pub fn new(design: &Design) -> Self {
-        let (w, h) = design.size();
+        let (w, h) = design.max_size();
         match design.mode() {
             None => Top::Conventional(HarrisConventional::new(w, h).expect("a valid design")),
             Some(mode) => Top::Proposed(
@@ -70,8 +70,8 @@ impl Block for Top {
 }
 
 impl StreamTop for Top {
-    fn frame_size(&self) -> (usize, usize) {
-        each_top!(self, t => t.frame_size())
+    fn max_size(&self) -> (usize, usize) {
+        each_top!(self, t => t.max_size())
     }
     fn set_clock(&mut self, high: bool) {
         each_top!(self, t => t.set_clock(high))
@@ -156,6 +156,10 @@ pub struct StreamIn {
     pub reset: bool,
     /// The threshold `T`.
     pub threshold: u32,
+    /// Width of the frame, taken with its first pixel.
+    pub width: u16,
+    /// Height of the frame, taken with its first pixel.
+    pub height: u16,
 }
 
 /// Outputs of a top level after one clock edge.
@@ -175,8 +179,8 @@ pub struct StreamOut {
 
 /// A top level with the detector's stream interface.
 pub trait StreamTop: Block {
-    /// Frame width and height the top level was built for.
-    fn frame_size(&self) -> (usize, usize);
+    /// The largest frame the top level was built for.
+    fn max_size(&self) -> (usize, usize);
     /// Drives the clock input.
     fn set_clock(&mut self, high: bool);
     /// Drives the stream inputs.
@@ -193,7 +197,8 @@ pub trait StreamTop: Block {
         self.latency()
     }
     /// The pruning statistics of the last finished frame, where the
-    /// architecture has them.
+    /// architecture has them; `centres` is 0 (the hardware does not count
+    /// them: see [`crate::sim::FrameSizes`]).
     fn pruning(&self) -> Option<Pruning> {
         None
     }
@@ -214,9 +219,8 @@ macro_rules! impl_stream_top {
                 $crate::top::latency(Some(self.mode()))
             }
             fn pruning(&self) -> Option<$crate::design::Pruning> {
-                let (w, h) = $crate::top::StreamTop::frame_size(self);
                 Some($crate::design::Pruning {
-                    centres: ((w - 4) * (h - 4)) as u64,
+                    centres: 0,
                     pruned: self.stat_pruned.val().to_u64(),
                     frame_max: self.stat_frame_max.val().to_u32(),
                     prune_threshold: self.stat_prune_threshold.val().to_u32(),
@@ -226,9 +230,8 @@ macro_rules! impl_stream_top {
     };
     ($t:ty, { $($extra:tt)* }) => {
         impl $crate::top::StreamTop for $t {
-            fn frame_size(&self) -> (usize, usize) {
-                let (_, x, y) = $crate::stages::tag::untag(self.last.val());
-                (x + 1, y + 1)
+            fn max_size(&self) -> (usize, usize) {
+                self._max_size
             }
             fn set_clock(&mut self, high: bool) {
                 self.clock.next = Clock { clk: high };
@@ -239,6 +242,8 @@ macro_rules! impl_stream_top {
                 self.sof.next = inp.sof;
                 self.reset.next = inp.reset;
                 self.threshold.next = (inp.threshold as u64).into();
+                self.width.next = (inp.width as u64).into();
+                self.height.next = (inp.height as u64).into();
             }
             fn outputs(&self) -> $crate::top::StreamOut {
                 $crate::top::StreamOut {

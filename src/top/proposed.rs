@@ -11,7 +11,7 @@
 //!
 //! Ports: those of [`super::conventional`], plus the statistics of the last
 //! finished frame, valid from its `frame_done` on and held until the next
-//! frame finishes: `stat_pruned` (20 bits, NC centres), `stat_frame_max`
+//! frame finishes: `stat_pruned` (24 bits, NC centres), `stat_frame_max`
 //! (23 bits, maximum `q`), `stat_prune_threshold` (32 bits, the `t` used).
 //!
 //! Latency: NCDZP passes a column on three clocks after the arrival of the
@@ -33,7 +33,7 @@ use crate::stages::{
     response::{self, Response, Score},
     rpg::{self, Rpg},
     smoothing::{self, Smoothing},
-    tag::{self, Coord, Tag},
+    tag::{Coord, Size, Tag},
     window::{self, Pixel, RowWindow},
 };
 use rust_hdl::prelude::*;
@@ -68,6 +68,10 @@ pub struct HarrisProposed {
     pub sof: Signal<In, bool>,
     /// The threshold `T`, sampled each clock.
     pub threshold: Signal<In, Score>,
+    /// Width of the frame that starts, taken with its first pixel.
+    pub width: Signal<In, Size>,
+    /// Height of the frame that starts, taken with its first pixel.
+    pub height: Signal<In, Size>,
     /// A corner event, in raster order.
     pub corner_valid: Signal<Out, bool>,
     /// Its column.
@@ -97,11 +101,13 @@ pub struct HarrisProposed {
     response: Response,
     nms: Nms,
     done: ClearDff<bool>,
-    last: Constant<Tag>,
+    /// The largest frame the core takes (its row buffers' depth).
+    _max_size: (usize, usize),
 }
 
 impl HarrisProposed {
-    /// A detector for `width x height` frames in the given mode.
+    /// A detector for frames of up to `width x height` in the given mode
+    /// (see [`super::HarrisConventional::new`]).
     pub fn new(
         width: usize,
         height: usize,
@@ -116,6 +122,8 @@ impl HarrisProposed {
             pixel_valid: Default::default(),
             sof: Default::default(),
             threshold: Default::default(),
+            width: Default::default(),
+            height: Default::default(),
             corner_valid: Default::default(),
             corner_x: Default::default(),
             corner_y: Default::default(),
@@ -125,17 +133,17 @@ impl HarrisProposed {
             stat_frame_max: Default::default(),
             stat_prune_threshold: Default::default(),
             inputs: Default::default(),
-            position: PositionCounter::new(width, height),
-            window: Default::default(),
+            position: Default::default(),
+            window: RowWindow::new(width),
             gradient: Default::default(),
-            ncdzp: Ncdzp::new(width, height, mode, fraction),
+            ncdzp: Ncdzp::new(mode, fraction),
             product: Default::default(),
             smoothing: Default::default(),
             rpg: Default::default(),
             response: Default::default(),
-            nms: Default::default(),
+            nms: Nms::new(width),
             done: Default::default(),
-            last: Constant::new(tag::tag(true, width - 1, height - 1)),
+            _max_size: (width, height),
         })
     }
 
@@ -174,6 +182,8 @@ impl Logic for HarrisProposed {
         self.inputs.pixel_valid.next = self.pixel_valid.val();
         self.inputs.sof.next = self.sof.val();
         self.inputs.threshold.next = self.threshold.val();
+        self.inputs.width.next = self.width.val();
+        self.inputs.height.next = self.height.val();
         self.position.clock.next = self.clock.val();
         self.window.clock.next = self.clock.val();
         self.gradient.clock.next = self.clock.val();
@@ -194,6 +204,8 @@ impl Logic for HarrisProposed {
         // Input handshake -> tags.
         self.position.valid.next = self.inputs.pixel_valid_q.val();
         self.position.sof.next = self.inputs.sof_q.val();
+        self.position.width.next = self.inputs.width_q.val();
+        self.position.height.next = self.inputs.height_q.val();
         // Row buffers and window.
         self.window.pixel.next = self.inputs.pixel_q.val();
         self.window.tag_in.next = self.position.tag.val();
@@ -240,7 +252,8 @@ impl Logic for HarrisProposed {
         self.corner_y.next = self.nms.corner_y.val();
         self.corner_score.next = self.nms.corner_score.val();
         // End of frame, and (PROPOSED) its pruning statistics.
-        self.done.d.next = self.nms.tag_out.val() == self.last.val();
+        // The decision of the frame's last pixel (valid, end of frame).
+        self.done.d.next = self.nms.tag_out.val().get_bit(0) & self.nms.tag_out.val().get_bit(26);
         self.done.clear.next = self.inputs.reset_q.val();
         self.frame_done.next = self.done.q.val();
         self.stat_pruned.next = self.ncdzp.stat_pruned.val();

@@ -64,6 +64,23 @@ fn port<'a>(all: &'a [Port], name: &str) -> &'a Port {
 /// read once its outputs have settled. Returns the outputs, for checks
 /// against values worked out by hand.
 pub fn check<B: Block>(
+    uut: B,
+    inputs: &[&str],
+    outputs: &[&str],
+    clock: Option<fn(&mut B, bool)>,
+    vectors: &[Vec<u64>],
+    set: impl Fn(&mut B, &[u64]),
+    get: impl Fn(&B) -> Vec<u64>,
+) -> Vec<Vec<u64>> {
+    check_after(0, uut, inputs, outputs, clock, vectors, set, get)
+}
+
+/// [`check`], comparing the outputs from vector `warmup` on only: the
+/// earlier vectors fill a memory, whose unwritten words Verilog reads as X
+/// (and native simulation as 0).
+#[allow(clippy::too_many_arguments)]
+pub fn check_after<B: Block>(
+    warmup: usize,
     mut uut: B,
     inputs: &[&str],
     outputs: &[&str],
@@ -162,21 +179,26 @@ pub fn check<B: Block>(
     };
     run(Command::new("iverilog").args(["-o", "tb.vvp", "tb.v", "top.v"]));
     let text = run(Command::new("vvp").args(["-n", "tb.vvp"]));
-    let verilog_out: Vec<Vec<u64>> = text
+    let lines: Vec<&str> = text
         .lines()
         .filter(|l| !l.is_empty() && !l.starts_with("VCD"))
+        .collect();
+    assert_eq!(lines.len(), vectors.len(), "one line per vector");
+    let verilog_out: Vec<Vec<u64>> = lines[warmup..]
+        .iter()
         .map(|l| {
             l.split_whitespace()
                 .map(|w| u64::from_str_radix(w, 16).unwrap_or_else(|_| panic!("output {l:?}")))
                 .collect()
         })
         .collect();
-    assert_eq!(verilog_out.len(), vectors.len(), "one line per vector");
-    for (i, v) in vectors.iter().enumerate() {
+    for (i, v) in vectors.iter().enumerate().skip(warmup) {
         assert_eq!(
-            native[i], verilog_out[i],
+            native[i],
+            verilog_out[i - warmup],
             "inputs {inputs:?} = {v:?}: native {:?}, Verilog {:?}",
-            native[i], verilog_out[i]
+            native[i],
+            verilog_out[i - warmup]
         );
     }
     native

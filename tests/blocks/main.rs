@@ -7,6 +7,7 @@ mod harness;
 
 mod clear_dff;
 mod gauss3x3;
+mod line_ram;
 mod mul;
 mod tag_fields;
 mod tag_join;

@@ -1,0 +1,119 @@
+//! A row buffer: a simple dual-port block RAM as deep as the build's widest
+//! row.
+//!
+//! - Ports: `read_address`, `write_address` (12 bits unsigned), `write_data`
+//!   and `read_data` (`D`), `write_enable`; one clock for both ports.
+//! - Behaviour: `read_data` is the word at `read_address` one clock after
+//!   (registered read; a word written in the same clock reads its old value);
+//!   `write_data` is stored at `write_address` when `write_enable` is high.
+//! - Depth: the build's maximum frame width, not a power of two, so that a
+//!   1920-pixel row of 8-bit pixels takes two M10K blocks on Cyclone V and
+//!   not four. Addresses at or beyond the depth are never used by a frame
+//!   the core was built for (they read 0 in native simulation, X in Verilog).
+//! - Built empty: the Verilog has no `initial` block, the shape that yosys
+//!   and Quartus infer as block RAM. Native simulation reads an unwritten
+//!   word as 0; no decision of the pipeline depends on one.
+//! - Latency 1.
+//! - Power: the words are not counted, only the ports (the native probe
+//!   cannot see them, and Verilator's toggle coverage is switched off for
+//!   the array, which it would count for shallow builds).
+
+use crate::params::ADDR_BITS;
+use rust_hdl::prelude::*;
+
+/// A row-buffer address.
+pub type Address = Bits<ADDR_BITS>;
+
+/// A block RAM of `depth` words of `D` (see the module doc).
+#[derive(LogicBlock)]
+pub struct LineRam<D: Synth> {
+    /// The clock of both ports.
+    pub clock: Signal<In, Clock>,
+    /// The word to read.
+    pub read_address: Signal<In, Address>,
+    /// The word read, one clock after its address.
+    pub read_data: Signal<Out, D>,
+    /// The word to write.
+    pub write_address: Signal<In, Address>,
+    /// The data to write.
+    pub write_data: Signal<In, D>,
+    /// Write in this clock.
+    pub write_enable: Signal<In, bool>,
+    _mem: Vec<D>,
+}
+
+impl<D: Synth> LineRam<D> {
+    /// An empty RAM of `depth` words.
+    pub fn new(depth: usize) -> Self {
+        assert!(
+            (1..=1 << ADDR_BITS).contains(&depth),
+            "a row buffer holds 1 ..= 4096 words"
+        );
+        Self {
+            clock: Default::default(),
+            read_address: Default::default(),
+            read_data: Default::default(),
+            write_address: Default::default(),
+            write_data: Default::default(),
+            write_enable: Default::default(),
+            _mem: vec![D::default(); depth],
+        }
+    }
+
+    /// Words the RAM holds.
+    pub fn depth(&self) -> usize {
+        self._mem.len()
+    }
+}
+
+impl<D: Synth> Logic for LineRam<D> {
+    fn update(&mut self) {
+        if self.clock.pos_edge() {
+            let read = self.read_address.val().index();
+            self.read_data.next = self._mem.get(read).copied().unwrap_or_default();
+            let write = self.write_address.val().index();
+            if self.write_enable.val() && write < self._mem.len() {
+                self._mem[write] = self.write_data.val();
+            }
+        }
+    }
+
+    fn connect(&mut self) {
+        self.read_data.connect();
+    }
+
+    fn hdl(&self) -> Verilog {
+        Verilog::Custom(format!(
+            "\
+/*verilator coverage_off*/
+reg [{msb}:0] mem [0:{last}];
+/*verilator coverage_on*/
+
+always @(posedge clock) begin
+   read_data <= mem[read_address];
+end
+
+always @(posedge clock) begin
+   if (write_enable) begin
+      mem[write_address] <= write_data;
+   end
+end",
+            msb = D::BITS - 1,
+            last = self.depth() - 1,
+        ))
+    }
+
+    fn timing(&self) -> Vec<rust_hdl::core::timing::TimingInfo> {
+        vec![rust_hdl::core::timing::TimingInfo {
+            name: "ram".into(),
+            clock: "clock".into(),
+            inputs: vec![
+                "read_address".into(),
+                "write_address".into(),
+                "write_data".into(),
+                "write_enable".into(),
+            ],
+            outputs: vec!["read_data".into()],
+        }]
+    }
+}

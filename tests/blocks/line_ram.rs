@@ -1,0 +1,62 @@
+//! `stages::ram::LineRam`: a row buffer of a depth that is no power of two,
+//! registered read (old data when the same word is written), against its
+//! Verilog.
+
+use super::harness::{check_after, vectors};
+use harris_hdl::params::ADDR_BITS;
+use harris_hdl::stages::ram::LineRam;
+use rust_hdl::prelude::*;
+
+#[test]
+fn reads_the_word_written_before_at_every_address_of_an_odd_depth() {
+    const DEPTH: usize = 13;
+    let d = DEPTH as u64;
+    // First every word is written once (read address one behind, so the
+    // outputs are compared from the second pass on); then random traffic
+    // within the depth, with reads of the word written in the same clock.
+    let mut v: Vec<Vec<u64>> = (0..d)
+        .map(|a| vec![a.saturating_sub(1), a, a * 17 + 3, 1])
+        .collect();
+    let warmup = v.len();
+    v.extend(
+        vectors(&[ADDR_BITS, ADDR_BITS, 8, 1], 400, 71)
+            .into_iter()
+            .map(|x| vec![x[0] % d, x[1] % d, x[2], x[3]]),
+    );
+    v.extend((0..d).map(|a| vec![a, a, 255 - a, 1]));
+    let out = check_after(
+        warmup,
+        LineRam::<Bits<8>>::new(DEPTH),
+        &[
+            "read_address",
+            "write_address",
+            "write_data",
+            "write_enable",
+        ],
+        &["read_data"],
+        Some(|u: &mut LineRam<Bits<8>>, high| u.clock.next = Clock { clk: high }),
+        &v,
+        |u, x| {
+            u.read_address.next = x[0].into();
+            u.write_address.next = x[1].into();
+            u.write_data.next = x[2].into();
+            u.write_enable.next = x[3] != 0;
+        },
+        |u| vec![u.read_data.val().to_u64()],
+    );
+    // A memory of its own beside: every read is the word before the clock.
+    let mut mem = [0u64; DEPTH];
+    for (i, x) in v.iter().enumerate() {
+        if i >= warmup {
+            assert_eq!(out[i][0], mem[x[0] as usize], "vector {i}");
+        }
+        if x[3] != 0 {
+            mem[x[1] as usize] = x[2];
+        }
+    }
+    let mut ram = LineRam::<Bits<8>>::new(DEPTH);
+    ram.connect_all();
+    let verilog = generate_verilog(&ram);
+    assert!(verilog.contains("reg [7:0] mem [0:12];"), "{verilog}");
+    assert!(verilog.contains("verilator coverage_off"), "{verilog}");
+}

@@ -1,0 +1,193 @@
+//! Run-time frame size: frames of different sizes stream back to back
+//! through one core built for a larger maximum, exact against the model on
+//! the native simulation and in Verilator, with random gaps.
+
+mod common;
+
+use common::{fixture, random_image};
+use harris_hdl::design::{Arch, Design};
+use harris_hdl::engine::{self, Engine};
+use harris_hdl::export::testbench::stream_inputs;
+use harris_hdl::model::{Frame, Image, fast};
+use harris_hdl::sim::{self, Driver};
+use harris_hdl::top::{StreamIn, Top};
+
+const T: u32 = 1_000_000;
+
+/// `inputs` through `design` natively and in Verilator; both must give the
+/// model's frames of `frames`.
+fn exact(design: &Design, frames: &[&Image], inputs: &[StreamIn], what: &str) -> Vec<Frame> {
+    let want = fast::stream(frames, T, design.pruning());
+    let mut driver = Driver::new(Top::new(design));
+    let events = sim::run(
+        &mut driver,
+        inputs.iter().copied(),
+        frames.len(),
+        design.drain_clocks(),
+        |_| {},
+    );
+    let arch = design.arch().name();
+    assert_eq!(sim::frame_results(&events), want, "{what}: {arch}, rtl");
+    let binary = harris_hdl::verilator::build(design).unwrap();
+    let got = harris_hdl::verilator::run(&binary, design, inputs, T).unwrap();
+    assert_eq!(got.frames, want, "{what}: {arch}, verilator");
+    want
+}
+
+#[test]
+fn frames_of_different_sizes_follow_each_other_through_one_core() {
+    let camera = fixture("camera-160x120.png");
+    let big = Image::from_fn(97, 71, |x, y| camera.at(x + 30, y + 20));
+    let smallest = Image::from_fn(7, 7, |x, y| camera.at(x + 70, y + 50));
+    let wide = random_image(150, 9, 5, 1);
+    let tall = random_image(9, 40, 6, 1);
+    let frames = [&big, &smallest, &wide, &camera, &tall, &big, &smallest];
+    for arch in Arch::ALL {
+        let design = Design::with_size(arch, 160, 120).unwrap();
+        let inputs = stream_inputs(&frames, T, 0.3, 17);
+        let got = exact(&design, &frames, &inputs, "mixed sizes with gaps");
+        assert!(got[0].corners.len() > 3 && got[3].corners.len() > 10);
+        if let Some(p) = got[5].pruning {
+            // Frame 5 prunes with the maximum of frame 4 (another size).
+            assert_eq!(p.centres, 93 * 67);
+            assert!(p.pruned > 0 && p.pruned < p.centres, "{p:?}");
+        }
+    }
+}
+
+#[test]
+fn the_size_is_taken_at_the_first_pixel_only() {
+    // The ports take other values on every pixel but each frame's first:
+    // nothing changes, the position counter holds the size it took.
+    let a = random_image(23, 17, 8, 1);
+    let b = random_image(31, 12, 9, 1);
+    let frames = [&a, &b, &a];
+    let design = Design::with_size(Arch::ProposedExact, 40, 20).unwrap();
+    let mut inputs = stream_inputs(&frames, T, 0.1, 3);
+    for (n, inp) in inputs.iter_mut().enumerate() {
+        if !(inp.pixel_valid && inp.sof) {
+            (inp.width, inp.height) = ((n % 4096) as u16, (n * 7 % 4096) as u16);
+        }
+    }
+    exact(&design, &frames, &inputs, "size ports changing mid-frame");
+}
+
+#[test]
+fn a_full_vga_frame_between_small_ones_in_a_core_built_for_1080p() {
+    let camera = harris_hdl::bench::camera().unwrap();
+    let vga = harris_hdl::io::resize(&camera, 640, 480).unwrap();
+    let small = Image::from_fn(97, 71, |x, y| vga.at(x * 6, y * 6));
+    let frames = [&small, &vga, &small];
+    // The camera scaled up four times is smooth: a lower threshold.
+    let t = 20_000;
+    for arch in Arch::ALL {
+        let design = Design::with_size(arch, 1920, 1080).unwrap();
+        let want = engine::run(Engine::Model, &design, &frames, t, &mut |_| {}).unwrap();
+        for e in [Engine::Rtl, Engine::Verilator] {
+            let got = engine::run(e, &design, &frames, t, &mut |_| {}).unwrap();
+            assert_eq!(got.frames, want.frames, "{arch:?} {e:?}");
+        }
+        assert!(
+            want.frames[1].corners.len() > 20,
+            "{}",
+            want.frames[1].corners.len()
+        );
+    }
+}
+
+/// `harris-hdl detect ARGS... --json`: its lines without the engine's name.
+fn detect_json(args: &[&str]) -> Vec<String> {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_harris-hdl"))
+        .arg("detect")
+        .args(args)
+        .arg("--json")
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8(out.stdout).unwrap();
+    text.lines()
+        .map(|l| {
+            let mut v: serde_json::Value = serde_json::from_str(l).unwrap();
+            v.as_object_mut().unwrap().remove("engine");
+            v.to_string()
+        })
+        .collect()
+}
+
+#[test]
+fn detect_streams_images_of_several_sizes_one_json_line_each() {
+    let f = |n: &str| common::fixtures_dir().join(n).display().to_string();
+    let (camera, noise, smallest) = (f("camera-160x120.png"), f("noise.png"), f("smallest.png"));
+    for arch in Arch::ALL {
+        let a = arch.name();
+        let args = [
+            &camera, &noise, &smallest, &noise, "--arch", a, "--gaps", "0.2",
+        ];
+        let model = detect_json(&[&args[..], &["--engine", "model"]].concat());
+        assert_eq!(model.len(), 4);
+        for e in ["rtl", "verilator"] {
+            let got = detect_json(&[&args[..], &["--engine", e, "--seed", "5"]].concat());
+            assert_eq!(got, model, "{a} {e}");
+        }
+        // Each line is what the image gives alone after the same frames:
+        // the first image alone is today's single-image object.
+        assert_eq!(
+            detect_json(&[&camera, "--arch", a])[0],
+            model[0],
+            "{a}: first image"
+        );
+    }
+}
+
+#[test]
+fn a_1080p_frame_is_the_same_on_the_model_and_in_verilator() {
+    let scene = common::fixtures_dir().join("scene-1920x1080.png");
+    let scene = scene.display().to_string();
+    for arch in Arch::ALL {
+        let a = arch.name();
+        let model = detect_json(&[&scene, "--arch", a, "--engine", "model"]);
+        let verilator = detect_json(&[&scene, "--arch", a, "--engine", "verilator"]);
+        assert_eq!(verilator, model, "{a}");
+        let v: serde_json::Value = serde_json::from_str(&model[0]).unwrap();
+        assert!(v["corners"].as_array().unwrap().len() > 100, "{a}");
+    }
+}
+
+#[test]
+fn a_4096_pixel_wide_frame_is_the_same_on_the_model_and_in_rtl() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("wide.png");
+    // Blocks of several contrasts every 50 columns, the last against the
+    // right border.
+    let img = image::GrayImage::from_fn(4096, 12, |x, y| {
+        let block = (x % 50 >= 40 || x >= 4090) && (3..8).contains(&y);
+        image::Luma([if block {
+            100 + (x / 50 % 7) as u8 * 20
+        } else {
+            30
+        }])
+    });
+    img.save(&path).unwrap();
+    let p = path.display().to_string();
+    for arch in Arch::ALL {
+        let a = arch.name();
+        let model = detect_json(&[&p, "--arch", a, "--engine", "model"]);
+        let rtl = detect_json(&[&p, "--arch", a, "--engine", "rtl"]);
+        assert_eq!(rtl, model, "{a}");
+        let v: serde_json::Value = serde_json::from_str(&model[0]).unwrap();
+        let xs: Vec<u64> = v["corners"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|c| c["x"].as_u64().unwrap())
+            .collect();
+        assert!(
+            xs.iter().any(|&x| x > 4000),
+            "{a}: corners up to the last columns"
+        );
+    }
+}
