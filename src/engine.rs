@@ -13,10 +13,14 @@
 
 use crate::design::Design;
 use crate::model::{Frame, Image, fast};
-use crate::sim::{self, Driver};
+use crate::sim::{self, Driver, Traffic};
 use crate::top::Top;
 use anyhow::{Result, bail};
 use std::time::Instant;
+
+/// Mixed into the seed of the sink's stalls, so that they do not follow
+/// the source's gaps.
+const SINK_SEED: u64 = 0x5bd1_e995_9e37_79b9;
 
 /// What computes the corners.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
@@ -52,18 +56,6 @@ pub struct Run {
     pub clocks: Option<u64>,
 }
 
-/// Idle clocks of the source: before each pixel it idles one clock with
-/// probability `p` (`0 <= p <=` [`crate::export::testbench::MAX_GAPS`]),
-/// drawn from `seed`. The corners do not depend on them; the model ignores
-/// them.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct Gaps {
-    /// Probability of an idle clock before each pixel.
-    pub p: f64,
-    /// Seed of the draws.
-    pub seed: u64,
-}
-
 /// Streams `frames` (each of any size the design takes) back to back from
 /// reset through `design` on `engine` at threshold `t`, one pixel per
 /// clock; `progress` gets the clock count of RTL runs.
@@ -74,20 +66,21 @@ pub fn run(
     t: u32,
     progress: &mut dyn FnMut(u64),
 ) -> Result<Run> {
-    run_with_gaps(engine, design, frames, t, Gaps::default(), progress)
+    run_with_traffic(engine, design, frames, t, Traffic::default(), progress)
 }
 
-/// [`run`] with idle clocks between the pixels.
-pub fn run_with_gaps(
+/// [`run`] with idle clocks between the pixels and a stalling sink.
+pub fn run_with_traffic(
     engine: Engine,
     design: &Design,
     frames: &[&Image],
     t: u32,
-    gaps: Gaps,
+    traffic: Traffic,
     progress: &mut dyn FnMut(u64),
 ) -> Result<Run> {
-    let mut rng = sim::Rng::new(gaps.seed);
-    let mut inputs = || sim::frame_inputs(frames, t, || gaps.p > 0.0 && rng.chance(gaps.p));
+    let mut rng = sim::Rng::new(traffic.seed);
+    let p = traffic.gaps;
+    let mut inputs = || sim::frame_inputs(frames, t, || p > 0.0 && rng.chance(p));
     for img in frames {
         if let Err(e) = design.check_fits(img.width, img.height) {
             bail!("{e}");
@@ -107,11 +100,14 @@ pub fn run_with_gaps(
             let mut driver = Driver::new(Top::new(design));
             let inputs = inputs();
             let start = Instant::now();
-            let events = sim::run(
+            let mut sink = sim::Rng::new(traffic.seed ^ SINK_SEED);
+            let b = traffic.backpressure;
+            let events = sim::run_with_sink(
                 &mut driver,
                 inputs,
                 frames.len(),
-                design.drain_clocks(),
+                traffic.idle_limit(design),
+                || b > 0.0 && sink.chance(b),
                 progress,
             );
             Run {
@@ -123,7 +119,7 @@ pub fn run_with_gaps(
         Engine::Verilator => {
             let binary = crate::verilator::build(design)?;
             let inputs = inputs();
-            let out = crate::verilator::run(&binary, design, &inputs, t)?;
+            let out = crate::verilator::run_with_traffic(&binary, design, &inputs, t, traffic)?;
             Run {
                 frames: out.frames,
                 seconds: out.seconds,

@@ -9,6 +9,33 @@ use crate::top::{StreamIn, StreamOut, StreamTop};
 use anyhow::{Result, bail};
 use rust_hdl::prelude::*;
 
+/// Idle clocks of the source and stalls of the sink: before each pixel the
+/// source idles one clock with probability `gaps`, and in each clock the
+/// event sink holds `event_ready` low with probability `backpressure`
+/// (both `0 ..=` [`crate::export::testbench::MAX_GAPS`]), drawn from
+/// `seed`. The corners do not depend on them; the model ignores them.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Traffic {
+    /// Probability of an idle clock before each pixel.
+    pub gaps: f64,
+    /// Probability that the sink stalls in a clock.
+    pub backpressure: f64,
+    /// Seed of the draws.
+    pub seed: u64,
+}
+
+impl Traffic {
+    /// Idle clocks allowed after the last pixel: the drain, and with a
+    /// stalling sink time for it to take a full FIFO.
+    pub fn idle_limit(&self, design: &crate::design::Design) -> usize {
+        if self.backpressure <= 0.0 {
+            return design.drain_clocks();
+        }
+        let stalled = (1.0 / (1.0 - self.backpressure.min(0.99))).ceil() as usize;
+        design.drain_clocks() + 4 * crate::stages::events::DEPTH * stalled
+    }
+}
+
 /// Settling passes allowed per half clock before the logic counts as stuck.
 const MAX_SETTLE: usize = 1000;
 
@@ -73,11 +100,27 @@ pub fn run<T: StreamTop>(
     inputs: impl IntoIterator<Item = StreamIn>,
     frames: usize,
     idle_limit: usize,
+    progress: impl FnMut(u64),
+) -> Vec<Event> {
+    run_with_sink(driver, inputs, frames, idle_limit, || false, progress)
+}
+
+/// [`run`] with a sink that stalls (`event_ready` low) in the clocks where
+/// `stall()` says so. The source honours `pixel_ready` (ready latency 1): a
+/// valid pixel waits, the source idling, while the clock before it had
+/// `pixel_ready` low.
+pub fn run_with_sink<T: StreamTop>(
+    driver: &mut Driver<T>,
+    inputs: impl IntoIterator<Item = StreamIn>,
+    frames: usize,
+    idle_limit: usize,
+    mut stall: impl FnMut() -> bool,
     mut progress: impl FnMut(u64),
 ) -> Vec<Event> {
     let mut events = Vec::new();
     let mut done = 0;
     let mut sizes = FrameSizes::default();
+    let mut ready = true;
     // One clock: its input, and the events after its edge.
     let mut step = |driver: &mut Driver<T>, inp: &StreamIn, done: &mut usize| {
         sizes.offer(inp);
@@ -101,10 +144,28 @@ pub fn run<T: StreamTop>(
             events.push(Event::FrameDone { cycle, pruning });
             *done += 1;
         }
+        out.pixel_ready
     };
     let mut last = StreamIn::default();
     for inp in inputs {
-        step(driver, &inp, &mut done);
+        let idle = StreamIn {
+            pixel_valid: false,
+            sof: false,
+            reset: false,
+            ..inp
+        };
+        while inp.pixel_valid && !ready {
+            let held = StreamIn {
+                sink_stall: stall(),
+                ..idle
+            };
+            ready = step(driver, &held, &mut done);
+        }
+        let inp = StreamIn {
+            sink_stall: stall(),
+            ..inp
+        };
+        ready = step(driver, &inp, &mut done);
         last = inp;
         if driver.cycle.is_multiple_of(4096) {
             progress(driver.cycle);
@@ -120,6 +181,10 @@ pub fn run<T: StreamTop>(
         if done >= frames {
             break;
         }
+        let idle = StreamIn {
+            sink_stall: stall(),
+            ..idle
+        };
         step(driver, &idle, &mut done);
     }
     progress(driver.cycle);
@@ -226,6 +291,7 @@ pub fn frame_inputs(
                 threshold,
                 width: img.width as u16,
                 height: img.height as u16,
+                sink_stall: false,
             });
         }
     }

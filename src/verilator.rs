@@ -4,6 +4,7 @@
 use crate::design::{Design, Pruning};
 use crate::export::{self, testbench::stimulus_hex};
 use crate::model::{Corner, Frame};
+use crate::sim::Traffic;
 use crate::top::StreamIn;
 use anyhow::{Context, Result, bail};
 use std::hash::{Hash, Hasher};
@@ -229,13 +230,28 @@ pub struct Output {
 /// Runs `inputs` (one per clock, constant threshold `t`) through the
 /// Verilator model of `design` and drains it.
 pub fn run(binary: &Path, design: &Design, inputs: &[StreamIn], t: u32) -> Result<Output> {
+    run_with_traffic(binary, design, inputs, t, Traffic::default())
+}
+
+/// [`run`] with a sink that stalls with probability `traffic.backpressure`
+/// in each clock (the harness draws its own stalls from `traffic.seed`; the
+/// source honours `pixel_ready`, see [`crate::sim::run_with_sink`]).
+pub fn run_with_traffic(
+    binary: &Path,
+    design: &Design,
+    inputs: &[StreamIn],
+    t: u32,
+    traffic: Traffic,
+) -> Result<Output> {
     let dir = run_dir()?;
     let stim = dir.0.join("stimulus.hex");
     std::fs::write(&stim, stimulus_hex(inputs))?;
     let out = Command::new(binary)
         .arg(&stim)
         .arg(t.to_string())
-        .arg(design.drain_clocks().to_string())
+        .arg(traffic.idle_limit(design).to_string())
+        .arg(((traffic.backpressure * 1e6).round() as u64).to_string())
+        .arg(traffic.seed.to_string())
         .output()
         .with_context(|| format!("cannot run {}", binary.display()))?;
     if !out.status.success() {
@@ -273,6 +289,7 @@ pub fn run_coverage(
         .arg(&stim)
         .arg(t.to_string())
         .arg(design.drain_clocks().to_string())
+        .args(["0", "0"])
         .arg(&cov)
         .args(extra)
         .output()
@@ -342,9 +359,9 @@ fn parse_events(text: &str, design: &Design, inputs: &[StreamIn]) -> Result<Outp
                 score: n(3)? as u32,
             }),
             Some(&"F") => {
-                // `F clock [pruned frame_max t]`: the frame ended at the edge
-                // that took input `clock`.
-                let clock = (n(1)? as usize + 1).min(inputs.len());
+                // `F consumed [pruned frame_max t]`: the record came out
+                // when `consumed` inputs had been taken.
+                let clock = (n(1)? as usize).min(inputs.len());
                 for inp in &inputs[offered.min(clock)..clock] {
                     sizes.offer(inp);
                 }

@@ -2,15 +2,20 @@
 // and prints its events. Built by `harris-hdl` (src/verilator.rs), with
 // -DTOP_HEADER, -DTOP_CLASS and, for the proposed tops, -DHAS_STATS.
 //
-// usage: sim STIMULUS.hex THRESHOLD DRAIN [COVERAGE.dat [OUT.vcd PERIOD_PS]]
+// usage: sim STIMULUS.hex THRESHOLD DRAIN STALL_PPM SEED [COVERAGE.dat [OUT.vcd PERIOD_PS]]
+//   In each clock the event sink stalls (event_ready low) with probability
+//   STALL_PPM / 1e6 (xorshift from SEED); the source honours pixel_ready
+//   (ready latency 1): a valid pixel of the stimulus waits, the source
+//   idling, while the clock before had pixel_ready low. DRAIN idle clocks
+//   follow the stimulus.
 //   Built with -DCOVERAGE (and --coverage-toggle), it zeroes the toggle
 //   counts at the first frame_done and writes them to COVERAGE.dat at the
 //   end, so they cover the frames after the first.
 //   STIMULUS.hex: one line per clock, {width, height, reset, sof,
 //   pixel_valid, pixel} (13, 13, 1, 1, 1, 8 bits) in hex (`//` lines
 //   ignored), as `harris-hdl export` writes it.
-// output, one line per event:  C x y score  |  F clock [pruned frame_max t]
-// (`clock`: the index of the clock whose edge ended the frame),
+// output, one line per record:  C x y score  |  F consumed [pruned frame_max t]
+// (`consumed`: stimulus lines taken when the frame-end record came out),
 // then `clocks N` and `seconds S` (the clock loop alone).
 #include TOP_HEADER
 #include "verilated.h"
@@ -28,8 +33,8 @@
 #include <vector>
 
 int main(int argc, char** argv) {
-    if (argc != 4 && argc != 5 && argc != 7) {
-        std::fprintf(stderr, "usage: %s STIMULUS.hex THRESHOLD DRAIN [COVERAGE.dat]\n", argv[0]);
+    if (argc != 6 && argc != 7 && argc != 9) {
+        std::fprintf(stderr, "usage: %s STIMULUS.hex THRESHOLD DRAIN STALL_PPM SEED [COVERAGE.dat [OUT.vcd PERIOD_PS]]\n", argv[0]);
         return 2;
     }
     std::FILE* f = std::fopen(argv[1], "r");
@@ -46,6 +51,15 @@ int main(int argc, char** argv) {
     std::fclose(f);
     const unsigned threshold = static_cast<unsigned>(std::strtoul(argv[2], nullptr, 10));
     const size_t drain = static_cast<size_t>(std::strtoul(argv[3], nullptr, 10));
+    const uint64_t stall_ppm = std::strtoull(argv[4], nullptr, 10);
+    uint64_t rng = std::strtoull(argv[5], nullptr, 10) * 0x9e3779b97f4a7c15ULL + 1;
+    auto stall = [&]() {
+        if (stall_ppm == 0) return false;
+        rng ^= rng << 13;
+        rng ^= rng >> 7;
+        rng ^= rng << 17;
+        return (rng % 1000000) < stall_ppm;
+    };
 
     VerilatedContext ctx;
 #ifdef TRACE
@@ -54,10 +68,10 @@ int main(int argc, char** argv) {
     TOP_CLASS top(&ctx);
 #ifdef TRACE
     VerilatedVcdC vcd;
-    const uint64_t half = argc == 7 ? std::strtoull(argv[6], nullptr, 10) / 2 : 5000;
+    const uint64_t half = argc == 9 ? std::strtoull(argv[8], nullptr, 10) / 2 : 5000;
     uint64_t now = 0;
     bool tracing = false;
-    if (argc == 7) top.trace(&vcd, 99);
+    if (argc == 9) top.trace(&vcd, 99);
 #endif
     top.threshold = threshold;
     top.clock = 0;
@@ -69,9 +83,21 @@ int main(int argc, char** argv) {
     size_t measured_from = 0;
 #endif
     const auto start = std::chrono::steady_clock::now();
-    for (size_t i = 0; i < stim.size() + drain; ++i) {
-        const unsigned long long w = i < stim.size() ? stim[i] : 0;
+    size_t consumed = 0, idle = 0, i = 0;
+    bool ready = true;
+    for (; idle < drain; ++i) {
+        unsigned long long w = consumed < stim.size() ? stim[consumed] : 0;
+        if (consumed < stim.size()) {
+            if (((w >> 8) & 1) && !ready) {
+                w &= ~0x7ffULL;  // the pixel waits: an idle clock
+            } else {
+                ++consumed;
+            }
+        } else {
+            ++idle;
+        }
         top.clock = 0;
+        top.event_ready = !stall();
         top.width = (w >> 24) & 0x1fff;
         top.height = (w >> 11) & 0x1fff;
         top.reset = (w >> 10) & 1;
@@ -89,18 +115,19 @@ int main(int argc, char** argv) {
         if (tracing) vcd.dump(now);
         now += half;
 #endif
-        if (top.corner_valid) {
-            std::printf("C %u %u %u\n", (unsigned)top.corner_x, (unsigned)top.corner_y, (unsigned)top.corner_score);
+        ready = top.pixel_ready;
+        if (top.event_valid && !top.event_eof) {
+            std::printf("C %u %u %u\n", (unsigned)top.event_x, (unsigned)top.event_y, (unsigned)top.event_score);
         }
-        if (top.frame_done) {
+        if (top.event_valid && top.event_eof) {
 #ifdef COVERAGE
             if (!measuring) {
                 ctx.coveragep()->zero();
                 measuring = true;
                 measured_from = i + 1;
 #ifdef TRACE
-                if (argc == 7) {
-                    vcd.open(argv[5]);
+                if (argc == 9) {
+                    vcd.open(argv[7]);
                     tracing = true;
                     now = 0;
                 }
@@ -108,22 +135,22 @@ int main(int argc, char** argv) {
             }
 #endif
 #ifdef HAS_STATS
-            std::printf("F %zu %u %u %u\n", i, (unsigned)top.stat_pruned, (unsigned)top.stat_frame_max,
-                        (unsigned)top.stat_prune_threshold);
+            std::printf("F %zu %u %u %u\n", consumed, (unsigned)top.event_pruned, (unsigned)top.event_frame_max,
+                        (unsigned)top.event_prune_threshold);
 #else
-            std::printf("F %zu\n", i);
+            std::printf("F %zu\n", consumed);
 #endif
         }
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::printf("clocks %zu\n", stim.size() + drain);
+    std::printf("clocks %zu\n", i);
     std::printf("seconds %.6f\n", seconds);
 #ifdef TRACE
     if (tracing) vcd.close();
 #endif
 #ifdef COVERAGE
-    if (argc >= 5) ctx.coveragep()->write(argv[4]);
-    std::printf("measured %zu\n", stim.size() + drain - measured_from);
+    if (argc >= 7) ctx.coveragep()->write(argv[6]);
+    std::printf("measured %zu\n", i - measured_from);
 #endif
     top.final();
     return 0;

@@ -47,8 +47,11 @@ fn area_of_every_architecture_as_json() {
     assert_eq!(archs, ["conventional", "proposed", "proposed-exact"]);
     for x in r {
         // Row buffers 640 deep became block RAM: 4 pixel rows (one M10K
-        // each) and 2 score rows of 32 bits (4 M10K each).
-        assert_eq!(x["m10k"], 12, "{x}");
+        // each) and 2 score rows of 32 bits (4 M10K each); yosys folds the
+        // event FIFO's output register into its memory, which then takes
+        // M10K too (32 records of 57 to 136 bits: two to four).
+        let m10k = x["m10k"].as_u64().unwrap();
+        assert!((14..=16).contains(&m10k), "{x}");
         assert!(x["dsp"].as_u64().unwrap() >= 5, "{x}");
         assert!(x["alm_estimate"].as_u64().unwrap() > 300, "{x}");
         for key in ["luts", "ffs", "cells"] {

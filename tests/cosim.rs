@@ -55,6 +55,8 @@ fn export_noise(arch: Arch, dir: &Path, gaps: &str) {
         &fixture("noise.png"),
         "--gaps",
         gaps,
+        "--backpressure",
+        "0.5",
         "--out",
         &dir.display().to_string(),
     ]);
@@ -196,11 +198,14 @@ fn quartus_files_evaluate_in_tclsh() {
                 "threshold",
                 "width",
                 "height",
-                "corner_valid"
+                "event_ready",
+                "pixel_ready",
+                "event_valid",
+                "event_eof"
             ]),
             "{names:?}"
         );
-        assert_eq!(names.contains(&"stat_pruned"), arch != Arch::Conventional);
+        assert_eq!(names.contains(&"event_pruned"), arch != Arch::Conventional);
         let bits: Vec<String> = ports.iter().flat_map(|p| p.bits()).collect();
         let mut cmd = tool("tclsh");
         cmd.arg(&script)

@@ -202,8 +202,9 @@ fn latency_is_fixed_with_and_without_gaps() {
         }
         assert!(corners > 10);
     }
-    // The input registers (1) and the five stages with their row buffers (11).
-    assert_eq!(LATENCY, 12);
+    // The input registers (1), the five stages with their row buffers (11)
+    // and the event FIFO (2).
+    assert_eq!(LATENCY, 14);
 }
 
 #[test]
@@ -232,11 +233,13 @@ fn the_top_level_generates_checked_verilog() {
         "threshold",
         "width",
         "height",
-        "corner_valid",
-        "corner_x",
-        "corner_y",
-        "corner_score",
-        "frame_done",
+        "event_ready",
+        "pixel_ready",
+        "event_valid",
+        "event_eof",
+        "event_x",
+        "event_y",
+        "event_score",
     ] {
         assert!(
             v.contains(&format!("input wire  {port}"))

@@ -41,7 +41,12 @@ pub struct DetectArgs {
     /// (0 ..= 0.9; the corners do not change; the model ignores it).
     #[arg(long, value_name = "P", default_value_t = 0.0)]
     pub gaps: f64,
-    /// Seed of the idle clocks.
+    /// Probability that the event sink stalls (holds `event_ready` low) in
+    /// each clock (0 ..= 0.9; the corners do not change; the model ignores
+    /// it).
+    #[arg(long, value_name = "P", default_value_t = 0.0)]
+    pub backpressure: f64,
+    /// Seed of the idle clocks and the stalls.
     #[arg(long, value_name = "N", default_value_t = 1)]
     pub seed: u64,
     /// Corner threshold T: a corner needs a response R > T (0 ..= 4294967295).
@@ -131,16 +136,17 @@ pub fn run(args: &DetectArgs) -> Result<()> {
         ),
         Engine::Model | Engine::Verilator => ProgressBar::hidden(),
     };
-    let gaps = engine::Gaps {
-        p: args.gaps,
+    let traffic = harris_hdl::sim::Traffic {
+        gaps: args.gaps,
+        backpressure: args.backpressure,
         seed: args.seed,
     };
-    let run = engine::run_with_gaps(
+    let run = engine::run_with_traffic(
         args.engine,
         &design,
         &frames,
         args.threshold,
-        gaps,
+        traffic,
         &mut |c| bar.set_position(c.min(clocks)),
     )?;
     bar.finish_and_clear();

@@ -47,6 +47,10 @@ pub struct ExportArgs {
     /// Probability of an idle clock before each testbench pixel (0 ..= 0.9).
     #[arg(long, default_value_t = 0.0)]
     pub gaps: f64,
+    /// Probability that the testbench's event sink stalls (holds
+    /// `event_ready` low) in each clock (0 ..= 0.9).
+    #[arg(long, default_value_t = 0.0)]
+    pub backpressure: f64,
     /// Replace files in the output folder that an export did not write.
     #[arg(long)]
     pub force: bool,
@@ -105,6 +109,7 @@ pub fn run(args: &ExportArgs) -> Result<()> {
         frames,
         threshold: args.threshold,
         gaps: args.gaps,
+        backpressure: args.backpressure,
         force: args.force,
         inputs: args.image.iter().chain(&args.pins).cloned().collect(),
     })?;

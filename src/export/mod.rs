@@ -49,6 +49,8 @@ pub struct ExportOptions {
     pub threshold: u32,
     /// Probability of an idle clock before each testbench pixel.
     pub gaps: f64,
+    /// Probability that the testbench's event sink stalls in a clock.
+    pub backpressure: f64,
     /// Replace files in `out` that an export did not write.
     pub force: bool,
     /// Files the export reads (the image, the pin map), never replaced.
@@ -78,8 +80,10 @@ pub fn export(o: &ExportOptions) -> Result<Vec<PathBuf>> {
             o.clock_mhz
         );
     }
-    if !(0.0..=MAX_GAPS).contains(&o.gaps) {
-        bail!("--gaps {} is not a probability in 0 ..= {MAX_GAPS}", o.gaps);
+    for (name, p) in [("--gaps", o.gaps), ("--backpressure", o.backpressure)] {
+        if !(0.0..=MAX_GAPS).contains(&p) {
+            bail!("{name} {p} is not a probability in 0 ..= {MAX_GAPS}");
+        }
     }
     let top = o.design.module_name();
     let v = verilog::verilog(&o.design);
@@ -116,7 +120,20 @@ pub fn export(o: &ExportOptions) -> Result<Vec<PathBuf>> {
         format!("# {MARK} ({what})\n{}", qpf(top)),
         format!(
             "// {MARK} ({what})\n{}",
-            testbench::testbench(&o.design, &ports, inputs.len(), events.len(), o.threshold)
+            testbench::testbench(
+                &o.design,
+                &ports,
+                inputs.len(),
+                events.len(),
+                o.threshold,
+                (o.backpressure * 1e6).round() as u32,
+                crate::sim::Traffic {
+                    backpressure: o.backpressure,
+                    ..Default::default()
+                }
+                .idle_limit(&o.design)
+                    + 4,
+            )
         ),
         format!("// {MARK} ({what})\n{}", stimulus_hex(&inputs)),
         format!("// {MARK} ({what})\n{}", expected_hex(&events)),

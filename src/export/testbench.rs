@@ -96,16 +96,20 @@ pub fn stream_inputs(frames: &[&Image], t: u32, gaps: f64, seed: u64) -> Vec<Str
     inputs
 }
 
-/// The self-checking testbench.
+/// The self-checking testbench: it honours `pixel_ready` (a valid pixel
+/// waits while the clock before had it low) and stalls the event sink with
+/// probability `stall_ppm / 1e6` in each clock.
 pub fn testbench(
     design: &Design,
     ports: &[Port],
     stimulus_len: usize,
     expected_len: usize,
     t: u32,
+    stall_ppm: u32,
+    drain: usize,
 ) -> String {
     let top = design.module_name();
-    let has_stats = ports.iter().any(|p| p.name == "stat_pruned");
+    let has_stats = ports.iter().any(|p| p.name == "event_pruned");
     let mut decl = String::new();
     let mut conn = Vec::new();
     for p in ports {
@@ -119,29 +123,33 @@ pub fn testbench(
         conn.push(format!("        .{0}({0})", p.name));
     }
     let stats_check = if has_stats {
-        "            if ({stat_pruned, stat_frame_max, stat_prune_threshold} !== want[78:0]) begin\n\
+        "            if ({event_pruned, event_frame_max, event_prune_threshold} !== want[78:0]) begin\n\
                         errors = errors + 1;\n\
-                        $display(\"FAIL: frame %0d statistics %0d %0d %0d, expected %0d %0d %0d\", frames, stat_pruned, stat_frame_max, stat_prune_threshold, want[78:55], want[54:32], want[31:0]);\n\
+                        $display(\"FAIL: frame %0d statistics %0d %0d %0d, expected %0d %0d %0d\", frames, event_pruned, event_frame_max, event_prune_threshold, want[78:55], want[54:32], want[31:0]);\n\
                     end\n"
     } else {
         ""
     };
     format!(
         r#"// Self-checking testbench for {top}, written by `harris-hdl export`.
-// Reads {stim_file} (one line per clock: {{width, height, reset, sof, pixel_valid, pixel}})
-// and {exp_file} (the model's events, see harris_hdl::export::expected_hex),
-// drives the design at 10 ns per clock and compares every event in order.
+// Reads {stim_file} (one line per source clock: {{width, height, reset, sof,
+// pixel_valid, pixel}}) and {exp_file} (the model's records, see
+// harris_hdl::export::expected_hex), drives the design at 10 ns per clock,
+// holds a pixel while pixel_ready was low, stalls the event sink in
+// STALL_PPM of a million clocks, and compares every record in order.
 // Icarus: iverilog -o tb.vvp tb_{top}.v {top}.v && vvp tb.vvp
 `timescale 1ns/1ps
 module tb_{top};
     localparam N_STIM = {stimulus_len};
     localparam N_EXPECTED = {expected_len};
     localparam DRAIN = {drain};
+    localparam STALL_PPM = {stall_ppm};
 {decl}
     reg [36:0] stim [0:N_STIM-1];
+    reg [36:0] w;
     reg [95:0] expected [0:N_EXPECTED-1];
     reg [95:0] want;
-    integer cycle, e, errors, frames;
+    integer cycle, consumed, idle, e, errors, frames, seed;
 
     {top} dut (
 {conn}
@@ -150,8 +158,9 @@ module tb_{top};
     initial begin
         $readmemh("{stim_file}", stim);
         $readmemh("{exp_file}", expected);
-        cycle = 0; e = 0; errors = 0; frames = 0;
+        cycle = 0; consumed = 0; idle = 0; e = 0; errors = 0; frames = 0; seed = 1;
         clock = 0; reset = 1; sof = 0; pixel_valid = 0; pixel = 0; width = 0; height = 0;
+        event_ready = 1;
         threshold = 32'd{t};
     end
 
@@ -160,49 +169,49 @@ module tb_{top};
     // Outputs are registered on the rising edge: check them, and drive the
     // next inputs, on the falling edge.
     always @(negedge clock) begin
-        if (corner_valid === 1'b1) begin
+        if (event_valid === 1'b1 && event_eof === 1'b0) begin
             want = (e < N_EXPECTED) ? expected[e] : 96'd0;
-            if (want[95:88] !== 8'd1 || {{corner_x, corner_y, corner_score}} !== want[55:0]) begin
+            if (want[95:88] !== 8'd1 || {{event_x, event_y, event_score}} !== want[55:0]) begin
                 errors = errors + 1;
-                $display("FAIL: corner (%0d, %0d) score %0d at event %0d, expected kind %0d (%0d, %0d) score %0d",
-                         corner_x, corner_y, corner_score, e, want[95:88], want[55:44], want[43:32], want[31:0]);
+                $display("FAIL: corner (%0d, %0d) score %0d at record %0d, expected kind %0d (%0d, %0d) score %0d",
+                         event_x, event_y, event_score, e, want[95:88], want[55:44], want[43:32], want[31:0]);
             end
             e = e + 1;
-        end else if (corner_valid !== 1'b0) begin
-            errors = errors + 1;
-            $display("FAIL: corner_valid is %b at clock %0d", corner_valid, cycle);
-        end
-        if (frame_done === 1'b1) begin
+        end else if (event_valid === 1'b1 && event_eof === 1'b1) begin
             want = (e < N_EXPECTED) ? expected[e] : 96'd0;
             if (want[95:88] !== 8'd2) begin
                 errors = errors + 1;
-                $display("FAIL: frame_done at event %0d, expected kind %0d", e, want[95:88]);
+                $display("FAIL: frame end at record %0d, expected kind %0d", e, want[95:88]);
             end
 {stats_check}            e = e + 1;
             frames = frames + 1;
-        end else if (frame_done !== 1'b0) begin
+        end else if (event_valid !== 1'b0) begin
             errors = errors + 1;
-            $display("FAIL: frame_done is %b at clock %0d", frame_done, cycle);
+            $display("FAIL: event_valid is %b (eof %b) at clock %0d", event_valid, event_eof, cycle);
         end
-        if (cycle < N_STIM) begin
-            {{width, height, reset, sof, pixel_valid, pixel}} = stim[cycle];
+        if (consumed < N_STIM) begin
+            w = stim[consumed];
+            if (w[8] && pixel_ready !== 1'b1) w[10:0] = 11'd0;
+            else consumed = consumed + 1;
         end else begin
-            {{width, height, reset, sof, pixel_valid, pixel}} = 37'd0;
+            w = 37'd0;
+            idle = idle + 1;
         end
+        {{width, height, reset, sof, pixel_valid, pixel}} = w;
+        event_ready = !(STALL_PPM > 0 && ({{$random(seed)}} % 1000000) < STALL_PPM);
         cycle = cycle + 1;
-        if (cycle == N_STIM + DRAIN) begin
+        if (idle == DRAIN) begin
             if (e != N_EXPECTED) begin
                 errors = errors + 1;
-                $display("FAIL: %0d events of %0d came out", e, N_EXPECTED);
+                $display("FAIL: %0d records of %0d came out", e, N_EXPECTED);
             end
-            if (errors == 0) $display("PASS: %0d events in %0d frames over %0d clocks", e, frames, cycle);
+            if (errors == 0) $display("PASS: %0d records in %0d frames over %0d clocks", e, frames, cycle);
             else $display("FAIL: %0d errors", errors);
             $finish;
         end
     end
 endmodule
 "#,
-        drain = design.drain_clocks() + 4,
         stim_file = data_files(top).0,
         exp_file = data_files(top).1,
         conn = conn.join(",\n"),

@@ -1,13 +1,13 @@
 //! The core's input registers, shared by every top level.
 //!
 //! - Formula: each output is its input one clock earlier (`q <= d`).
-//! - Inputs: `reset`, `sof`, `pixel_valid` 1 bit each, `pixel` 8 bits
+//! - Inputs: `reset`, `sof`, `pixel_valid`, `event_ready` 1 bit each, `pixel` 8 bits
 //!   unsigned, `width`, `height` 13 bits unsigned, `threshold` 32 bits
 //!   unsigned: the top level's input ports.
 //! - Outputs: the same widths, registered; the pipeline sees only these, so
 //!   no input pin drives logic (the row-buffer addresses, the 34-bit
 //!   threshold compare) directly. The outputs of every stage that leaves the
-//!   core (NMS events, `frame_done`, NCDZP's statistics) are registered by
+//!   core (the records of the event FIFO, `pixel_ready`) are registered by
 //!   their stage.
 //! - Latency 1, included in the top level's latency.
 //! - Border rule: none; the registers hold no state of a frame. They have no
@@ -37,6 +37,8 @@ pub struct InputRegs {
     pub sof: Signal<In, bool>,
     /// The `threshold` port.
     pub threshold: Signal<In, Score>,
+    /// The `event_ready` port.
+    pub event_ready: Signal<In, bool>,
     /// The `width` port.
     pub width: Signal<In, Size>,
     /// The `height` port.
@@ -51,6 +53,8 @@ pub struct InputRegs {
     pub sof_q: Signal<Out, bool>,
     /// `threshold`, registered.
     pub threshold_q: Signal<Out, Score>,
+    /// `event_ready`, registered.
+    pub event_ready_q: Signal<Out, bool>,
     /// `width`, registered.
     pub width_q: Signal<Out, Size>,
     /// `height`, registered.
@@ -62,6 +66,7 @@ pub struct InputRegs {
     threshold_r: DFF<Score>,
     width_r: DFF<Size>,
     height_r: DFF<Size>,
+    event_ready_r: DFF<bool>,
 }
 
 impl Logic for InputRegs {
@@ -76,7 +81,8 @@ impl Logic for InputRegs {
             sof_r,
             threshold_r,
             width_r,
-            height_r
+            height_r,
+            event_ready_r
         );
         self.reset_r.d.next = self.reset.val();
         self.pixel_r.d.next = self.pixel.val();
@@ -92,5 +98,7 @@ impl Logic for InputRegs {
         self.height_r.d.next = self.height.val();
         self.width_q.next = self.width_r.q.val();
         self.height_q.next = self.height_r.q.val();
+        self.event_ready_r.d.next = self.event_ready.val();
+        self.event_ready_q.next = self.event_ready_r.q.val();
     }
 }

@@ -23,6 +23,7 @@ pub type Parts = &'static [(&'static str, Part)];
 
 pub mod arith;
 pub mod boundary;
+pub mod events;
 pub mod gradient;
 pub mod ncdzp;
 pub mod nms;

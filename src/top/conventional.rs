@@ -1,16 +1,19 @@
 //! The conventional architecture: the five stages in a row.
 //!
 //! ```text
-//! pixel ─► InputRegs ─► RowWindow ─► Gradient ─► Product ─► Smoothing ─► Response ─► Nms ─► corner events
-//!          (4 rows)     (3 pairs)    (9 muls)   (3 x 3x3)    (+ T)       (2 rows)
+//! pixel ─► InputRegs ─► RowWindow ─► Gradient ─► Product ─► Smoothing ─► Response ─► Nms ─► EventFifo ─► records
+//!          (4 rows)     (3 pairs)    (9 muls)   (3 x 3x3)    (+ T)       (2 rows)  (32)
 //! ```
 //!
 //! Ports (all synchronous to `clock`):
 //! - `reset` in, 1 bit: synchronous, active high; clears the position
-//!   counter and every slot in flight (pixels during `reset` are ignored).
+//!   counter, every slot in flight and the event FIFO (pixels during
+//!   `reset` are ignored).
 //! - `pixel` in, 8 bits unsigned, qualified by `pixel_valid` in, 1 bit
-//!   (may be low on any clock; no back-pressure: one pixel per clock is
-//!   always accepted).
+//!   (may be low on any clock); `pixel_ready` out, 1 bit: a source may
+//!   present a pixel only in a clock after one with `pixel_ready` high
+//!   (ready latency 1). It is high whenever the event sink keeps up, so one
+//!   pixel per clock is then sustained.
 //! - `sof` in, 1 bit: high with the first pixel of a frame; resynchronises
 //!   the position. Frames may also follow each other without it.
 //! - `threshold` in, 32 bits unsigned: `T`, sampled each clock.
@@ -18,27 +21,31 @@
 //!   starts, 7 ..= the size the core was built for (its maximum), taken with
 //!   each frame's first pixel (see [`crate::stages::position`]); frames of
 //!   different sizes may follow each other back to back.
-//! - `corner_valid` out, 1 bit, with `corner_x`, `corner_y` (12 bits each)
-//!   and `corner_score` (32 bits): one corner event per clock at most, in
-//!   raster order.
-//! - `frame_done` out, 1 bit: a one-clock pulse one clock after the frame's
-//!   last decision; no event of the frame comes after it.
+//! - Records out, through the event FIFO ([`crate::stages::events`]):
+//!   `event_valid` 1 bit, high for one clock per record, with `event_eof`
+//!   (0: a corner event with `event_x`, `event_y`, 12 bits each, and
+//!   `event_score`, 32 bits, in raster order; 1: the frame's end, after its
+//!   last corner). `event_ready` in, 1 bit: the sink takes every record
+//!   presented two clocks after a clock with `event_ready` high (ready
+//!   latency 2); no record is ever dropped, however long it stalls.
 //!
 //! Every input port is registered before the pipeline sees it
 //! ([`crate::stages::boundary`]), and every output port comes from a
-//! register of its stage.
+//! register.
 //!
 //! Latency: the decision for `(x, y)` is completed by the pixel `(x+3, y+3)`
 //! (the 5x3 window is centred one column behind the incoming pixel, so that
 //! is the column after the last pixel the decision depends on, `(x+2, y+3)`);
-//! its `corner_valid` is high [`LATENCY`] clocks after that pixel's clock.
-//! `frame_done` follows the frame's last pixel by `LATENCY + 1` clocks. The
-//! pipeline drains by itself: no pixel of the next frame is needed.
+//! with the sink ready, its record is on the outputs [`LATENCY`] clocks
+//! after that pixel's clock, and the frame-end record `LATENCY + 1` clocks
+//! after the frame's last pixel. The pipeline drains by itself: no pixel of
+//! the next frame is needed.
 
 use super::{impl_stream_top, member};
 use crate::params::check_frame_size;
 use crate::stages::{
     boundary::{self, InputRegs},
+    events::{self, EventFifo, FrameMax, Pruned},
     gradient::{self, Gradient},
     nms::{self, Nms},
     position::{self, PositionCounter},
@@ -51,14 +58,16 @@ use crate::stages::{
 };
 use rust_hdl::prelude::*;
 
-/// Clocks from the pixel that completes a decision to its `corner_valid`.
+/// Clocks from the pixel that completes a decision to its record on the
+/// outputs (`event_valid`), the sink ready.
 pub const LATENCY: usize = boundary::LATENCY
     + window::LATENCY
     + gradient::LATENCY
     + product::LATENCY
     + smoothing::LATENCY
     + response::LATENCY
-    + nms::LATENCY;
+    + nms::LATENCY
+    + events::LATENCY;
 
 /// Every sub-block with its stage, for the power estimate.
 pub const STAGES: super::Stages = &[
@@ -71,6 +80,7 @@ pub const STAGES: super::Stages = &[
     member("response", "response", response::PARTS),
     member("nms", "nms", nms::PARTS),
     member("done", "control", &[]),
+    member("events", "control", &[]),
 ];
 
 /// The conventional detector (see the module doc for its ports).
@@ -92,16 +102,20 @@ pub struct HarrisConventional {
     pub width: Signal<In, Size>,
     /// Height of the frame that starts, taken with its first pixel.
     pub height: Signal<In, Size>,
-    /// A corner event, in raster order.
-    pub corner_valid: Signal<Out, bool>,
-    /// Its column.
-    pub corner_x: Signal<Out, Coord>,
-    /// Its row.
-    pub corner_y: Signal<Out, Coord>,
-    /// Its score `S`.
-    pub corner_score: Signal<Out, Score>,
-    /// One-clock pulse after the frame's last decision.
-    pub frame_done: Signal<Out, bool>,
+    /// The event sink takes a record two clocks later (ready latency 2).
+    pub event_ready: Signal<In, bool>,
+    /// A source may present a pixel in the next clock (ready latency 1).
+    pub pixel_ready: Signal<Out, bool>,
+    /// A record: a corner event, in raster order, or a frame end.
+    pub event_valid: Signal<Out, bool>,
+    /// The record is a frame end, after the frame's last corner.
+    pub event_eof: Signal<Out, bool>,
+    /// Corner: its column.
+    pub event_x: Signal<Out, Coord>,
+    /// Corner: its row.
+    pub event_y: Signal<Out, Coord>,
+    /// Corner: its score `S`.
+    pub event_score: Signal<Out, Score>,
     inputs: InputRegs,
     position: PositionCounter,
     window: RowWindow,
@@ -111,6 +125,10 @@ pub struct HarrisConventional {
     response: Response,
     nms: Nms,
     done: ClearDff<bool>,
+    events: EventFifo,
+    no_pruned: Constant<Pruned>,
+    no_max: Constant<FrameMax>,
+    no_t: Constant<Score>,
     /// The largest frame the core takes (its row buffers' depth).
     _max_size: (usize, usize),
 }
@@ -131,11 +149,13 @@ impl HarrisConventional {
             threshold: Default::default(),
             width: Default::default(),
             height: Default::default(),
-            corner_valid: Default::default(),
-            corner_x: Default::default(),
-            corner_y: Default::default(),
-            corner_score: Default::default(),
-            frame_done: Default::default(),
+            event_ready: Default::default(),
+            pixel_ready: Default::default(),
+            event_valid: Default::default(),
+            event_eof: Default::default(),
+            event_x: Default::default(),
+            event_y: Default::default(),
+            event_score: Default::default(),
             inputs: Default::default(),
             position: Default::default(),
             window: RowWindow::new(width),
@@ -145,6 +165,10 @@ impl HarrisConventional {
             response: Default::default(),
             nms: Nms::new(width),
             done: Default::default(),
+            events: EventFifo::new(LATENCY - events::LATENCY),
+            no_pruned: Constant::new(0.into()),
+            no_max: Constant::new(0.into()),
+            no_t: Constant::new(0.into()),
             _max_size: (width, height),
         })
     }
@@ -163,6 +187,7 @@ impl Logic for HarrisConventional {
         self.inputs.threshold.next = self.threshold.val();
         self.inputs.width.next = self.width.val();
         self.inputs.height.next = self.height.val();
+        self.inputs.event_ready.next = self.event_ready.val();
         self.position.clock.next = self.clock.val();
         self.window.clock.next = self.clock.val();
         self.gradient.clock.next = self.clock.val();
@@ -170,6 +195,7 @@ impl Logic for HarrisConventional {
         self.smoothing.clock.next = self.clock.val();
         self.response.clock.next = self.clock.val();
         self.nms.clock.next = self.clock.val();
+        self.events.clock.next = self.clock.val();
         self.position.reset.next = self.inputs.reset_q.val();
         self.window.reset.next = self.inputs.reset_q.val();
         self.gradient.reset.next = self.inputs.reset_q.val();
@@ -177,6 +203,7 @@ impl Logic for HarrisConventional {
         self.smoothing.reset.next = self.inputs.reset_q.val();
         self.response.reset.next = self.inputs.reset_q.val();
         self.nms.reset.next = self.inputs.reset_q.val();
+        self.events.reset.next = self.inputs.reset_q.val();
         // Input handshake -> tags.
         self.position.valid.next = self.inputs.pixel_valid_q.val();
         self.position.sof.next = self.inputs.sof_q.val();
@@ -212,15 +239,26 @@ impl Logic for HarrisConventional {
         // Non-Maximal Suppression.
         self.nms.score.next = self.response.score.val();
         self.nms.tag_in.next = self.response.tag_out.val();
-        self.corner_valid.next = self.nms.corner_valid.val();
-        self.corner_x.next = self.nms.corner_x.val();
-        self.corner_y.next = self.nms.corner_y.val();
-        self.corner_score.next = self.nms.corner_score.val();
+        self.events.corner_valid.next = self.nms.corner_valid.val();
+        self.events.corner_x.next = self.nms.corner_x.val();
+        self.events.corner_y.next = self.nms.corner_y.val();
+        self.events.corner_score.next = self.nms.corner_score.val();
         // End of frame.
         // The decision of the frame's last pixel (valid, end of frame).
         self.done.d.next = self.nms.tag_out.val().get_bit(0) & self.nms.tag_out.val().get_bit(26);
         self.done.clear.next = self.inputs.reset_q.val();
-        self.frame_done.next = self.done.q.val();
+        self.events.frame_done.next = self.done.q.val();
+        self.events.pruned.next = self.no_pruned.val();
+        self.events.frame_max.next = self.no_max.val();
+        self.events.prune_t.next = self.no_t.val();
+        // Records leave through the FIFO; it holds the input when it could fill.
+        self.events.ready.next = self.inputs.event_ready_q.val();
+        self.pixel_ready.next = self.events.space.val();
+        self.event_valid.next = self.events.event_valid.val();
+        self.event_eof.next = self.events.event_eof.val();
+        self.event_x.next = self.events.event_x.val();
+        self.event_y.next = self.events.event_y.val();
+        self.event_score.next = self.events.event_score.val();
     }
 }
 

@@ -122,10 +122,11 @@ pub fn stages(arch: Arch) -> Stages {
     }
 }
 
-/// Clocks from the pixel that completes a decision to its `corner_valid`,
-/// at one pixel per clock: the conventional stages' latencies, plus NCDZP's
-/// in the proposed architectures. `frame_done` is high `latency` clock
-/// edges after the edge that took the frame's last pixel.
+/// Clocks from the pixel that completes a decision to its record
+/// (`event_valid`), at one pixel per clock with the sink ready: the
+/// conventional stages' latencies and the event FIFO's, plus NCDZP's in
+/// the proposed architectures. The frame-end record is on the outputs
+/// `latency` clock edges after the edge that took the frame's last pixel.
 pub fn latency(mode: Option<Mode>) -> usize {
     conventional::LATENCY + mode.map_or(0, crate::stages::ncdzp::latency)
 }
@@ -160,6 +161,8 @@ pub struct StreamIn {
     pub width: u16,
     /// Height of the frame, taken with its first pixel.
     pub height: u16,
+    /// The event sink is not ready (`event_ready` low) in this clock.
+    pub sink_stall: bool,
 }
 
 /// Outputs of a top level after one clock edge.
@@ -173,8 +176,10 @@ pub struct StreamOut {
     pub corner_y: usize,
     /// Its score.
     pub corner_score: u32,
-    /// One-clock pulse after a frame's last decision.
+    /// A frame-end record (after the frame's last corner).
     pub frame_done: bool,
+    /// The core takes a pixel in the next clock.
+    pub pixel_ready: bool,
 }
 
 /// A top level with the detector's stream interface.
@@ -196,8 +201,8 @@ pub trait StreamTop: Block {
     fn drain_clocks(&self) -> usize {
         self.latency()
     }
-    /// The pruning statistics of the last finished frame, where the
-    /// architecture has them; `centres` is 0 (the hardware does not count
+    /// The pruning statistics of the frame-end record on the outputs, where
+    /// the architecture has them; `centres` is 0 (the hardware does not count
     /// them: see [`crate::sim::FrameSizes`]).
     fn pruning(&self) -> Option<Pruning> {
         None
@@ -221,9 +226,9 @@ macro_rules! impl_stream_top {
             fn pruning(&self) -> Option<$crate::design::Pruning> {
                 Some($crate::design::Pruning {
                     centres: 0,
-                    pruned: self.stat_pruned.val().to_u64(),
-                    frame_max: self.stat_frame_max.val().to_u32(),
-                    prune_threshold: self.stat_prune_threshold.val().to_u32(),
+                    pruned: self.event_pruned.val().to_u64(),
+                    frame_max: self.event_frame_max.val().to_u32(),
+                    prune_threshold: self.event_prune_threshold.val().to_u32(),
                 })
             }
         });
@@ -244,14 +249,17 @@ macro_rules! impl_stream_top {
                 self.threshold.next = (inp.threshold as u64).into();
                 self.width.next = (inp.width as u64).into();
                 self.height.next = (inp.height as u64).into();
+                self.event_ready.next = !inp.sink_stall;
             }
             fn outputs(&self) -> $crate::top::StreamOut {
+                let (valid, eof) = (self.event_valid.val(), self.event_eof.val());
                 $crate::top::StreamOut {
-                    corner_valid: self.corner_valid.val(),
-                    corner_x: self.corner_x.val().index(),
-                    corner_y: self.corner_y.val().index(),
-                    corner_score: self.corner_score.val().to_u32(),
-                    frame_done: self.frame_done.val(),
+                    corner_valid: valid & !eof,
+                    corner_x: self.event_x.val().index(),
+                    corner_y: self.event_y.val().index(),
+                    corner_score: self.event_score.val().to_u32(),
+                    frame_done: valid & eof,
+                    pixel_ready: self.pixel_ready.val(),
                 }
             }
             $($extra)*

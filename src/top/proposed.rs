@@ -9,10 +9,10 @@
 //!                                    └────────────── NC flag ───────────────┘
 //! ```
 //!
-//! Ports: those of [`super::conventional`], plus the statistics of the last
-//! finished frame, valid from its `frame_done` on and held until the next
-//! frame finishes: `stat_pruned` (24 bits, NC centres), `stat_frame_max`
-//! (23 bits, maximum `q`), `stat_prune_threshold` (32 bits, the `t` used).
+//! Ports: those of [`super::conventional`], plus the pruning statistics of
+//! each frame, valid with its frame-end record (`event_valid` and
+//! `event_eof`): `event_pruned` (24 bits, NC centres), `event_frame_max`
+//! (23 bits, maximum `q`), `event_prune_threshold` (32 bits, the `t` used).
 //!
 //! Latency: NCDZP passes a column on three clocks after the arrival of the
 //! column one (paper) or two (exact) pixels later, or in the flush after the
@@ -21,11 +21,12 @@
 
 use super::{impl_stream_top, member};
 use crate::design::{Fraction, Mode};
-use crate::params::{COUNT_BITS, check_frame_size};
+use crate::params::check_frame_size;
 use crate::stages::{
     boundary::InputRegs,
+    events::{self, EventFifo, FrameMax, Pruned},
     gradient::{self, Gradient},
-    ncdzp::{self, Ncdzp, PruneT, Q},
+    ncdzp::{self, Ncdzp},
     nms::{self, Nms},
     position::{self, PositionCounter},
     product::{self, Product},
@@ -51,6 +52,7 @@ pub const STAGES: super::Stages = &[
     member("response", "response", response::PARTS),
     member("nms", "nms", nms::PARTS),
     member("done", "control", &[]),
+    member("events", "control", &[]),
 ];
 
 /// The proposed detector, in paper or exact mode (see the module doc).
@@ -72,22 +74,26 @@ pub struct HarrisProposed {
     pub width: Signal<In, Size>,
     /// Height of the frame that starts, taken with its first pixel.
     pub height: Signal<In, Size>,
-    /// A corner event, in raster order.
-    pub corner_valid: Signal<Out, bool>,
-    /// Its column.
-    pub corner_x: Signal<Out, Coord>,
-    /// Its row.
-    pub corner_y: Signal<Out, Coord>,
-    /// Its score `S`.
-    pub corner_score: Signal<Out, Score>,
-    /// One-clock pulse after the frame's last decision.
-    pub frame_done: Signal<Out, bool>,
-    /// NC centres of the last finished frame.
-    pub stat_pruned: Signal<Out, Bits<COUNT_BITS>>,
-    /// Maximum `q` of the last finished frame.
-    pub stat_frame_max: Signal<Out, Q>,
-    /// The `t` that frame used.
-    pub stat_prune_threshold: Signal<Out, PruneT>,
+    /// The event sink takes a record two clocks later (ready latency 2).
+    pub event_ready: Signal<In, bool>,
+    /// A source may present a pixel in the next clock (ready latency 1).
+    pub pixel_ready: Signal<Out, bool>,
+    /// A record: a corner event, in raster order, or a frame end.
+    pub event_valid: Signal<Out, bool>,
+    /// The record is a frame end, after the frame's last corner.
+    pub event_eof: Signal<Out, bool>,
+    /// Corner: its column.
+    pub event_x: Signal<Out, Coord>,
+    /// Corner: its row.
+    pub event_y: Signal<Out, Coord>,
+    /// Corner: its score `S`.
+    pub event_score: Signal<Out, Score>,
+    /// Frame end: NC centres of the frame.
+    pub event_pruned: Signal<Out, Pruned>,
+    /// Frame end: maximum `q` of the frame.
+    pub event_frame_max: Signal<Out, FrameMax>,
+    /// Frame end: the `t` the frame used.
+    pub event_prune_threshold: Signal<Out, Score>,
     inputs: InputRegs,
     position: PositionCounter,
     window: RowWindow,
@@ -101,6 +107,7 @@ pub struct HarrisProposed {
     response: Response,
     nms: Nms,
     done: ClearDff<bool>,
+    events: EventFifo,
     /// The largest frame the core takes (its row buffers' depth).
     _max_size: (usize, usize),
 }
@@ -124,14 +131,16 @@ impl HarrisProposed {
             threshold: Default::default(),
             width: Default::default(),
             height: Default::default(),
-            corner_valid: Default::default(),
-            corner_x: Default::default(),
-            corner_y: Default::default(),
-            corner_score: Default::default(),
-            frame_done: Default::default(),
-            stat_pruned: Default::default(),
-            stat_frame_max: Default::default(),
-            stat_prune_threshold: Default::default(),
+            event_ready: Default::default(),
+            pixel_ready: Default::default(),
+            event_valid: Default::default(),
+            event_eof: Default::default(),
+            event_x: Default::default(),
+            event_y: Default::default(),
+            event_score: Default::default(),
+            event_pruned: Default::default(),
+            event_frame_max: Default::default(),
+            event_prune_threshold: Default::default(),
             inputs: Default::default(),
             position: Default::default(),
             window: RowWindow::new(width),
@@ -143,6 +152,7 @@ impl HarrisProposed {
             response: Default::default(),
             nms: Nms::new(width),
             done: Default::default(),
+            events: EventFifo::new(super::latency(Some(mode)) - events::LATENCY),
             _max_size: (width, height),
         })
     }
@@ -184,6 +194,7 @@ impl Logic for HarrisProposed {
         self.inputs.threshold.next = self.threshold.val();
         self.inputs.width.next = self.width.val();
         self.inputs.height.next = self.height.val();
+        self.inputs.event_ready.next = self.event_ready.val();
         self.position.clock.next = self.clock.val();
         self.window.clock.next = self.clock.val();
         self.gradient.clock.next = self.clock.val();
@@ -193,6 +204,7 @@ impl Logic for HarrisProposed {
         self.rpg.clock.next = self.clock.val();
         self.response.clock.next = self.clock.val();
         self.nms.clock.next = self.clock.val();
+        self.events.clock.next = self.clock.val();
         self.position.reset.next = self.inputs.reset_q.val();
         self.window.reset.next = self.inputs.reset_q.val();
         self.gradient.reset.next = self.inputs.reset_q.val();
@@ -201,6 +213,7 @@ impl Logic for HarrisProposed {
         self.smoothing.reset.next = self.inputs.reset_q.val();
         self.response.reset.next = self.inputs.reset_q.val();
         self.nms.reset.next = self.inputs.reset_q.val();
+        self.events.reset.next = self.inputs.reset_q.val();
         // Input handshake -> tags.
         self.position.valid.next = self.inputs.pixel_valid_q.val();
         self.position.sof.next = self.inputs.sof_q.val();
@@ -247,18 +260,29 @@ impl Logic for HarrisProposed {
         // Non-Maximal Suppression.
         self.nms.score.next = self.response.score.val();
         self.nms.tag_in.next = self.response.tag_out.val();
-        self.corner_valid.next = self.nms.corner_valid.val();
-        self.corner_x.next = self.nms.corner_x.val();
-        self.corner_y.next = self.nms.corner_y.val();
-        self.corner_score.next = self.nms.corner_score.val();
+        self.events.corner_valid.next = self.nms.corner_valid.val();
+        self.events.corner_x.next = self.nms.corner_x.val();
+        self.events.corner_y.next = self.nms.corner_y.val();
+        self.events.corner_score.next = self.nms.corner_score.val();
         // End of frame, and (PROPOSED) its pruning statistics.
         // The decision of the frame's last pixel (valid, end of frame).
         self.done.d.next = self.nms.tag_out.val().get_bit(0) & self.nms.tag_out.val().get_bit(26);
         self.done.clear.next = self.inputs.reset_q.val();
-        self.frame_done.next = self.done.q.val();
-        self.stat_pruned.next = self.ncdzp.stat_pruned.val();
-        self.stat_frame_max.next = self.ncdzp.stat_frame_max.val();
-        self.stat_prune_threshold.next = self.ncdzp.stat_prune_threshold.val();
+        self.events.frame_done.next = self.done.q.val();
+        self.events.pruned.next = self.ncdzp.stat_pruned.val();
+        self.events.frame_max.next = self.ncdzp.stat_frame_max.val();
+        self.events.prune_t.next = self.ncdzp.stat_prune_threshold.val();
+        // Records leave through the FIFO; it holds the input when it could fill.
+        self.events.ready.next = self.inputs.event_ready_q.val();
+        self.pixel_ready.next = self.events.space.val();
+        self.event_valid.next = self.events.event_valid.val();
+        self.event_eof.next = self.events.event_eof.val();
+        self.event_x.next = self.events.event_x.val();
+        self.event_y.next = self.events.event_y.val();
+        self.event_score.next = self.events.event_score.val();
+        self.event_pruned.next = self.events.event_pruned.val();
+        self.event_frame_max.next = self.events.event_frame_max.val();
+        self.event_prune_threshold.next = self.events.event_prune_t.val();
     }
 }
 
