@@ -169,6 +169,23 @@ fn bad_input_gets_one_line_and_a_nonzero_exit() {
         &harris(&["detect", &p("wide.png"), "--engine", "rtl"]),
         "at most 4096",
     );
+    // Traffic probabilities out of range; an overlay for several images.
+    let noise = fixture("noise.png");
+    for (opt, v) in [
+        ("--gaps", "2"),
+        ("--backpressure", "0.95"),
+        ("--backpressure", "-1"),
+    ] {
+        assert_clean_failure(
+            &harris(&["detect", &noise, &format!("{opt}={v}")]),
+            "is not a probability",
+        );
+    }
+    assert_clean_failure(
+        &harris(&["detect", &noise, &noise, "--overlay", &p("two.png")]),
+        "--overlay takes one image",
+    );
+    assert!(!Path::new(&p("two.png")).exists());
     // Larger than the core's --max-size.
     assert_clean_failure(
         &harris(&["detect", &fixture("noise.png"), "--max-size", "16x16"]),

@@ -99,11 +99,10 @@ pub fn run(args: &DetectArgs) -> Result<()> {
         }
         outputs.check("--overlay", out, args.force)?;
     }
-    if !(0.0..=MAX_GAPS).contains(&args.gaps) {
-        anyhow::bail!(
-            "--gaps {} is not a probability in 0 ..= {MAX_GAPS}",
-            args.gaps
-        );
+    for (name, p) in [("--gaps", args.gaps), ("--backpressure", args.backpressure)] {
+        if !(0.0..=MAX_GAPS).contains(&p) {
+            anyhow::bail!("{name} {p} is not a probability in 0 ..= {MAX_GAPS}");
+        }
     }
     let images = args
         .images
