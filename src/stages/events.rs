@@ -20,8 +20,9 @@
 //!   (a pixel in clock `k + 1` only after `pixel_ready` in clock `k`), so
 //!   after `space` falls at most the pixels of two more clocks enter, and
 //!   each pixel in the pipeline makes at most one record: with `limit` =
-//!   [`DEPTH`] minus the top's latency minus [`MARGIN`], no record is ever
-//!   dropped, however long the sink stalls (`tests/backpressure.rs`).
+//!   [`DEPTH`] minus the pipeline's latency before the FIFO minus
+//!   [`MARGIN`], no record is ever dropped, however long the sink stalls
+//!   (`tests/backpressure.rs`).
 //! - Storage: [`EventMem`], [`DEPTH`] records of 7 columns with a
 //!   combinational read (MLAB on Cyclone V: 32 x 136 bits).
 //! - Latency [`LATENCY`] when the sink is ready (the record is written, then
@@ -37,8 +38,8 @@ use rust_hdl::prelude::*;
 
 /// Records the FIFO holds.
 pub const DEPTH: usize = 32;
-/// Records beyond the top's latency that may still arrive after `space`
-/// falls: the pixels of the clock `pixel_ready` is read in and of the
+/// Records beyond the pipeline's latency that may still arrive after
+/// `space` falls: the pixels of the clock `pixel_ready` is read in and of the
 /// clock it is registered in, the frame-end record, NCDZP's end-of-row
 /// flush (two columns decided without a pixel) and one spare.
 pub const MARGIN: usize = 6;
@@ -125,8 +126,9 @@ pub struct EventFifo {
 }
 
 impl EventFifo {
-    /// The FIFO of a top level with `latency` clocks from a pixel to its
-    /// decision (see the module doc for the limit).
+    /// The FIFO of a top level whose pipeline takes `latency` clocks from a
+    /// pixel to the record it completes on the FIFO's input (see the module
+    /// doc for the limit).
     pub fn new(latency: usize) -> Self {
         assert!(latency + MARGIN < DEPTH, "the FIFO is too shallow");
         Self {
