@@ -11,6 +11,7 @@
 //! type ([`Pruning`]) from here, and what needs the hardware itself (the top
 //! level, its latency) is implemented in [`crate::top`].
 
+use crate::model::Image;
 use crate::params::{FRAC_NUM_BITS, FRAC_SHIFT, check_frame_size};
 use serde::Serialize;
 
@@ -53,6 +54,32 @@ impl Arch {
             Arch::Conventional => None,
             Arch::Proposed => Some(Mode::Paper),
             Arch::ProposedExact => Some(Mode::Exact),
+        }
+    }
+}
+
+/// The ports of a top level.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, clap::ValueEnum)]
+pub enum Interface {
+    /// The core's own ports (see [`crate::top::conventional`]).
+    #[default]
+    Raw,
+    /// Avalon-ST Video in, Avalon-ST records out, Avalon-MM registers.
+    Avalon,
+    /// AXI4-Stream video in, AXI4-Stream records out, AXI4-Lite registers.
+    Axis,
+}
+
+impl Interface {
+    /// Every interface, in the order the reports use.
+    pub const ALL: [Interface; 3] = [Interface::Raw, Interface::Avalon, Interface::Axis];
+
+    /// The name used on the command line and in reports.
+    pub fn name(self) -> &'static str {
+        match self {
+            Interface::Raw => "raw",
+            Interface::Avalon => "avalon",
+            Interface::Axis => "axis",
         }
     }
 }
@@ -122,6 +149,16 @@ impl Fraction {
     }
 }
 
+/// What a frame is detected with, taken with its first pixel: the
+/// threshold `T` and, on the proposed architectures, the pruning fraction.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct FrameSettings {
+    /// The threshold `T`.
+    pub threshold: u32,
+    /// The pruning fraction.
+    pub fraction: Fraction,
+}
+
 /// Per-frame pruning statistics of a proposed architecture.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
 pub struct Pruning {
@@ -144,6 +181,7 @@ pub struct Design {
     width: usize,
     height: usize,
     fraction: Fraction,
+    interface: Interface,
 }
 
 impl Design {
@@ -161,7 +199,18 @@ impl Design {
             width,
             height,
             fraction,
+            interface: Interface::Raw,
         })
+    }
+
+    /// The same design behind `interface`.
+    pub fn with_interface(self, interface: Interface) -> Self {
+        Self { interface, ..self }
+    }
+
+    /// The ports.
+    pub fn interface(&self) -> Interface {
+        self.interface
     }
 
     /// [`Design::new`] with the default fraction.
@@ -200,15 +249,43 @@ impl Design {
         self.mode().map(|m| (m, self.fraction))
     }
 
-    /// The Verilog module name of the top level.
-    pub fn module_name(&self) -> &'static str {
-        self.arch.module_name()
+    /// Every frame of `frames` with threshold `t` and this design's fraction.
+    pub fn settings<'a>(&self, frames: &[&'a Image], t: u32) -> Vec<(&'a Image, FrameSettings)> {
+        let set = FrameSettings {
+            threshold: t,
+            fraction: self.fraction,
+        };
+        frames.iter().map(|&f| (f, set)).collect()
     }
 
-    /// A short label: `proposed 640x480`, with the fraction where it is not
-    /// the default.
+    /// The Verilog module name of the top level: the architecture's, with
+    /// `_avalon` or `_axis` for a wrapped top.
+    pub fn module_name(&self) -> &'static str {
+        use {Arch::*, Interface::*};
+        match (self.arch, self.interface) {
+            (_, Raw) => self.arch.module_name(),
+            (Conventional, Avalon) => "harris_conventional_avalon",
+            (Proposed, Avalon) => "harris_proposed_avalon",
+            (ProposedExact, Avalon) => "harris_proposed_exact_avalon",
+            (Conventional, Axis) => "harris_conventional_axis",
+            (Proposed, Axis) => "harris_proposed_axis",
+            (ProposedExact, Axis) => "harris_proposed_exact_axis",
+        }
+    }
+
+    /// A short label: `proposed 640x480` (`proposed avalon 640x480` for a
+    /// wrapped top), with the fraction where it is not the default.
     pub fn label(&self) -> String {
-        let base = format!("{} {}x{}", self.arch.name(), self.width, self.height);
+        let base = match self.interface {
+            Interface::Raw => format!("{} {}x{}", self.arch.name(), self.width, self.height),
+            i => format!(
+                "{} {} {}x{}",
+                self.arch.name(),
+                i.name(),
+                self.width,
+                self.height
+            ),
+        };
         if self.arch.mode().is_some() && self.fraction != Fraction::default() {
             format!(
                 "{base} fraction {}/{}",

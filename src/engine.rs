@@ -80,7 +80,8 @@ pub fn run_with_traffic(
 ) -> Result<Run> {
     let mut rng = sim::Rng::new(traffic.seed);
     let p = traffic.gaps;
-    let mut inputs = || sim::frame_inputs(frames, t, || p > 0.0 && rng.chance(p));
+    let settings = design.settings(frames, t);
+    let mut inputs = || sim::frame_inputs_with(&settings, || p > 0.0 && rng.chance(p));
     for img in frames {
         if let Err(e) = design.check_fits(img.width, img.height) {
             bail!("{e}");

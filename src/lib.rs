@@ -9,7 +9,8 @@
 //! 2. [`model`]: the bit-exact integer specification; [`stages`]: one
 //!    rust-hdl module per pipeline stage.
 //! 3. [`top`]: the top levels composed from the stages, built from a design.
-//! 4. [`sim`]: native simulation of a top level; [`export`]: its Verilog,
+//! 4. [`sim`]: native simulation of a top level, [`stream`] of a wrapped
+//!    one (video source and host); [`export`]: its Verilog,
 //!    Quartus project and testbench; [`verilator`]: the exported Verilog
 //!    under Verilator.
 //! 5. [`engine`]: one interface to the model, the native simulation and
@@ -36,6 +37,8 @@ pub mod report;
 pub mod sim;
 #[warn(missing_docs)]
 pub mod stages;
+#[warn(missing_docs)]
+pub mod stream;
 #[warn(missing_docs)]
 pub mod top;
 pub mod verilator;

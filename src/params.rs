@@ -83,6 +83,8 @@ pub const MIN_SIDE: usize = 7;
 
 /// Largest pixel value.
 pub const PIXEL_MAX: i64 = (1 << PIXEL_BITS) - 1;
+/// The threshold `T` the command line and the THRESHOLD register start with.
+pub const DEFAULT_THRESHOLD: u32 = 1_000_000;
 /// Largest threshold the `threshold` port takes.
 pub const THRESHOLD_MAX: u64 = (1u64 << SCORE_BITS) - 1;
 

@@ -3,7 +3,7 @@
 //! The loop sets the inputs with the clock low, lets the logic settle, raises
 //! the clock, settles again and reads the outputs: no testbench threads.
 
-use crate::design::Pruning;
+use crate::design::{Fraction, FrameSettings, Pruning};
 use crate::model::{Corner, Frame, Image};
 use crate::top::{StreamIn, StreamOut, StreamTop};
 use anyhow::{Result, bail};
@@ -121,22 +121,25 @@ pub fn run_with_sink<T: StreamTop>(
     let mut done = 0;
     let mut sizes = FrameSizes::default();
     let mut ready = true;
-    // One clock: its input, and the events after its edge.
+    // The record on the outputs, if any (ready latency 0: it is taken at
+    // the end of a clock whose input has the sink ready).
+    let mut shown = StreamOut::default();
+    // One clock: its input, and the record it takes.
     let mut step = |driver: &mut Driver<T>, inp: &StreamIn, done: &mut usize| {
         sizes.offer(inp);
-        let out = driver.step(inp);
-        let cycle = driver.cycle;
-        if out.corner_valid {
+        let taken = !inp.sink_stall;
+        let cycle = driver.cycle + 1;
+        if taken && shown.corner_valid {
             events.push(Event::Corner {
                 cycle,
                 corner: Corner {
-                    x: out.corner_x,
-                    y: out.corner_y,
-                    score: out.corner_score,
+                    x: shown.corner_x,
+                    y: shown.corner_y,
+                    score: shown.corner_score,
                 },
             });
         }
-        if out.frame_done {
+        if taken && shown.frame_done {
             let pruning = driver.uut().pruning().map(|p| Pruning {
                 centres: sizes.finished(),
                 ..p
@@ -144,7 +147,8 @@ pub fn run_with_sink<T: StreamTop>(
             events.push(Event::FrameDone { cycle, pruning });
             *done += 1;
         }
-        out.pixel_ready
+        shown = driver.step(inp);
+        shown.pixel_ready
     };
     let mut last = StreamIn::default();
     for inp in inputs {
@@ -177,7 +181,9 @@ pub fn run_with_sink<T: StreamTop>(
         reset: false,
         ..last
     };
-    for _ in 0..idle_limit {
+    // One clock more than the drain: the last record is taken in the
+    // clock after it appears.
+    for _ in 0..=idle_limit {
         if done >= frames {
             break;
         }
@@ -268,30 +274,40 @@ impl Rng {
 }
 
 /// The input clocks that stream `frames` back to back, each pixel preceded
-/// by idle clocks while `gap()` says so; `sof` with every first pixel.
-pub fn frame_inputs(
-    frames: &[&Image],
-    threshold: u32,
+/// by idle clocks while `gap()` says so; `sof` with every first pixel; the
+/// default pruning fraction.
+pub fn frame_inputs(frames: &[&Image], threshold: u32, gap: impl FnMut() -> bool) -> Vec<StreamIn> {
+    let settings = FrameSettings {
+        threshold,
+        fraction: Fraction::default(),
+    };
+    let frames: Vec<_> = frames.iter().map(|&f| (f, settings)).collect();
+    frame_inputs_with(&frames, gap)
+}
+
+/// [`frame_inputs`] with each frame's own settings.
+pub fn frame_inputs_with(
+    frames: &[(&Image, FrameSettings)],
     mut gap: impl FnMut() -> bool,
 ) -> Vec<StreamIn> {
     let mut out = Vec::new();
-    for img in frames {
+    for (img, set) in frames {
+        let held = StreamIn {
+            threshold: set.threshold,
+            prune_num: set.fraction.num() as u16,
+            width: img.width as u16,
+            height: img.height as u16,
+            ..Default::default()
+        };
         for (i, &p) in img.pixels.iter().enumerate() {
             while gap() {
-                out.push(StreamIn {
-                    threshold,
-                    ..Default::default()
-                });
+                out.push(held);
             }
             out.push(StreamIn {
                 pixel: p,
                 pixel_valid: true,
                 sof: i == 0,
-                reset: false,
-                threshold,
-                width: img.width as u16,
-                height: img.height as u16,
-                sink_stall: false,
+                ..held
             });
         }
     }

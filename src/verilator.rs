@@ -1,7 +1,7 @@
 //! The Verilator engine: the exported Verilog compiled with Verilator and
 //! driven by `synth/harness.cpp`, cached per design.
 
-use crate::design::{Design, Pruning};
+use crate::design::{Design, Interface, Pruning};
 use crate::export::{self, testbench::stimulus_hex};
 use crate::model::{Corner, Frame};
 use crate::sim::Traffic;
@@ -12,6 +12,16 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 const HARNESS: &str = include_str!("../synth/harness.cpp");
+const HARNESS_VIDEO: &str = include_str!("../synth/harness_video.cpp");
+
+/// The harness of a design: `synth/harness.cpp` for a raw top,
+/// `synth/harness_video.cpp` for a wrapped one.
+fn harness(design: &Design) -> &'static str {
+    match design.interface() {
+        Interface::Raw => HARNESS,
+        _ => HARNESS_VIDEO,
+    }
+}
 
 /// Where built simulators are kept: `$HARRIS_HDL_CACHE`, by default
 /// `$TMPDIR/harris-hdl-verilator`.
@@ -50,7 +60,7 @@ pub fn build_flavour(design: &Design, flavour: Flavour) -> Result<PathBuf> {
     let (width, height) = design.max_size();
     let verilog = export::verilog::verilog(design);
     let mut h = std::collections::hash_map::DefaultHasher::new();
-    (&verilog, HARNESS, &version.stdout, flavour).hash(&mut h);
+    (&verilog, harness(design), &version.stdout, flavour).hash(&mut h);
     let name = format!("{top}-{width}x{height}-{:016x}", h.finish());
     let dir = cached(&name, &["obj/sim"], |dir| {
         // The export's time scale, so that a VCD's times are in picoseconds.
@@ -58,7 +68,7 @@ pub fn build_flavour(design: &Design, flavour: Flavour) -> Result<PathBuf> {
             dir.join(format!("{top}.v")),
             format!("`timescale 1ns/1ps\n{verilog}"),
         )?;
-        std::fs::write(dir.join("harness.cpp"), HARNESS)?;
+        std::fs::write(dir.join("harness.cpp"), harness(design))?;
         let (cov_flag, cov_define): (&[&str], &str) = match flavour {
             Flavour::Plain => (&[], ""),
             Flavour::Coverage => (&["--coverage-toggle"], " -DCOVERAGE"),
@@ -175,10 +185,10 @@ fn fingerprint(path: &Path) -> Result<(u64, u64)> {
 /// own flags and sources.
 pub(crate) fn harness_build(dir: &Path, design: &Design, cflags: &str) -> Command {
     let top = design.module_name();
-    let stats = if design.mode().is_some() {
-        " -DHAS_STATS"
-    } else {
-        ""
+    let define = match design.interface() {
+        Interface::Raw => "",
+        Interface::Avalon => " -DAVALON",
+        Interface::Axis => " -DAXIS",
     };
     let mut cmd = Command::new("verilator");
     cmd.current_dir(dir)
@@ -203,7 +213,7 @@ pub(crate) fn harness_build(dir: &Path, design: &Design, cflags: &str) -> Comman
         ])
         .arg("-CFLAGS")
         .arg(format!(
-            "{cflags} -DTOP_HEADER='\"V{top}.h\"' -DTOP_CLASS=V{top}{stats}"
+            "{cflags} -DTOP_HEADER='\"V{top}.h\"' -DTOP_CLASS=V{top}{define}"
         ));
     cmd
 }
@@ -260,6 +270,65 @@ pub fn run_with_traffic(
     parse_events(&String::from_utf8_lossy(&out.stdout), design, inputs)
 }
 
+/// Plays `items` through the Verilator model of a wrapped design (see
+/// [`crate::stream`]: the same rules and the same sink, clock for clock),
+/// then idles until `frames` frame ends were taken or `drain` clocks passed.
+pub fn run_items(
+    binary: &Path,
+    items: &[crate::stream::Item],
+    stall: f64,
+    seed: u64,
+    frames: usize,
+    drain: usize,
+) -> Result<(crate::stream::VideoRun, f64)> {
+    use crate::top::video::Decoded;
+    let dir = run_dir()?;
+    let path = dir.0.join("items.txt");
+    std::fs::write(&path, crate::stream::items_text(items))?;
+    let out = Command::new(binary)
+        .arg(&path)
+        .arg(format!("{stall:?}"))
+        .arg(seed.to_string())
+        .arg(frames.to_string())
+        .arg(drain.to_string())
+        .output()
+        .with_context(|| format!("cannot run {}", binary.display()))?;
+    if !out.status.success() {
+        bail!("{}", failure(binary, &out));
+    }
+    let mut run = crate::stream::VideoRun::default();
+    let mut seconds = 0.0;
+    for line in String::from_utf8_lossy(&out.stdout).lines() {
+        let f: Vec<&str> = line.split_whitespace().collect();
+        let n = |i: usize| -> Result<u64> {
+            f.get(i)
+                .and_then(|s| s.parse().ok())
+                .with_context(|| format!("bad harness line {line:?}"))
+        };
+        match f.first() {
+            Some(&"C") => run.records.push(Decoded::Corner(
+                n(1)? as usize,
+                n(2)? as usize,
+                n(3)? as u32,
+            )),
+            Some(&"F") => run
+                .records
+                .push(Decoded::End(n(1)?, n(2)? as u32, n(3)? as u32)),
+            Some(&"R") => run.reads.push(n(1)? as u32),
+            Some(&"clocks") => run.clocks = n(1)?,
+            Some(&"irq") => run.irq_clocks = n(1)?,
+            Some(&"seconds") => {
+                seconds = f
+                    .get(1)
+                    .and_then(|s| s.parse().ok())
+                    .with_context(|| format!("bad harness line {line:?}"))?
+            }
+            _ => bail!("bad harness line {line:?}"),
+        }
+    }
+    Ok((run, seconds))
+}
+
 /// What a coverage build measured: the toggle coverage file's text, the
 /// clocks it covers (those after the first `frame_done`) and the frames.
 pub struct Coverage {
@@ -283,7 +352,7 @@ pub fn run_coverage(
     let dir = run_dir()?;
     let stim = dir.0.join("stimulus.hex");
     let cov = dir.0.join("coverage.dat");
-    let inputs = crate::sim::frame_inputs(frames, t, || false);
+    let inputs = crate::sim::frame_inputs_with(&design.settings(frames, t), || false);
     std::fs::write(&stim, stimulus_hex(&inputs))?;
     let out = Command::new(binary)
         .arg(&stim)

@@ -1,19 +1,20 @@
 // Verilator harness of harris-hdl: drives a top level from a stimulus file
 // and prints its events. Built by `harris-hdl` (src/verilator.rs), with
-// -DTOP_HEADER, -DTOP_CLASS and, for the proposed tops, -DHAS_STATS.
+// -DTOP_HEADER and -DTOP_CLASS.
 //
 // usage: sim STIMULUS.hex THRESHOLD DRAIN STALL_PPM SEED [COVERAGE.dat [OUT.vcd PERIOD_PS]]
 //   In each clock the event sink stalls (event_ready low) with probability
-//   STALL_PPM / 1e6 (xorshift from SEED); the source honours pixel_ready
+//   STALL_PPM / 1e6 (xorshift from SEED), and takes the record shown when
+//   it does not (valid/ready, ready latency 0); the source honours pixel_ready
 //   (ready latency 1): a valid pixel of the stimulus waits, the source
 //   idling, while the clock before had pixel_ready low. DRAIN idle clocks
 //   follow the stimulus.
 //   Built with -DCOVERAGE (and --coverage-toggle), it zeroes the toggle
 //   counts at the first frame_done and writes them to COVERAGE.dat at the
 //   end, so they cover the frames after the first.
-//   STIMULUS.hex: one line per clock, {width, height, reset, sof,
-//   pixel_valid, pixel} (13, 13, 1, 1, 1, 8 bits) in hex (`//` lines
-//   ignored), as `harris-hdl export` writes it.
+//   STIMULUS.hex: one line per clock, {prune_num, width, height, reset,
+//   sof, pixel_valid, pixel} (12, 13, 13, 1, 1, 1, 8 bits) in hex (`//`
+//   lines ignored), as `harris-hdl export` writes it.
 // output, one line per record:  C x y score  |  F consumed [pruned frame_max t]
 // (`consumed`: stimulus lines taken when the frame-end record came out),
 // then `clocks N` and `seconds S` (the clock loop alone).
@@ -85,7 +86,9 @@ int main(int argc, char** argv) {
     const auto start = std::chrono::steady_clock::now();
     size_t consumed = 0, idle = 0, i = 0;
     bool ready = true;
-    for (; idle < drain; ++i) {
+    // One clock beyond the drain: a record is taken in the clock after it
+    // appears.
+    for (; idle <= drain; ++i) {
         unsigned long long w = consumed < stim.size() ? stim[consumed] : 0;
         if (consumed < stim.size()) {
             if (((w >> 8) & 1) && !ready) {
@@ -98,6 +101,7 @@ int main(int argc, char** argv) {
         }
         top.clock = 0;
         top.event_ready = !stall();
+        top.prune_num = (w >> 37) & 0xfff;
         top.width = (w >> 24) & 0x1fff;
         top.height = (w >> 11) & 0x1fff;
         top.reset = (w >> 10) & 1;
@@ -105,6 +109,28 @@ int main(int argc, char** argv) {
         top.pixel_valid = (w >> 8) & 1;
         top.pixel = w & 0xff;
         top.eval();
+        // The record shown is taken at this clock's edge if the sink is ready.
+        if (top.event_ready && top.event_valid && !top.event_eof) {
+            std::printf("C %u %u %u\n", (unsigned)top.event_x, (unsigned)top.event_y, (unsigned)top.event_score);
+        }
+        if (top.event_ready && top.event_valid && top.event_eof) {
+#ifdef COVERAGE
+            if (!measuring) {
+                ctx.coveragep()->zero();
+                measuring = true;
+                measured_from = i;
+#ifdef TRACE
+                if (argc == 9) {
+                    vcd.open(argv[7]);
+                    tracing = true;
+                    now = 0;
+                }
+#endif
+            }
+#endif
+            std::printf("F %zu %u %u %u\n", consumed, (unsigned)top.event_pruned, (unsigned)top.event_frame_max,
+                        (unsigned)top.event_prune_threshold);
+        }
 #ifdef TRACE
         if (tracing) vcd.dump(now);
         now += half;
@@ -116,31 +142,6 @@ int main(int argc, char** argv) {
         now += half;
 #endif
         ready = top.pixel_ready;
-        if (top.event_valid && !top.event_eof) {
-            std::printf("C %u %u %u\n", (unsigned)top.event_x, (unsigned)top.event_y, (unsigned)top.event_score);
-        }
-        if (top.event_valid && top.event_eof) {
-#ifdef COVERAGE
-            if (!measuring) {
-                ctx.coveragep()->zero();
-                measuring = true;
-                measured_from = i + 1;
-#ifdef TRACE
-                if (argc == 9) {
-                    vcd.open(argv[7]);
-                    tracing = true;
-                    now = 0;
-                }
-#endif
-            }
-#endif
-#ifdef HAS_STATS
-            std::printf("F %zu %u %u %u\n", consumed, (unsigned)top.event_pruned, (unsigned)top.event_frame_max,
-                        (unsigned)top.event_prune_threshold);
-#else
-            std::printf("F %zu\n", consumed);
-#endif
-        }
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::printf("clocks %zu\n", i);

@@ -50,18 +50,19 @@ fn pixel_ready_falls_while_the_sink_stalls_and_the_pixels_wait() {
     assert!(corners > 80, "{corners} corners");
     // A loop of its own (not sim::run_with_sink): present each pixel only
     // after a clock with pixel_ready high, count the clocks it waited, and
-    // collect the corners.
+    // collect the records taken (shown, and the sink ready in that clock).
     let mut driver = Driver::new(Top::new(&design));
     let mut rng = Rng::new(3);
     let (mut ready, mut held, mut corners_seen, mut ends) = (true, 0, 0, 0);
+    let mut shown = driver.step(&StreamIn::default());
     let mut step = |driver: &mut Driver<Top>, inp: StreamIn, rng: &mut Rng| {
-        let out = driver.step(&StreamIn {
-            sink_stall: rng.chance(0.98),
-            ..inp
-        });
-        corners_seen += usize::from(out.corner_valid);
-        ends += usize::from(out.frame_done);
-        out.pixel_ready
+        let sink_stall = rng.chance(0.98);
+        if !sink_stall {
+            corners_seen += usize::from(shown.corner_valid);
+            ends += usize::from(shown.frame_done);
+        }
+        shown = driver.step(&StreamIn { sink_stall, ..inp });
+        shown.pixel_ready
     };
     for inp in sim::frame_inputs(&frames, 0, || false) {
         while !ready {

@@ -143,9 +143,13 @@ fn verilator_matches_the_model_with_gaps_and_two_frames() {
             let design = Design::with_size(arch, img.width, img.height).unwrap();
             let binary = harris_hdl::verilator::build(&design).unwrap();
             let frames: Vec<&Image> = vec![img, img];
-            let inputs = stream_inputs(&frames, 1_000_000, 0.25, 7);
+            let inputs = stream_inputs(&design, &frames, 1_000_000, 0.25, 7);
             let got = harris_hdl::verilator::run(&binary, &design, &inputs, 1_000_000).unwrap();
-            assert_eq!(got.clocks as usize, inputs.len() + design.drain_clocks());
+            // The drain and one clock to take the last record.
+            assert_eq!(
+                got.clocks as usize,
+                inputs.len() + design.drain_clocks() + 1
+            );
             let mut events = Vec::new();
             for f in got.frames {
                 events.extend(f.corners.into_iter().map(Expected::Corner));
@@ -198,6 +202,7 @@ fn quartus_files_evaluate_in_tclsh() {
                 "threshold",
                 "width",
                 "height",
+                "prune_num",
                 "event_ready",
                 "pixel_ready",
                 "event_valid",
@@ -205,7 +210,7 @@ fn quartus_files_evaluate_in_tclsh() {
             ]),
             "{names:?}"
         );
-        assert_eq!(names.contains(&"event_pruned"), arch != Arch::Conventional);
+        assert!(names.contains(&"event_pruned"));
         let bits: Vec<String> = ports.iter().flat_map(|p| p.bits()).collect();
         let mut cmd = tool("tclsh");
         cmd.arg(&script)

@@ -5,7 +5,7 @@
 mod common;
 
 use common::{fixture, random_image};
-use harris_hdl::design::{Arch, Design};
+use harris_hdl::design::{Arch, Design, Fraction, FrameSettings};
 use harris_hdl::engine::{self, Engine};
 use harris_hdl::export::testbench::stream_inputs;
 use harris_hdl::model::{Frame, Image, fast};
@@ -44,7 +44,7 @@ fn frames_of_different_sizes_follow_each_other_through_one_core() {
     let frames = [&big, &smallest, &wide, &camera, &tall, &big, &smallest];
     for arch in Arch::ALL {
         let design = Design::with_size(arch, 160, 120).unwrap();
-        let inputs = stream_inputs(&frames, T, 0.3, 17);
+        let inputs = stream_inputs(&design, &frames, T, 0.3, 17);
         let got = exact(&design, &frames, &inputs, "mixed sizes with gaps");
         assert!(got[0].corners.len() > 3 && got[3].corners.len() > 10);
         if let Some(p) = got[5].pruning {
@@ -63,13 +63,77 @@ fn the_size_is_taken_at_the_first_pixel_only() {
     let b = random_image(31, 12, 9, 1);
     let frames = [&a, &b, &a];
     let design = Design::with_size(Arch::ProposedExact, 40, 20).unwrap();
-    let mut inputs = stream_inputs(&frames, T, 0.1, 3);
+    let mut inputs = stream_inputs(&design, &frames, T, 0.1, 3);
     for (n, inp) in inputs.iter_mut().enumerate() {
         if !(inp.pixel_valid && inp.sof) {
             (inp.width, inp.height) = ((n % 4096) as u16, (n * 7 % 4096) as u16);
+            inp.prune_num = (n * 13 % 4096) as u16;
         }
     }
     exact(&design, &frames, &inputs, "size ports changing mid-frame");
+}
+
+#[test]
+fn threshold_and_fraction_are_taken_with_each_frame_and_held() {
+    // Each frame its own T and fraction; between frames' first pixels the
+    // ports take other values, which change nothing: the frame's last
+    // decisions, still in flight when the next frame starts, keep theirs.
+    let camera = fixture("camera-160x120.png");
+    let a = Image::from_fn(40, 30, |x, y| camera.at(x + 50, y + 40));
+    let b = random_image(23, 17, 8, 1);
+    let f = |num| Fraction::new(num).unwrap();
+    let sets = [
+        (&a, 4_000_000, 205),
+        (&b, 2_000_000, 40),
+        (&a, 10_000, 1000),
+        (&a, 900_000, 4095),
+        (&b, 0, 1),
+    ];
+    let frames: Vec<_> = sets
+        .iter()
+        .map(|&(img, threshold, num)| {
+            (
+                img,
+                FrameSettings {
+                    threshold,
+                    fraction: f(num),
+                },
+            )
+        })
+        .collect();
+    let mut rng = sim::Rng::new(5);
+    let mut inputs = sim::frame_inputs_with(&frames, || rng.chance(0.2));
+    for (n, inp) in inputs.iter_mut().enumerate() {
+        if !(inp.pixel_valid && inp.sof) {
+            inp.threshold = (n as u32).wrapping_mul(2_654_435_761);
+            inp.prune_num = (n * 37 % 4096) as u16;
+        }
+    }
+    for arch in Arch::ALL {
+        let design = Design::with_size(arch, 40, 30).unwrap();
+        let want = fast::stream_with(&frames, design.mode());
+        let mut driver = Driver::new(Top::new(&design));
+        let events = sim::run(
+            &mut driver,
+            inputs.iter().copied(),
+            frames.len(),
+            design.drain_clocks(),
+            |_| {},
+        );
+        let got = sim::frame_results(&events);
+        assert_eq!(got, want, "{arch:?}");
+        // The same image with a lower T: more corners.
+        let n: Vec<usize> = got.iter().map(|f| f.corners.len()).collect();
+        if arch == Arch::Conventional {
+            assert!(n[0] < n[2], "{n:?}");
+        }
+        if let Some(p) = got[3].pruning {
+            assert_eq!(
+                p.prune_threshold,
+                (u64::from(got[2].pruning.unwrap().frame_max) * 4095 >> 12) as u32
+            );
+        }
+    }
 }
 
 #[test]

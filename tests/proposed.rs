@@ -20,7 +20,7 @@ const T: u32 = 1_000_000;
 const MODES: [Mode; 2] = [Mode::Paper, Mode::Exact];
 
 fn top(img: &Image, mode: Mode) -> HarrisProposed {
-    HarrisProposed::new(img.width, img.height, mode, Fraction::default()).unwrap()
+    HarrisProposed::new(img.width, img.height, mode).unwrap()
 }
 
 /// The model's frames as the hardware reports them.
@@ -43,7 +43,7 @@ fn hw_frames(results: Vec<model::Frame>) -> Vec<(Vec<model::Corner>, Pruning)> {
 /// reset before frame `reset_before`, and checks every column NCDZP passes
 /// on and the statistics of every frame against the model.
 fn check_ncdzp(frames: &[&Image], mode: Mode, reset_before: usize, gaps: f64, seed: u64) {
-    let mut uut = Ncdzp::new(mode, Fraction::default());
+    let mut uut = Ncdzp::new(mode);
     uut.connect_all();
     let mut rng = Rng::new(seed);
     let mut m_prev = 0;
@@ -55,6 +55,7 @@ fn check_ncdzp(frames: &[&Image], mode: Mode, reset_before: usize, gaps: f64, se
             uut.iy[k].next = twos(cols[k].1 as i64, 9).into();
         }
         uut.tag_in.next = t;
+        uut.prune_num.next = u64::from(Fraction::default().num()).into();
         uut.reset.next = reset;
         tick!(*uut);
     };

@@ -104,7 +104,7 @@ pub fn export(o: &ExportOptions) -> Result<Vec<PathBuf>> {
         outputs.check("--out", &path, o.force || made_by_export(&path))?;
     }
     let frames: Vec<&Image> = o.frames.iter().collect();
-    let inputs = stream_inputs(&frames, o.threshold, o.gaps, 1);
+    let inputs = stream_inputs(&o.design, &frames, o.threshold, o.gaps, 1);
     let events = model_events(&o.design, &frames, o.threshold);
     let what = o.design.label();
     let texts = [

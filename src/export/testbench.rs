@@ -8,18 +8,20 @@ use crate::sim::{self, Rng};
 use crate::top::StreamIn;
 use std::fmt::Write as _;
 
-/// Stimulus of a testbench: one line per clock, `{width, height, reset,
-/// sof, pixel_valid, pixel}` (13, 13, 1, 1, 1 and 8 bits) in hex.
+/// Stimulus of a testbench: one line per clock, `{prune_num, width,
+/// height, reset, sof, pixel_valid, pixel}` (12, 13, 13, 1, 1, 1 and 8 bits)
+/// in hex.
 pub fn stimulus_hex(inputs: &[StreamIn]) -> String {
-    let mut s = String::with_capacity(inputs.len() * 10);
+    let mut s = String::with_capacity(inputs.len() * 14);
     for i in inputs {
-        let word = (u64::from(i.width & 0x1fff) << 24)
+        let word = (u64::from(i.prune_num & 0xfff) << 37)
+            | (u64::from(i.width & 0x1fff) << 24)
             | (u64::from(i.height & 0x1fff) << 11)
             | (u64::from(i.reset) << 10)
             | (u64::from(i.sof) << 9)
             | (u64::from(i.pixel_valid) << 8)
             | u64::from(i.pixel);
-        let _ = writeln!(s, "{word:010x}");
+        let _ = writeln!(s, "{word:013x}");
     }
     s
 }
@@ -80,7 +82,13 @@ pub fn data_files(top: &str) -> (String, String) {
 /// Clock inputs for a testbench or a Verilator run: two clocks of reset,
 /// then the frames, each pixel after idle clocks with probability `gaps`
 /// (`0 <= gaps <=` [`MAX_GAPS`]).
-pub fn stream_inputs(frames: &[&Image], t: u32, gaps: f64, seed: u64) -> Vec<StreamIn> {
+pub fn stream_inputs(
+    design: &Design,
+    frames: &[&Image],
+    t: u32,
+    gaps: f64,
+    seed: u64,
+) -> Vec<StreamIn> {
     let mut inputs = vec![
         StreamIn {
             reset: true,
@@ -90,7 +98,7 @@ pub fn stream_inputs(frames: &[&Image], t: u32, gaps: f64, seed: u64) -> Vec<Str
         2
     ];
     let mut rng = Rng::new(seed);
-    inputs.extend(sim::frame_inputs(frames, t, || {
+    inputs.extend(sim::frame_inputs_with(&design.settings(frames, t), || {
         gaps > 0.0 && rng.chance(gaps)
     }));
     inputs
@@ -132,11 +140,12 @@ pub fn testbench(
     };
     format!(
         r#"// Self-checking testbench for {top}, written by `harris-hdl export`.
-// Reads {stim_file} (one line per source clock: {{width, height, reset, sof,
-// pixel_valid, pixel}}) and {exp_file} (the model's records, see
+// Reads {stim_file} (one line per source clock: {{prune_num, width, height,
+// reset, sof, pixel_valid, pixel}}) and {exp_file} (the model's records, see
 // harris_hdl::export::expected_hex), drives the design at 10 ns per clock,
 // holds a pixel while pixel_ready was low, stalls the event sink in
-// STALL_PPM of a million clocks, and compares every record in order.
+// STALL_PPM of a million clocks, and compares every record it takes (valid
+// and ready in one clock), in order.
 // Icarus: iverilog -o tb.vvp tb_{top}.v {top}.v && vvp tb.vvp
 `timescale 1ns/1ps
 module tb_{top};
@@ -145,8 +154,8 @@ module tb_{top};
     localparam DRAIN = {drain};
     localparam STALL_PPM = {stall_ppm};
 {decl}
-    reg [36:0] stim [0:N_STIM-1];
-    reg [36:0] w;
+    reg [48:0] stim [0:N_STIM-1];
+    reg [48:0] w;
     reg [95:0] expected [0:N_EXPECTED-1];
     reg [95:0] want;
     integer cycle, consumed, idle, e, errors, frames, seed;
@@ -159,17 +168,20 @@ module tb_{top};
         $readmemh("{stim_file}", stim);
         $readmemh("{exp_file}", expected);
         cycle = 0; consumed = 0; idle = 0; e = 0; errors = 0; frames = 0; seed = 1;
-        clock = 0; reset = 1; sof = 0; pixel_valid = 0; pixel = 0; width = 0; height = 0;
+        clock = 0; reset = 1; sof = 0; pixel_valid = 0; pixel = 0; width = 0; height = 0; prune_num = 0;
         event_ready = 1;
         threshold = 32'd{t};
     end
 
     always #5 clock = ~clock;
 
-    // Outputs are registered on the rising edge: check them, and drive the
-    // next inputs, on the falling edge.
+    // Outputs are registered on the rising edge: on the falling edge, say
+    // whether the sink takes the record shown (it is taken at the next
+    // rising edge), check it if so, and drive the next inputs.
     always @(negedge clock) begin
-        if (event_valid === 1'b1 && event_eof === 1'b0) begin
+        event_ready = !(STALL_PPM > 0 && ({{$random(seed)}} % 1000000) < STALL_PPM);
+        if (event_ready !== 1'b1) begin
+        end else if (event_valid === 1'b1 && event_eof === 1'b0) begin
             want = (e < N_EXPECTED) ? expected[e] : 96'd0;
             if (want[95:88] !== 8'd1 || {{event_x, event_y, event_score}} !== want[55:0]) begin
                 errors = errors + 1;
@@ -194,13 +206,12 @@ module tb_{top};
             if (w[8] && pixel_ready !== 1'b1) w[10:0] = 11'd0;
             else consumed = consumed + 1;
         end else begin
-            w = 37'd0;
+            w = 49'd0;
             idle = idle + 1;
         end
-        {{width, height, reset, sof, pixel_valid, pixel}} = w;
-        event_ready = !(STALL_PPM > 0 && ({{$random(seed)}} % 1000000) < STALL_PPM);
+        {{prune_num, width, height, reset, sof, pixel_valid, pixel}} = w;
         cycle = cycle + 1;
-        if (idle == DRAIN) begin
+        if (idle > DRAIN) begin
             if (e != N_EXPECTED) begin
                 errors = errors + 1;
                 $display("FAIL: %0d records of %0d came out", e, N_EXPECTED);

@@ -1,15 +1,21 @@
 //! The Verilog of a design, and the ports of a generated module.
 
-use crate::design::Design;
-use crate::top::Top;
+use crate::design::{Design, Interface};
+use crate::top::{Top, video::Wrapped};
 use rust_hdl::prelude::*;
 
 /// The Verilog of a design's top level, its module named
 /// [`Design::module_name`].
 pub fn verilog(design: &Design) -> String {
-    let mut top = Top::new(design);
-    top.connect_all();
-    let text = generate_verilog(&top);
+    let text = if design.interface() == Interface::Raw {
+        let mut top = Top::new(design);
+        top.connect_all();
+        generate_verilog(&top)
+    } else {
+        let mut top = Wrapped::new(design);
+        top.connect_all();
+        generate_verilog(&top)
+    };
     let name = design.module_name();
     text.replace("module top(", &format!("module {name}("))
         .replace("endmodule // top\n", &format!("endmodule // {name}\n"))

@@ -17,7 +17,7 @@
 
 use super::proposed::prune_threshold;
 use super::{Corner, Frame, Image};
-use crate::design::{Fraction, Mode, Pruning};
+use crate::design::{Fraction, FrameSettings, Mode, Pruning};
 
 /// Reusable buffers, so that a stream of frames allocates once.
 #[derive(Default)]
@@ -236,17 +236,29 @@ pub fn detect(img: &Image, t: u32) -> Vec<Corner> {
 /// (`pruning` `None`) or a proposed one (its mode and fraction): each
 /// frame's `t` comes from the previous frame's maximum `q`.
 pub fn stream(frames: &[&Image], t: u32, pruning: Option<(Mode, Fraction)>) -> Vec<Frame> {
+    let settings = FrameSettings {
+        threshold: t,
+        fraction: pruning.map_or(Fraction::default(), |p| p.1),
+    };
+    let frames: Vec<_> = frames.iter().map(|&f| (f, settings)).collect();
+    stream_with(&frames, pruning.map(|p| p.0))
+}
+
+/// [`stream`] with each frame's own threshold and fraction (`mode` `None`:
+/// the conventional architecture): frame `k`'s `t` is frame `k-1`'s
+/// maximum `q` times frame `k`'s fraction.
+pub fn stream_with(frames: &[(&Image, FrameSettings)], mode: Option<Mode>) -> Vec<Frame> {
     let mut ws = Workspace::default();
     let mut m_prev = 0;
     frames
         .iter()
-        .map(|img| {
-            let prune = pruning.map(|(mode, fraction)| Prune {
+        .map(|&(img, set)| {
+            let prune = mode.map(|mode| Prune {
                 mode,
-                fraction,
+                fraction: set.fraction,
                 m_prev,
             });
-            let f = detect_frame(img, t, prune, &mut ws);
+            let f = detect_frame(img, set.threshold, prune, &mut ws);
             m_prev = f.pruning.map_or(0, |p| p.frame_max);
             f
         })

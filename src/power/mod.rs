@@ -292,7 +292,13 @@ fn report(
 
 /// The toggle points of the native simulation and the clocks measured.
 pub fn native_toggles(img: &Image, design: &Design, t: u32) -> Result<(Vec<Point>, u64)> {
-    native::toggles(Top::new(design), design.module_name(), &[img, img], t)
+    native::toggles(
+        Top::new(design),
+        design.module_name(),
+        &[img, img],
+        t,
+        design.fraction(),
+    )
 }
 
 /// The toggle points of Verilator's coverage and the clocks measured.

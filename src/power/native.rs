@@ -82,11 +82,17 @@ pub fn toggles<T: StreamTop>(
     top: &str,
     frames: &[&Image],
     t: u32,
+    fraction: crate::design::Fraction,
 ) -> Result<(Vec<Point>, u64)> {
     let drain = uut.drain_clocks();
     let mut driver = Driver::new(uut);
     let mut counter = Counter::default();
-    let mut inputs = sim::frame_inputs(frames, t, || false);
+    let set = crate::design::FrameSettings {
+        threshold: t,
+        fraction,
+    };
+    let frames: Vec<_> = frames.iter().map(|&f| (f, set)).collect();
+    let mut inputs = sim::frame_inputs_with(&frames, || false);
     inputs.extend(std::iter::repeat_n(
         StreamIn {
             threshold: t,

@@ -1,9 +1,12 @@
 //! The core's input registers, shared by every top level.
 //!
 //! - Formula: each output is its input one clock earlier (`q <= d`).
-//! - Inputs: `reset`, `sof`, `pixel_valid`, `event_ready` 1 bit each, `pixel` 8 bits
+//! - Inputs: `reset`, `sof`, `pixel_valid` 1 bit each, `pixel` 8 bits
 //!   unsigned, `width`, `height` 13 bits unsigned, `threshold` 32 bits
-//!   unsigned: the top level's input ports.
+//!   unsigned, `prune_num` 12 bits unsigned: the top level's input ports
+//!   but `event_ready`, which by the stream handshake (valid/ready, ready
+//!   latency 0) acts in its own clock: it drives only the load enable of
+//!   the event FIFO's output register ([`super::events`]).
 //! - Outputs: the same widths, registered; the pipeline sees only these, so
 //!   no input pin drives logic (the row-buffer addresses, the 34-bit
 //!   threshold compare) directly. The outputs of every stage that leaves the
@@ -17,6 +20,9 @@
 use super::response::Score;
 use super::tag::Size;
 use super::window::Pixel;
+
+/// The pruning numerator (`prune_num` port).
+pub type Num = Bits<{ crate::params::FRAC_NUM_BITS }>;
 use rust_hdl::prelude::*;
 
 /// Clocks from an input port to the pipeline.
@@ -37,8 +43,8 @@ pub struct InputRegs {
     pub sof: Signal<In, bool>,
     /// The `threshold` port.
     pub threshold: Signal<In, Score>,
-    /// The `event_ready` port.
-    pub event_ready: Signal<In, bool>,
+    /// The `prune_num` port.
+    pub prune_num: Signal<In, Num>,
     /// The `width` port.
     pub width: Signal<In, Size>,
     /// The `height` port.
@@ -53,8 +59,8 @@ pub struct InputRegs {
     pub sof_q: Signal<Out, bool>,
     /// `threshold`, registered.
     pub threshold_q: Signal<Out, Score>,
-    /// `event_ready`, registered.
-    pub event_ready_q: Signal<Out, bool>,
+    /// `prune_num`, registered.
+    pub prune_num_q: Signal<Out, Num>,
     /// `width`, registered.
     pub width_q: Signal<Out, Size>,
     /// `height`, registered.
@@ -66,7 +72,7 @@ pub struct InputRegs {
     threshold_r: DFF<Score>,
     width_r: DFF<Size>,
     height_r: DFF<Size>,
-    event_ready_r: DFF<bool>,
+    prune_num_r: DFF<Num>,
 }
 
 impl Logic for InputRegs {
@@ -82,7 +88,7 @@ impl Logic for InputRegs {
             threshold_r,
             width_r,
             height_r,
-            event_ready_r
+            prune_num_r
         );
         self.reset_r.d.next = self.reset.val();
         self.pixel_r.d.next = self.pixel.val();
@@ -98,7 +104,7 @@ impl Logic for InputRegs {
         self.height_r.d.next = self.height.val();
         self.width_q.next = self.width_r.q.val();
         self.height_q.next = self.height_r.q.val();
-        self.event_ready_r.d.next = self.event_ready.val();
-        self.event_ready_q.next = self.event_ready_r.q.val();
+        self.prune_num_r.d.next = self.prune_num.val();
+        self.prune_num_q.next = self.prune_num_r.q.val();
     }
 }

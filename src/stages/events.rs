@@ -6,15 +6,16 @@
 //!   `corner_score` 32 bits) or a frame end (`frame_done`, with the frame's
 //!   `pruned` 24 bits, `frame_max` 23 bits and `prune_t` 32 bits, 0 for the
 //!   conventional top), at most one record per clock; `ready`, the sink's
-//!   `event_ready` port already registered by the input registers.
+//!   `event_ready` port.
 //! - Outputs, registered: `event_valid` with `event_eof` (an end-of-frame
 //!   record) and the record's fields; `space`, the core's `pixel_ready`.
-//! - Handshake, ready latency 2 at the ports: the core presents a record
-//!   (`event_valid` high for one clock) only two clocks after a clock with
-//!   `event_ready` high, and every record presented is taken: the sink
-//!   that raises `event_ready` in clock `k` takes whatever comes in clock
-//!   `k + 2`. Two, not Avalon's usual one, because `event_ready` is
-//!   registered at the input like every other port.
+//! - Handshake, valid/ready with ready latency 0 (AXI4-Stream, and
+//!   Avalon-ST with `readyLatency` 0): a record stays on the outputs, still,
+//!   until a clock with `event_valid` and `event_ready` both high; it is
+//!   taken at the end of that clock. `event_ready` is the one input port
+//!   that is not registered: the handshake needs it in its own clock, and it
+//!   drives only the load enable of the output register and the read
+//!   pointer.
 //! - Lossless: `space` (the `pixel_ready` port) is high while at most
 //!   `limit` records are stored. A source honours it with ready latency 1
 //!   (a pixel in clock `k + 1` only after `pixel_ready` in clock `k`), so
@@ -28,7 +29,8 @@
 //! - Latency [`LATENCY`] when the sink is ready (the record is written, then
 //!   loaded into the output register in the next clock; the output
 //!   registers load only then, so they hold still between records); reset
-//!   empties the FIFO.
+//!   empties the FIFO. The output register holds one record more than
+//!   [`DEPTH`].
 
 use super::reg::ClearDff;
 use super::response::Score;
@@ -83,9 +85,9 @@ pub struct EventFifo {
     pub frame_max: Signal<In, FrameMax>,
     /// The `t` it used.
     pub prune_t: Signal<In, Score>,
-    /// The sink was ready (registered `event_ready`).
+    /// The sink takes the record on the outputs in this clock (`event_ready`).
     pub ready: Signal<In, bool>,
-    /// A record, for one clock.
+    /// A record is on the outputs, until taken.
     pub event_valid: Signal<Out, bool>,
     /// The record is a frame end.
     pub event_eof: Signal<Out, bool>,
@@ -202,11 +204,12 @@ impl Logic for EventFifo {
         if self.push.val() {
             self.wr.d.next = self.wr.q.val() + self.one_ptr.val();
         }
-        // Read: the oldest record into the output register, when the sink
-        // was ready.
+        // Read: the oldest record into the output register, when that is
+        // empty or the sink takes its record in this clock.
         self.mem.read_address.next = self.rd.q.val();
-        self.pop.next = self.ready.val() & (self.count.q.val() != self.zero_count.val());
-        self.o_valid.d.next = self.pop.val();
+        self.pop.next = (!self.o_valid.q.val() | self.ready.val())
+            & (self.count.q.val() != self.zero_count.val());
+        self.o_valid.d.next = self.pop.val() | (self.o_valid.q.val() & !self.ready.val());
         if self.pop.val() {
             self.o_eof.d.next = self.mem.r_eof.val();
             self.o_x.d.next = self.mem.r_x.val();

@@ -23,6 +23,7 @@ pub type Parts = &'static [(&'static str, Part)];
 
 pub mod arith;
 pub mod boundary;
+pub mod csr;
 pub mod events;
 pub mod gradient;
 pub mod ncdzp;
@@ -35,4 +36,5 @@ pub mod response;
 pub mod rpg;
 pub mod smoothing;
 pub mod tag;
+pub mod video_in;
 pub mod window;

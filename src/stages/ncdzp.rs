@@ -6,7 +6,9 @@
 //!   `q = a' * c'`; NC iff `q <= t` or the centre is outside the centre domain
 //!   (`x < 4` or `y < 4`), with `t = (M_prev * num) >> 12` from the previous
 //!   frame's maximum `q` (0 after `reset`), which one comparator and register
-//!   keep and hand on at the frame's last centre.
+//!   keep and hand on at the frame's last centre, and `num` from the
+//!   `prune_num` input, taken with the frame's first slot at the decision
+//!   ([`super::reg::FrameLatch`]).
 //! - Zero propagation: each gradient column (three pairs, 9-bit two's
 //!   complement) is passed on after the NC flags of the centres using it are
 //!   known, replaced by zeros when `NC(left) & NC(here)` (paper mode) or
@@ -28,10 +30,10 @@
 
 use super::arith::Mul;
 use super::gradient::Grad;
-use super::reg::ClearDff;
+use super::reg::{ClearDff, FrameLatch};
 use super::tag::{Coord, Tag, TagFields};
 use super::{Part, Parts};
-use crate::design::{Fraction, Mode};
+use crate::design::Mode;
 use crate::params::{ABSSUM_BITS, COUNT_BITS, FRAC_NUM_BITS, FRAC_SHIFT, PRUNE_T_BITS, Q_BITS};
 use rust_hdl::prelude::*;
 
@@ -62,6 +64,9 @@ pub struct Ncdzp {
     pub iy: [Signal<In, Grad>; 3],
     /// The tag (valid, x, y) of the input slot.
     pub tag_in: Signal<In, Tag>,
+    /// The pruning numerator `num` (`t = (M_prev * num) >> 12`), taken for
+    /// each frame with its first slot at the decision.
+    pub prune_num: Signal<In, Bits<FRAC_NUM_BITS>>,
     /// The column passed on, zeroed or not.
     pub ix_out: [Signal<Out, Grad>; 3],
     /// The `Iy` of the column passed on, zeroed or not.
@@ -139,7 +144,8 @@ pub struct Ncdzp {
     /// Exact mode (read by the top level for its latency).
     pub(crate) exact: Constant<bool>,
     flush_len: Constant<Bits<2>>,
-    num: Constant<Bits<{ FRAC_NUM_BITS + 1 }>>,
+    /// `num` of the frame of the slot being decided.
+    frame_num: FrameLatch<FRAC_NUM_BITS>,
     c2: Constant<Coord>,
     c3: Constant<Coord>,
     c4: Constant<Coord>,
@@ -153,9 +159,9 @@ pub struct Ncdzp {
 }
 
 impl Ncdzp {
-    /// The stage in `mode` with pruning `fraction` (frames of any size: the
-    /// ends of rows and frames come in the tags).
-    pub fn new(mode: Mode, fraction: Fraction) -> Self {
+    /// The stage in `mode` (frames of any size: the ends of rows and frames
+    /// come in the tags; the fraction of each frame on `prune_num`).
+    pub fn new(mode: Mode) -> Self {
         let exact = mode == Mode::Exact;
         Self {
             clock: Default::default(),
@@ -163,6 +169,7 @@ impl Ncdzp {
             ix: Default::default(),
             iy: Default::default(),
             tag_in: Default::default(),
+            prune_num: Default::default(),
             ix_out: Default::default(),
             iy_out: Default::default(),
             tag_out: Default::default(),
@@ -224,7 +231,7 @@ impl Ncdzp {
             stat_t_r: Default::default(),
             exact: Constant::new(exact),
             flush_len: Constant::new(if exact { 2 } else { 1 }.into()),
-            num: Constant::new(u64::from(fraction.num()).into()),
+            frame_num: Default::default(),
             c2: Constant::new(2.into()),
             c3: Constant::new(3.into()),
             c4: Constant::new(4.into()),
@@ -367,7 +374,11 @@ impl Logic for Ncdzp {
         }
         // Clock 3: NC, zero propagation, the held columns, statistics.
         self.mul_t.a.next = bit_cast::<24, 23>(self.m_prev.q.val());
-        self.mul_t.b.next = self.num.val();
+        self.frame_num.clock.next = self.clock.val();
+        self.frame_num.reset.next = self.reset.val();
+        self.frame_num.tag.next = self.s2_tag.q.val();
+        self.frame_num.d.next = self.prune_num.val();
+        self.mul_t.b.next = bit_cast::<13, 12>(self.frame_num.q.val());
         // t changes only when a frame ends; registered, ready long before.
         self.t_r.d.next = self.mul_t.p.val();
         self.t.next = self.t_r.q.val();
@@ -494,4 +505,5 @@ impl Logic for Ncdzp {
 }
 
 // hdl_gen needs literal widths; they are these.
-const _: () = assert!(ABSSUM_BITS == 12 && Q_BITS == 23 && PRUNE_T_BITS == 32);
+const _: () =
+    assert!(ABSSUM_BITS == 12 && Q_BITS == 23 && PRUNE_T_BITS == 32 && FRAC_NUM_BITS == 12);

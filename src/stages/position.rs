@@ -15,6 +15,8 @@
 //!   the frame, so frames of any size follow each other, and a port that
 //!   changes mid-frame changes nothing until the next frame. This is the one
 //!   block that knows the frame size: every later stage reads the tags.
+//! - `start`: the frame's first pixel is on the input, for the settings the
+//!   top level takes with it (threshold, prune fraction).
 //! - Latency 0; `reset` returns the count to `(0, 0)`.
 
 use super::tag::{Coord, Size, Tag, TagJoin};
@@ -41,6 +43,9 @@ pub struct PositionCounter {
     pub height: Signal<In, Size>,
     /// Tag of the pixel on the input.
     pub tag: Signal<Out, Tag>,
+    /// A frame's first pixel is on the input (`valid` at `(0, 0)`): the top
+    /// level takes the frame's other settings with it.
+    pub start: Signal<Out, bool>,
     next_x: DFF<Coord>,
     next_y: DFF<Coord>,
     last_x: DFF<Coord>,
@@ -68,6 +73,7 @@ impl Default for PositionCounter {
             width: Default::default(),
             height: Default::default(),
             tag: Default::default(),
+            start: Default::default(),
             next_x: Default::default(),
             next_y: Default::default(),
             last_x: Default::default(),
@@ -133,5 +139,8 @@ impl Logic for PositionCounter {
         self.tag_join.eof.next =
             self.valid.val() & self.eol.val() & (self.y.val() == self.ly.val());
         self.tag.next = self.tag_join.tag.val();
+        self.start.next = self.valid.val()
+            & (self.x.val() == self.zero.val())
+            & (self.y.val() == self.zero.val());
     }
 }

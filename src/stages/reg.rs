@@ -55,3 +55,60 @@ impl<T: Synth> Logic for ClearDff<T> {
         ))
     }
 }
+
+/// A frame's setting inside a stage: `q` is `d` in the first valid slot
+/// after a frame's last slot (or after `reset`), and in every later slot of
+/// that frame the value taken then. A stage latches a per-frame input
+/// (threshold, prune fraction) with the tag of the slot that uses it, so
+/// the previous frame's last slots, still in flight when the next frame's
+/// value arrives, keep their own.
+///
+/// - Inputs: `tag` (bit 0 valid, bit 26 end of frame), `d`; output `q`,
+///   combinational; latency 0.
+#[derive(LogicBlock)]
+pub struct FrameLatch<const N: usize> {
+    /// The clock.
+    pub clock: Signal<In, Clock>,
+    /// Synchronous reset, active high: the next valid slot starts a frame.
+    pub reset: Signal<In, bool>,
+    /// The tag of the slot that uses the setting.
+    pub tag: Signal<In, super::tag::Tag>,
+    /// The setting of the frame whose first slot is in `tag`.
+    pub d: Signal<In, Bits<N>>,
+    /// The setting of the slot in `tag`.
+    pub q: Signal<Out, Bits<N>>,
+    held: DFF<Bits<N>>,
+    in_frame: ClearDff<bool>,
+}
+
+impl<const N: usize> Default for FrameLatch<N> {
+    fn default() -> Self {
+        Self {
+            clock: Default::default(),
+            reset: Default::default(),
+            tag: Default::default(),
+            d: Default::default(),
+            q: Default::default(),
+            held: Default::default(),
+            in_frame: Default::default(),
+        }
+    }
+}
+
+impl<const N: usize> Logic for FrameLatch<N> {
+    #[hdl_gen]
+    fn update(&mut self) {
+        dff_setup!(self, clock, held);
+        self.in_frame.clock.next = self.clock.val();
+        self.in_frame.clear.next = self.reset.val();
+        self.q.next = self.held.q.val();
+        self.in_frame.d.next = self.in_frame.q.val();
+        if self.tag.val().get_bit(0) {
+            if !self.in_frame.q.val() {
+                self.q.next = self.d.val();
+            }
+            self.in_frame.d.next = !self.tag.val().get_bit(26);
+        }
+        self.held.d.next = self.q.val();
+    }
+}

@@ -3,7 +3,10 @@
 //! - Formula: `R = (a*c - b*b) - (((a+c)*(a+c)) >> 4)` (`k = 1/16`), then
 //!   `S = R` where `R > T`, else 0; `S = 0` outside the centre domain.
 //! - Input: `a`, `c` 16-bit unsigned, `b` 17-bit two's complement, the
-//!   threshold `T` 32-bit unsigned (a run-time port).
+//!   threshold `T` 32-bit unsigned (a run-time input, taken for each frame
+//!   with the frame's first slot at the compare, see
+//!   [`super::reg::FrameLatch`], so the previous frame's last slots keep
+//!   their own `T`).
 //! - Widths: `a*c`, `b*b` 32 bits unsigned, `a+c` 17 bits unsigned,
 //!   `(a+c)^2 >> 4` 30 bits unsigned, `R` 34 bits two's complement (see
 //!   [`crate::params`]). A positive `R` is below 2^32.
@@ -16,6 +19,7 @@
 //!   (the upper bounds hold for every pixel of the frame).
 
 use super::arith::Mul;
+use super::reg::FrameLatch;
 use super::smoothing::{Ac, B};
 use super::tag::{Coord, Tag, TagFields, TagPipe};
 use super::{Part, Parts};
@@ -108,6 +112,8 @@ pub struct Response {
     bb_r: DFF<Bits<PROD_BITS>>,
     kk_r: DFF<Bits<KTERM_BITS>>,
     threshold_r: Threshold,
+    /// `T` of the frame of the slot being compared.
+    frame_t: FrameLatch<SCORE_BITS>,
     score_r: DFF<Score>,
     tags: TagPipe<LATENCY>,
     tap0_xy: TagFields,
@@ -135,6 +141,7 @@ impl Default for Response {
             bb_r: Default::default(),
             kk_r: Default::default(),
             threshold_r: Default::default(),
+            frame_t: Default::default(),
             score_r: Default::default(),
             tags: Default::default(),
             tap0_xy: Default::default(),
@@ -167,7 +174,11 @@ impl Logic for Response {
         self.threshold_r.ac.next = self.ac_r.q.val();
         self.threshold_r.bb.next = self.bb_r.q.val();
         self.threshold_r.kk.next = self.kk_r.q.val();
-        self.threshold_r.threshold.next = self.threshold.val();
+        self.frame_t.clock.next = self.clock.val();
+        self.frame_t.reset.next = self.reset.val();
+        self.frame_t.tag.next = self.tags.taps[0].val();
+        self.frame_t.d.next = self.threshold.val();
+        self.threshold_r.threshold.next = self.frame_t.q.val();
         self.score_r.d.next = self.zero.val();
         if (self.tap0_xy.x.val() >= self.four.val()) & (self.tap0_xy.y.val() >= self.four.val()) {
             self.score_r.d.next = self.threshold_r.score.val();

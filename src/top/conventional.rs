@@ -16,7 +16,10 @@
 //!   pixel per clock is then sustained.
 //! - `sof` in, 1 bit: high with the first pixel of a frame; resynchronises
 //!   the position. Frames may also follow each other without it.
-//! - `threshold` in, 32 bits unsigned: `T`, sampled each clock.
+//! - `threshold` in, 32 bits unsigned: `T`; `prune_num` in, 12 bits
+//!   unsigned (the proposed tops' prune fraction, of 4096; unused here).
+//!   Both are taken with each frame's first pixel, like its size, and hold
+//!   for the whole frame.
 //! - `width`, `height` in, 13 bits unsigned each: the size of the frame that
 //!   starts, 7 ..= the size the core was built for (its maximum), taken with
 //!   each frame's first pixel (see [`crate::stages::position`]); frames of
@@ -25,13 +28,17 @@
 //!   `event_valid` 1 bit, high for one clock per record, with `event_eof`
 //!   (0: a corner event with `event_x`, `event_y`, 12 bits each, and
 //!   `event_score`, 32 bits, in raster order; 1: the frame's end, after its
-//!   last corner). `event_ready` in, 1 bit: the sink takes every record
-//!   presented two clocks after a clock with `event_ready` high (ready
-//!   latency 2); no record is ever dropped, however long it stalls.
+//!   last corner); `event_pruned`, `event_frame_max` and
+//!   `event_prune_threshold` carry a proposed top's statistics with a
+//!   frame-end record (0 here). `event_ready` in, 1 bit: a record stays on
+//!   the outputs until a clock with `event_valid` and `event_ready` both
+//!   high (valid/ready, ready latency 0, as AXI4-Stream); no record is
+//!   ever dropped, however long the sink stalls.
 //!
-//! Every input port is registered before the pipeline sees it
-//! ([`crate::stages::boundary`]), and every output port comes from a
-//! register.
+//! Every input port but `event_ready` is registered before the pipeline
+//! sees it ([`crate::stages::boundary`]); `event_ready` drives only the
+//! load enable of the event FIFO's output register, as its handshake needs.
+//! Every output port comes from a register.
 //!
 //! Latency: the decision for `(x, y)` is completed by the pixel `(x+3, y+3)`
 //! (the 5x3 window is centred one column behind the incoming pixel, so that
@@ -44,7 +51,7 @@
 use super::{impl_stream_top, member};
 use crate::params::check_frame_size;
 use crate::stages::{
-    boundary::{self, InputRegs},
+    boundary::{self, InputRegs, Num},
     events::{self, EventFifo, FrameMax, Pruned},
     gradient::{self, Gradient},
     nms::{self, Nms},
@@ -72,6 +79,7 @@ pub const LATENCY: usize = boundary::LATENCY
 /// Every sub-block with its stage, for the power estimate.
 pub const STAGES: super::Stages = &[
     member("inputs", "control", &[]),
+    member("frame_t", "control", &[]),
     member("position", "row buffers and window", position::PARTS),
     member("window", "row buffers and window", window::PARTS),
     member("gradient", "gradient", gradient::PARTS),
@@ -102,7 +110,10 @@ pub struct HarrisConventional {
     pub width: Signal<In, Size>,
     /// Height of the frame that starts, taken with its first pixel.
     pub height: Signal<In, Size>,
-    /// The event sink takes a record two clocks later (ready latency 2).
+    /// The pruning numerator of the frame that starts (`t = (M_prev * num)
+    /// >> 12`), taken with its first pixel; unused by the conventional top.
+    pub prune_num: Signal<In, Num>,
+    /// The event sink takes the record on the outputs in this clock.
     pub event_ready: Signal<In, bool>,
     /// A source may present a pixel in the next clock (ready latency 1).
     pub pixel_ready: Signal<Out, bool>,
@@ -116,7 +127,14 @@ pub struct HarrisConventional {
     pub event_y: Signal<Out, Coord>,
     /// Corner: its score `S`.
     pub event_score: Signal<Out, Score>,
+    /// Frame end: NC centres (0: the conventional top prunes nothing).
+    pub event_pruned: Signal<Out, Pruned>,
+    /// Frame end: maximum `q` (0 here).
+    pub event_frame_max: Signal<Out, FrameMax>,
+    /// Frame end: the `t` used (0 here).
+    pub event_prune_threshold: Signal<Out, Score>,
     inputs: InputRegs,
+    frame_t: DFF<Score>,
     position: PositionCounter,
     window: RowWindow,
     gradient: Gradient,
@@ -149,6 +167,7 @@ impl HarrisConventional {
             threshold: Default::default(),
             width: Default::default(),
             height: Default::default(),
+            prune_num: Default::default(),
             event_ready: Default::default(),
             pixel_ready: Default::default(),
             event_valid: Default::default(),
@@ -156,7 +175,11 @@ impl HarrisConventional {
             event_x: Default::default(),
             event_y: Default::default(),
             event_score: Default::default(),
+            event_pruned: Default::default(),
+            event_frame_max: Default::default(),
+            event_prune_threshold: Default::default(),
             inputs: Default::default(),
+            frame_t: Default::default(),
             position: Default::default(),
             window: RowWindow::new(width),
             gradient: Default::default(),
@@ -177,7 +200,7 @@ impl HarrisConventional {
 impl Logic for HarrisConventional {
     #[hdl_gen]
     fn update(&mut self) {
-        dff_setup!(self, clock, done);
+        dff_setup!(self, clock, done, frame_t);
         // Every input port is registered first (see stages::boundary).
         self.inputs.clock.next = self.clock.val();
         self.inputs.reset.next = self.reset.val();
@@ -187,7 +210,7 @@ impl Logic for HarrisConventional {
         self.inputs.threshold.next = self.threshold.val();
         self.inputs.width.next = self.width.val();
         self.inputs.height.next = self.height.val();
-        self.inputs.event_ready.next = self.event_ready.val();
+        self.inputs.prune_num.next = self.prune_num.val();
         self.position.clock.next = self.clock.val();
         self.window.clock.next = self.clock.val();
         self.gradient.clock.next = self.clock.val();
@@ -209,6 +232,10 @@ impl Logic for HarrisConventional {
         self.position.sof.next = self.inputs.sof_q.val();
         self.position.width.next = self.inputs.width_q.val();
         self.position.height.next = self.inputs.height_q.val();
+        // The frame's threshold, taken with its first pixel like its size.
+        if self.position.start.val() {
+            self.frame_t.d.next = self.inputs.threshold_q.val();
+        }
         // Row buffers and window.
         self.window.pixel.next = self.inputs.pixel_q.val();
         self.window.tag_in.next = self.position.tag.val();
@@ -234,7 +261,7 @@ impl Logic for HarrisConventional {
         self.response.a.next = self.smoothing.a.val();
         self.response.b.next = self.smoothing.b.val();
         self.response.c.next = self.smoothing.c.val();
-        self.response.threshold.next = self.inputs.threshold_q.val();
+        self.response.threshold.next = self.frame_t.q.val();
         self.response.tag_in.next = self.smoothing.tag_out.val();
         // Non-Maximal Suppression.
         self.nms.score.next = self.response.score.val();
@@ -252,13 +279,16 @@ impl Logic for HarrisConventional {
         self.events.frame_max.next = self.no_max.val();
         self.events.prune_t.next = self.no_t.val();
         // Records leave through the FIFO; it holds the input when it could fill.
-        self.events.ready.next = self.inputs.event_ready_q.val();
+        self.events.ready.next = self.event_ready.val();
         self.pixel_ready.next = self.events.space.val();
         self.event_valid.next = self.events.event_valid.val();
         self.event_eof.next = self.events.event_eof.val();
         self.event_x.next = self.events.event_x.val();
         self.event_y.next = self.events.event_y.val();
         self.event_score.next = self.events.event_score.val();
+        self.event_pruned.next = self.no_pruned.val();
+        self.event_frame_max.next = self.no_max.val();
+        self.event_prune_threshold.next = self.no_t.val();
     }
 }
 

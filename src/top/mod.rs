@@ -7,6 +7,7 @@
 
 pub mod conventional;
 pub mod proposed;
+pub mod video;
 
 use crate::design::{Arch, Design, Mode, Pruning};
 use crate::stages::Parts;
@@ -33,9 +34,7 @@ impl Top {
         let (w, h) = design.max_size();
         match design.mode() {
             None => Top::Conventional(HarrisConventional::new(w, h).expect("a valid design")),
-            Some(mode) => Top::Proposed(
-                HarrisProposed::new(w, h, mode, design.fraction()).expect("a valid design"),
-            ),
+            Some(mode) => Top::Proposed(HarrisProposed::new(w, h, mode).expect("a valid design")),
         }
     }
 }
@@ -155,8 +154,10 @@ pub struct StreamIn {
     pub sof: bool,
     /// Synchronous reset, active high.
     pub reset: bool,
-    /// The threshold `T`.
+    /// The threshold `T`, taken with a frame's first pixel.
     pub threshold: u32,
+    /// The pruning numerator (of 4096), taken with a frame's first pixel.
+    pub prune_num: u16,
     /// Width of the frame, taken with its first pixel.
     pub width: u16,
     /// Height of the frame, taken with its first pixel.
@@ -247,6 +248,7 @@ macro_rules! impl_stream_top {
                 self.sof.next = inp.sof;
                 self.reset.next = inp.reset;
                 self.threshold.next = (inp.threshold as u64).into();
+                self.prune_num.next = (inp.prune_num as u64).into();
                 self.width.next = (inp.width as u64).into();
                 self.height.next = (inp.height as u64).into();
                 self.event_ready.next = !inp.sink_stall;

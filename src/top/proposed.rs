@@ -9,10 +9,12 @@
 //!                                    └────────────── NC flag ───────────────┘
 //! ```
 //!
-//! Ports: those of [`super::conventional`], plus the pruning statistics of
-//! each frame, valid with its frame-end record (`event_valid` and
-//! `event_eof`): `event_pruned` (24 bits, NC centres), `event_frame_max`
-//! (23 bits, maximum `q`), `event_prune_threshold` (32 bits, the `t` used).
+//! Ports: those of [`super::conventional`]; here `prune_num` sets each
+//! frame's prune threshold `t = (M_prev * prune_num) >> 12`, and the
+//! pruning statistics of each frame are valid with its frame-end record
+//! (`event_valid` and `event_eof`): `event_pruned` (24 bits, NC centres),
+//! `event_frame_max` (23 bits, maximum `q`), `event_prune_threshold` (32
+//! bits, the `t` used).
 //!
 //! Latency: NCDZP passes a column on three clocks after the arrival of the
 //! column one (paper) or two (exact) pixels later, or in the flush after the
@@ -20,10 +22,10 @@
 //! decision still comes out without any pixel of the next row or frame.
 
 use super::{impl_stream_top, member};
-use crate::design::{Fraction, Mode};
+use crate::design::Mode;
 use crate::params::check_frame_size;
 use crate::stages::{
-    boundary::InputRegs,
+    boundary::{InputRegs, Num},
     events::{self, EventFifo, FrameMax, Pruned},
     gradient::{self, Gradient},
     ncdzp::{self, Ncdzp},
@@ -42,6 +44,8 @@ use rust_hdl::prelude::*;
 /// Every sub-block with its stage, for the power estimate.
 pub const STAGES: super::Stages = &[
     member("inputs", "control", &[]),
+    member("frame_t", "control", &[]),
+    member("frame_num", "control", &[]),
     member("position", "row buffers and window", position::PARTS),
     member("window", "row buffers and window", window::PARTS),
     member("gradient", "gradient", gradient::PARTS),
@@ -74,7 +78,10 @@ pub struct HarrisProposed {
     pub width: Signal<In, Size>,
     /// Height of the frame that starts, taken with its first pixel.
     pub height: Signal<In, Size>,
-    /// The event sink takes a record two clocks later (ready latency 2).
+    /// The pruning numerator of the frame that starts (`t = (M_prev * num)
+    /// >> 12`), taken with its first pixel; unused by the conventional top.
+    pub prune_num: Signal<In, Num>,
+    /// The event sink takes the record on the outputs in this clock.
     pub event_ready: Signal<In, bool>,
     /// A source may present a pixel in the next clock (ready latency 1).
     pub pixel_ready: Signal<Out, bool>,
@@ -95,6 +102,8 @@ pub struct HarrisProposed {
     /// Frame end: the `t` the frame used.
     pub event_prune_threshold: Signal<Out, Score>,
     inputs: InputRegs,
+    frame_t: DFF<Score>,
+    frame_num: DFF<Num>,
     position: PositionCounter,
     window: RowWindow,
     gradient: Gradient,
@@ -115,12 +124,7 @@ pub struct HarrisProposed {
 impl HarrisProposed {
     /// A detector for frames of up to `width x height` in the given mode
     /// (see [`super::HarrisConventional::new`]).
-    pub fn new(
-        width: usize,
-        height: usize,
-        mode: Mode,
-        fraction: Fraction,
-    ) -> Result<Self, String> {
+    pub fn new(width: usize, height: usize, mode: Mode) -> Result<Self, String> {
         check_frame_size(width, height)?;
         Ok(Self {
             clock: Default::default(),
@@ -131,6 +135,7 @@ impl HarrisProposed {
             threshold: Default::default(),
             width: Default::default(),
             height: Default::default(),
+            prune_num: Default::default(),
             event_ready: Default::default(),
             pixel_ready: Default::default(),
             event_valid: Default::default(),
@@ -142,10 +147,12 @@ impl HarrisProposed {
             event_frame_max: Default::default(),
             event_prune_threshold: Default::default(),
             inputs: Default::default(),
+            frame_t: Default::default(),
+            frame_num: Default::default(),
             position: Default::default(),
             window: RowWindow::new(width),
             gradient: Default::default(),
-            ncdzp: Ncdzp::new(mode, fraction),
+            ncdzp: Ncdzp::new(mode),
             product: Default::default(),
             smoothing: Default::default(),
             rpg: Default::default(),
@@ -184,7 +191,7 @@ impl HarrisProposed {
 impl Logic for HarrisProposed {
     #[hdl_gen]
     fn update(&mut self) {
-        dff_setup!(self, clock, done);
+        dff_setup!(self, clock, done, frame_t, frame_num);
         // Every input port is registered first (see stages::boundary).
         self.inputs.clock.next = self.clock.val();
         self.inputs.reset.next = self.reset.val();
@@ -194,7 +201,7 @@ impl Logic for HarrisProposed {
         self.inputs.threshold.next = self.threshold.val();
         self.inputs.width.next = self.width.val();
         self.inputs.height.next = self.height.val();
-        self.inputs.event_ready.next = self.event_ready.val();
+        self.inputs.prune_num.next = self.prune_num.val();
         self.position.clock.next = self.clock.val();
         self.window.clock.next = self.clock.val();
         self.gradient.clock.next = self.clock.val();
@@ -219,6 +226,11 @@ impl Logic for HarrisProposed {
         self.position.sof.next = self.inputs.sof_q.val();
         self.position.width.next = self.inputs.width_q.val();
         self.position.height.next = self.inputs.height_q.val();
+        // The frame's settings, taken with its first pixel like its size.
+        if self.position.start.val() {
+            self.frame_t.d.next = self.inputs.threshold_q.val();
+            self.frame_num.d.next = self.inputs.prune_num_q.val();
+        }
         // Row buffers and window.
         self.window.pixel.next = self.inputs.pixel_q.val();
         self.window.tag_in.next = self.position.tag.val();
@@ -233,6 +245,7 @@ impl Logic for HarrisProposed {
             self.ncdzp.iy[k].next = self.gradient.iy[k].val();
         }
         self.ncdzp.tag_in.next = self.gradient.tag_out.val();
+        self.ncdzp.prune_num.next = self.frame_num.q.val();
         // Product of Gradients, fed by NCDZP.
         for k in 0..3 {
             self.product.ix[k].next = self.ncdzp.ix_out[k].val();
@@ -255,7 +268,7 @@ impl Logic for HarrisProposed {
         self.response.a.next = self.rpg.a.val();
         self.response.b.next = self.rpg.b.val();
         self.response.c.next = self.rpg.c.val();
-        self.response.threshold.next = self.inputs.threshold_q.val();
+        self.response.threshold.next = self.frame_t.q.val();
         self.response.tag_in.next = self.smoothing.tag_out.val();
         // Non-Maximal Suppression.
         self.nms.score.next = self.response.score.val();
@@ -273,7 +286,7 @@ impl Logic for HarrisProposed {
         self.events.frame_max.next = self.ncdzp.stat_frame_max.val();
         self.events.prune_t.next = self.ncdzp.stat_prune_threshold.val();
         // Records leave through the FIFO; it holds the input when it could fill.
-        self.events.ready.next = self.inputs.event_ready_q.val();
+        self.events.ready.next = self.event_ready.val();
         self.pixel_ready.next = self.events.space.val();
         self.event_valid.next = self.events.event_valid.val();
         self.event_eof.next = self.events.event_eof.val();

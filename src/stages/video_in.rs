@@ -1,0 +1,576 @@
+//! Video input: an Avalon-ST Video or AXI4-Stream video sink in front of a
+//! core, turning packets and lines into the core's pixels, sizes and
+//! settings, and keeping the core in step when the input breaks the rules.
+//!
+//! - Input beats: `data` 8 bits (one gray pixel, or in an Avalon packet's
+//!   first beat the packet type in bits 3..0), `valid`, `first` and `last`
+//!   (Avalon: `startofpacket`, `endofpacket`; AXI4-Stream: `TUSER[0]` start
+//!   of frame, `TLAST` end of line), all registered on entry. `ready` out
+//!   comes from a register.
+//!   - Avalon-ST (ready latency 1): a source presents a beat only in a
+//!     clock after one with `ready` high; every beat with `valid` is taken.
+//!   - AXI4-Stream (ready latency 0): a beat is taken in a clock with
+//!     `valid` and `ready` both high.
+//!   The taken beats enter a FIFO of [`DEPTH`] beats; `ready` is high while
+//!   at most `DEPTH - 2` are stored, which leaves room for the two beats
+//!   that can still arrive after it falls (the one in the input register
+//!   and the one in flight), so no beat is ever lost.
+//! - Avalon-ST Video packets: type 0 is a video packet, its beats after the
+//!   header are the frame's pixels in raster order; type 0xF a control
+//!   packet, whose nine beats after the header carry the width (four
+//!   nibbles, most significant first), the height (four) and the
+//!   interlacing nibble (ignored) in bits 3..0; it sets the size of the
+//!   frames that follow, if each side lies in `7 ..=` the core's maximum
+//!   (else, or if the packet is cut short, it counts in `err_control` and
+//!   changes nothing). Other packet types are skipped to their end.
+//! - AXI4-Stream video: a frame starts with the beat with `TUSER`; its size
+//!   comes from the `set_width` and `set_height` inputs (the registers).
+//! - Frame start: the first beat of a frame (Avalon: a video header;
+//!   AXI4-Stream: a `TUSER` beat) takes the size and the settings
+//!   (`set_threshold`, `set_num`, `set_enable`), held to the frame's end:
+//!   a register write takes effect at the next frame start. A frame that
+//!   starts while `set_enable` is low is consumed and dropped.
+//! - Broken input, counted with a one-clock pulse and recovered from at the
+//!   next start of frame:
+//!   - `err_short`: a line ends early (`TLAST` before the row's last
+//!     pixel), a video packet ends early, or a new frame or packet starts
+//!     inside a frame;
+//!   - `err_long`: a line does not end at the row's last pixel (no `TLAST`),
+//!     or a video packet goes on past the frame's last pixel.
+//!   After either, the rest of the frame goes to the core as zero pixels,
+//!   so the core finishes it (its frame-end record and statistics keep
+//!   their order); beats up to the next start of frame are dropped.
+//! - Output to the core, registered: `pixel`, `pixel_valid`, `sof` (at
+//!   `(0, 0)`), the frame's `width`, `height`, `threshold` and `prune_num`.
+//!   A pixel goes out only in a clock after one with the core's
+//!   `pixel_ready` high (`core_ready`), as the core requires.
+//! - Latency: 3 clocks from a beat on the ports to its pixel on the core's
+//!   inputs when the core is ready (input register, FIFO, output register).
+//! - Reset (synchronous, active high): empties the FIFO, waits for a start
+//!   of frame, and sets the Avalon size to the core's maximum.
+
+use super::boundary::Num;
+use super::response::Score;
+use super::tag::{Coord, Size};
+use super::window::Pixel;
+use crate::params::{COORD_BITS, SIZE_BITS};
+use rust_hdl::prelude::*;
+
+/// Beats the input FIFO holds.
+pub const DEPTH: usize = 4;
+/// Clocks from a beat on the ports to its pixel on the core's inputs.
+pub const LATENCY: usize = 3;
+
+/// A FIFO pointer.
+type Ptr = Bits<2>;
+/// A count of stored beats, `0 ..= DEPTH`.
+type Count = Bits<3>;
+/// A size field of a control packet.
+type Field = Bits<16>;
+
+/// Where the parser is.
+#[derive(Copy, Clone, PartialEq, Eq, Debug, LogicState)]
+pub enum State {
+    /// Between frames: beats are dropped until a start of frame.
+    Idle,
+    /// In a frame: beats are pixels.
+    Video,
+    /// In an Avalon control packet.
+    Control,
+    /// Dropping an Avalon packet to its end.
+    Skip,
+    /// Finishing a broken frame with zero pixels.
+    Pad,
+}
+
+/// The video input (see the module doc).
+#[derive(LogicBlock)]
+pub struct VideoIn {
+    /// The clock.
+    pub clock: Signal<In, Clock>,
+    /// Synchronous reset, active high (already registered).
+    pub reset: Signal<In, bool>,
+    /// Beat: pixel, or packet type in bits 3..0.
+    pub data: Signal<In, Pixel>,
+    /// Beat: valid.
+    pub valid: Signal<In, bool>,
+    /// Beat: start of packet (Avalon) or frame (`TUSER`).
+    pub first: Signal<In, bool>,
+    /// Beat: end of packet (Avalon) or line (`TLAST`).
+    pub last: Signal<In, bool>,
+    /// The sink takes beats (see the module doc for the ready latency).
+    pub ready: Signal<Out, bool>,
+    /// Frames are processed (else dropped), from the next frame start.
+    pub set_enable: Signal<In, bool>,
+    /// AXI4-Stream: the size of the frames from the next frame start.
+    pub set_width: Signal<In, Size>,
+    /// AXI4-Stream: the size of the frames from the next frame start.
+    pub set_height: Signal<In, Size>,
+    /// The threshold from the next frame start.
+    pub set_threshold: Signal<In, Score>,
+    /// The pruning numerator from the next frame start.
+    pub set_num: Signal<In, Num>,
+    /// The core's `pixel_ready`.
+    pub core_ready: Signal<In, bool>,
+    /// To the core: pixel.
+    pub pixel: Signal<Out, Pixel>,
+    /// To the core: pixel valid.
+    pub pixel_valid: Signal<Out, bool>,
+    /// To the core: start of frame.
+    pub sof: Signal<Out, bool>,
+    /// To the core: the frame's width.
+    pub width: Signal<Out, Size>,
+    /// To the core: the frame's height.
+    pub height: Signal<Out, Size>,
+    /// To the core: the frame's threshold.
+    pub threshold: Signal<Out, Score>,
+    /// To the core: the frame's pruning numerator.
+    pub prune_num: Signal<Out, Num>,
+    /// Avalon: the size the last valid control packet set.
+    pub packet_width: Signal<Out, Size>,
+    /// Avalon: the size the last valid control packet set.
+    pub packet_height: Signal<Out, Size>,
+    /// A frame started (one clock).
+    pub started: Signal<Out, bool>,
+    /// A short line or packet (one clock).
+    pub err_short: Signal<Out, bool>,
+    /// A long line or packet (one clock).
+    pub err_long: Signal<Out, bool>,
+    /// A bad control packet (one clock).
+    pub err_control: Signal<Out, bool>,
+    in_data: DFF<Pixel>,
+    in_valid: DFF<bool>,
+    in_first: DFF<bool>,
+    in_last: DFF<bool>,
+    ready_r: DFF<bool>,
+    fifo_data: [DFF<Pixel>; DEPTH],
+    fifo_first: [DFF<bool>; DEPTH],
+    fifo_last: [DFF<bool>; DEPTH],
+    wr: DFF<Ptr>,
+    rd: DFF<Ptr>,
+    count: DFF<Count>,
+    count_next: Signal<Local, Count>,
+    push: Signal<Local, bool>,
+    pop: Signal<Local, bool>,
+    have: Signal<Local, bool>,
+    h_data: Signal<Local, Pixel>,
+    h_first: Signal<Local, bool>,
+    h_last: Signal<Local, bool>,
+    state: DFF<State>,
+    x: DFF<Coord>,
+    y: DFF<Coord>,
+    last_x: DFF<Coord>,
+    last_y: DFF<Coord>,
+    eol: Signal<Local, bool>,
+    eof: Signal<Local, bool>,
+    emit: Signal<Local, bool>,
+    at_start: Signal<Local, bool>,
+    start_frame: Signal<Local, bool>,
+    emit_pixel: Signal<Local, Pixel>,
+    nib: DFF<Bits<4>>,
+    cw: DFF<Field>,
+    ch: DFF<Field>,
+    pkt_w: DFF<Size>,
+    pkt_h: DFF<Size>,
+    new_w: Signal<Local, Size>,
+    new_h: Signal<Local, Size>,
+    o_pixel: DFF<Pixel>,
+    o_valid: DFF<bool>,
+    o_sof: DFF<bool>,
+    o_width: DFF<Size>,
+    o_height: DFF<Size>,
+    o_t: DFF<Score>,
+    o_num: DFF<Num>,
+    o_started: DFF<bool>,
+    o_short: DFF<bool>,
+    o_long: DFF<bool>,
+    o_control: DFF<bool>,
+    avalon: Constant<bool>,
+    max_w: Constant<Field>,
+    max_h: Constant<Field>,
+    max_w_size: Constant<Size>,
+    max_h_size: Constant<Size>,
+    min_side: Constant<Field>,
+    one_size: Constant<Size>,
+    zero_coord: Constant<Coord>,
+    one_coord: Constant<Coord>,
+    one_ptr: Constant<Ptr>,
+    one_count: Constant<Count>,
+    zero_count: Constant<Count>,
+    room: Constant<Count>,
+    zero_ptr: Constant<Ptr>,
+    zero_nib: Constant<Bits<4>>,
+    one_nib: Constant<Bits<4>>,
+    last_nib: Constant<Bits<4>>,
+    control_type: Constant<Bits<4>>,
+    zero_pixel: Constant<Pixel>,
+}
+
+impl VideoIn {
+    /// An Avalon-ST Video (`avalon`) or AXI4-Stream sink for a core that
+    /// takes frames of up to `max_width x max_height`.
+    pub fn new(avalon: bool, max_width: usize, max_height: usize) -> Self {
+        let (w, h) = (max_width as u64, max_height as u64);
+        Self {
+            clock: Default::default(),
+            reset: Default::default(),
+            data: Default::default(),
+            valid: Default::default(),
+            first: Default::default(),
+            last: Default::default(),
+            ready: Default::default(),
+            set_enable: Default::default(),
+            set_width: Default::default(),
+            set_height: Default::default(),
+            set_threshold: Default::default(),
+            set_num: Default::default(),
+            core_ready: Default::default(),
+            pixel: Default::default(),
+            pixel_valid: Default::default(),
+            sof: Default::default(),
+            width: Default::default(),
+            height: Default::default(),
+            threshold: Default::default(),
+            prune_num: Default::default(),
+            packet_width: Default::default(),
+            packet_height: Default::default(),
+            started: Default::default(),
+            err_short: Default::default(),
+            err_long: Default::default(),
+            err_control: Default::default(),
+            in_data: Default::default(),
+            in_valid: Default::default(),
+            in_first: Default::default(),
+            in_last: Default::default(),
+            ready_r: Default::default(),
+            fifo_data: Default::default(),
+            fifo_first: Default::default(),
+            fifo_last: Default::default(),
+            wr: Default::default(),
+            rd: Default::default(),
+            count: Default::default(),
+            count_next: Default::default(),
+            push: Default::default(),
+            pop: Default::default(),
+            have: Default::default(),
+            h_data: Default::default(),
+            h_first: Default::default(),
+            h_last: Default::default(),
+            state: Default::default(),
+            x: Default::default(),
+            y: Default::default(),
+            last_x: Default::default(),
+            last_y: Default::default(),
+            eol: Default::default(),
+            eof: Default::default(),
+            emit: Default::default(),
+            at_start: Default::default(),
+            start_frame: Default::default(),
+            emit_pixel: Default::default(),
+            nib: Default::default(),
+            cw: Default::default(),
+            ch: Default::default(),
+            pkt_w: Default::default(),
+            pkt_h: Default::default(),
+            new_w: Default::default(),
+            new_h: Default::default(),
+            o_pixel: Default::default(),
+            o_valid: Default::default(),
+            o_sof: Default::default(),
+            o_width: Default::default(),
+            o_height: Default::default(),
+            o_t: Default::default(),
+            o_num: Default::default(),
+            o_started: Default::default(),
+            o_short: Default::default(),
+            o_long: Default::default(),
+            o_control: Default::default(),
+            avalon: Constant::new(avalon),
+            max_w: Constant::new(w.into()),
+            max_h: Constant::new(h.into()),
+            max_w_size: Constant::new(w.into()),
+            max_h_size: Constant::new(h.into()),
+            min_side: Constant::new(7.into()),
+            one_size: Constant::new(1.into()),
+            zero_coord: Constant::new(0.into()),
+            one_coord: Constant::new(1.into()),
+            one_ptr: Constant::new(1.into()),
+            one_count: Constant::new(1.into()),
+            zero_count: Constant::new(0.into()),
+            room: Constant::new(((DEPTH - 2) as u64).into()),
+            zero_ptr: Constant::new(0.into()),
+            zero_nib: Constant::new(0.into()),
+            one_nib: Constant::new(1.into()),
+            last_nib: Constant::new(8.into()),
+            control_type: Constant::new(15.into()),
+            zero_pixel: Constant::new(0.into()),
+        }
+    }
+}
+
+impl Logic for VideoIn {
+    #[hdl_gen]
+    fn update(&mut self) {
+        dff_setup!(
+            self, clock, in_data, in_valid, in_first, in_last, ready_r, wr, rd, count, state, x, y,
+            last_x, last_y, nib, cw, ch, pkt_w, pkt_h, o_pixel, o_valid, o_sof, o_width, o_height,
+            o_t, o_num, o_started, o_short, o_long, o_control
+        );
+        for i in 0..DEPTH {
+            self.fifo_data[i].clock.next = self.clock.val();
+            self.fifo_first[i].clock.next = self.clock.val();
+            self.fifo_last[i].clock.next = self.clock.val();
+            self.fifo_data[i].d.next = self.fifo_data[i].q.val();
+            self.fifo_first[i].d.next = self.fifo_first[i].q.val();
+            self.fifo_last[i].d.next = self.fifo_last[i].q.val();
+        }
+        // Input registers: a beat is taken with valid (Avalon) or with
+        // valid and ready (AXI4-Stream).
+        self.in_data.d.next = self.data.val();
+        self.in_first.d.next = self.first.val();
+        self.in_last.d.next = self.last.val();
+        if self.avalon.val() {
+            self.in_valid.d.next = self.valid.val();
+        } else {
+            self.in_valid.d.next = self.valid.val() & self.ready_r.q.val();
+        }
+        // The FIFO: write the registered beat, read the head.
+        self.push.next = self.in_valid.q.val();
+        if self.push.val() {
+            for i in 0..DEPTH {
+                if self.wr.q.val().index() == i {
+                    self.fifo_data[i].d.next = self.in_data.q.val();
+                    self.fifo_first[i].d.next = self.in_first.q.val();
+                    self.fifo_last[i].d.next = self.in_last.q.val();
+                }
+            }
+            self.wr.d.next = self.wr.q.val() + self.one_ptr.val();
+        }
+        self.h_data.next = self.fifo_data[0].q.val();
+        self.h_first.next = self.fifo_first[0].q.val();
+        self.h_last.next = self.fifo_last[0].q.val();
+        for i in 1..DEPTH {
+            if self.rd.q.val().index() == i {
+                self.h_data.next = self.fifo_data[i].q.val();
+                self.h_first.next = self.fifo_first[i].q.val();
+                self.h_last.next = self.fifo_last[i].q.val();
+            }
+        }
+        self.have.next = self.count.q.val() != self.zero_count.val();
+        // The frame's position.
+        self.eol.next = self.x.q.val() == self.last_x.q.val();
+        self.eof.next = self.eol.val() & (self.y.q.val() == self.last_y.q.val());
+        self.at_start.next =
+            (self.x.q.val() == self.zero_coord.val()) & (self.y.q.val() == self.zero_coord.val());
+        // The size a frame starting now takes.
+        if self.avalon.val() {
+            self.new_w.next = self.pkt_w.q.val();
+            self.new_h.next = self.pkt_h.q.val();
+        } else {
+            self.new_w.next = self.set_width.val();
+            self.new_h.next = self.set_height.val();
+        }
+        self.pop.next = false;
+        self.emit.next = false;
+        self.start_frame.next = false;
+        self.emit_pixel.next = self.h_data.val();
+        self.o_short.d.next = false;
+        self.o_long.d.next = false;
+        self.o_control.d.next = false;
+        match self.state.q.val() {
+            State::Idle => {
+                if self.have.val() {
+                    if self.h_first.val() {
+                        if self.avalon.val() {
+                            // A packet header: its type.
+                            self.pop.next = true;
+                            self.nib.d.next = self.zero_nib.val();
+                            if !self.h_last.val() {
+                                if self.h_data.val().get_bits::<4>(0) == self.zero_nib.val() {
+                                    if self.set_enable.val() {
+                                        self.start_frame.next = true;
+                                    } else {
+                                        self.state.d.next = State::Skip;
+                                    }
+                                } else if self.h_data.val().get_bits::<4>(0)
+                                    == self.control_type.val()
+                                {
+                                    self.state.d.next = State::Control;
+                                } else {
+                                    self.state.d.next = State::Skip;
+                                }
+                            }
+                        } else if self.set_enable.val() {
+                            // TUSER: the frame's first pixel, taken in Video.
+                            self.start_frame.next = true;
+                        } else {
+                            self.pop.next = true;
+                        }
+                    } else {
+                        self.pop.next = true;
+                    }
+                }
+            }
+            State::Video => {
+                if self.have.val() & self.h_first.val() & (self.avalon.val() | !self.at_start.val())
+                {
+                    // A new frame or packet inside this one (an AXI4-Stream
+                    // frame's own first pixel carries TUSER).
+                    self.o_short.d.next = true;
+                    self.state.d.next = State::Pad;
+                } else if self.have.val() & self.core_ready.val() {
+                    self.pop.next = true;
+                    self.emit.next = true;
+                    if self.avalon.val() {
+                        if self.eof.val() {
+                            if self.h_last.val() {
+                                self.state.d.next = State::Idle;
+                            } else {
+                                self.o_long.d.next = true;
+                                self.state.d.next = State::Skip;
+                            }
+                        } else if self.h_last.val() {
+                            self.o_short.d.next = true;
+                            self.state.d.next = State::Pad;
+                        }
+                    } else if self.eol.val() {
+                        if !self.h_last.val() {
+                            self.o_long.d.next = true;
+                        }
+                        if self.eof.val() {
+                            self.state.d.next = State::Idle;
+                        } else if !self.h_last.val() {
+                            self.state.d.next = State::Pad;
+                        }
+                    } else if self.h_last.val() {
+                        self.o_short.d.next = true;
+                        self.state.d.next = State::Pad;
+                    }
+                }
+            }
+            State::Pad => {
+                self.emit_pixel.next = self.zero_pixel.val();
+                if self.core_ready.val() {
+                    self.emit.next = true;
+                    if self.eof.val() {
+                        self.state.d.next = State::Idle;
+                    }
+                }
+            }
+            State::Control => {
+                if self.have.val() {
+                    if self.h_first.val() {
+                        // Cut short by the next packet.
+                        self.o_control.d.next = true;
+                        self.state.d.next = State::Idle;
+                    } else {
+                        self.pop.next = true;
+                        self.nib.d.next = self.nib.q.val() + self.one_nib.val();
+                        if self.nib.q.val().get_bit(2) {
+                            self.ch.d.next = (self.ch.q.val() << 4)
+                                | bit_cast::<16, 4>(self.h_data.val().get_bits::<4>(0));
+                        } else {
+                            self.cw.d.next = (self.cw.q.val() << 4)
+                                | bit_cast::<16, 4>(self.h_data.val().get_bits::<4>(0));
+                        }
+                        if self.nib.q.val() == self.last_nib.val() {
+                            // The interlacing nibble: the packet is complete.
+                            if (self.cw.q.val() >= self.min_side.val())
+                                & (self.cw.q.val() <= self.max_w.val())
+                                & (self.ch.q.val() >= self.min_side.val())
+                                & (self.ch.q.val() <= self.max_h.val())
+                            {
+                                self.pkt_w.d.next = bit_cast::<13, 16>(self.cw.q.val());
+                                self.pkt_h.d.next = bit_cast::<13, 16>(self.ch.q.val());
+                            } else {
+                                self.o_control.d.next = true;
+                            }
+                            if self.h_last.val() {
+                                self.state.d.next = State::Idle;
+                            } else {
+                                self.state.d.next = State::Skip;
+                            }
+                        } else if self.h_last.val() {
+                            self.o_control.d.next = true;
+                            self.state.d.next = State::Idle;
+                        }
+                    }
+                }
+            }
+            State::Skip => {
+                if self.have.val() {
+                    if self.h_first.val() {
+                        self.state.d.next = State::Idle;
+                    } else {
+                        self.pop.next = true;
+                        if self.h_last.val() {
+                            self.state.d.next = State::Idle;
+                        }
+                    }
+                }
+            }
+        }
+        // A frame starts: its size and settings, held to its end.
+        self.o_started.d.next = self.start_frame.val();
+        if self.start_frame.val() {
+            self.state.d.next = State::Video;
+            self.x.d.next = self.zero_coord.val();
+            self.y.d.next = self.zero_coord.val();
+            self.last_x.d.next = bit_cast::<12, 13>(self.new_w.val() - self.one_size.val());
+            self.last_y.d.next = bit_cast::<12, 13>(self.new_h.val() - self.one_size.val());
+            self.o_width.d.next = self.new_w.val();
+            self.o_height.d.next = self.new_h.val();
+            self.o_t.d.next = self.set_threshold.val();
+            self.o_num.d.next = self.set_num.val();
+        }
+        // A pixel to the core, and the next position.
+        self.o_valid.d.next = self.emit.val();
+        self.o_sof.d.next = self.emit.val() & self.at_start.val();
+        if self.emit.val() {
+            self.o_pixel.d.next = self.emit_pixel.val();
+            if self.eol.val() {
+                self.x.d.next = self.zero_coord.val();
+                self.y.d.next = self.y.q.val() + self.one_coord.val();
+            } else {
+                self.x.d.next = self.x.q.val() + self.one_coord.val();
+            }
+        }
+        if self.pop.val() {
+            self.rd.d.next = self.rd.q.val() + self.one_ptr.val();
+        }
+        self.count_next.next = self.count.q.val();
+        if self.push.val() & !self.pop.val() {
+            self.count_next.next = self.count.q.val() + self.one_count.val();
+        }
+        if !self.push.val() & self.pop.val() {
+            self.count_next.next = self.count.q.val() - self.one_count.val();
+        }
+        self.count.d.next = self.count_next.val();
+        self.ready_r.d.next = !self.reset.val() & (self.count_next.val() <= self.room.val());
+        if self.reset.val() {
+            self.count.d.next = self.zero_count.val();
+            self.wr.d.next = self.zero_ptr.val();
+            self.rd.d.next = self.zero_ptr.val();
+            self.state.d.next = State::Idle;
+            self.o_valid.d.next = false;
+            self.pkt_w.d.next = self.max_w_size.val();
+            self.pkt_h.d.next = self.max_h_size.val();
+        }
+        self.ready.next = self.ready_r.q.val();
+        self.pixel.next = self.o_pixel.q.val();
+        self.pixel_valid.next = self.o_valid.q.val();
+        self.sof.next = self.o_sof.q.val();
+        self.width.next = self.o_width.q.val();
+        self.height.next = self.o_height.q.val();
+        self.threshold.next = self.o_t.q.val();
+        self.prune_num.next = self.o_num.q.val();
+        self.packet_width.next = self.pkt_w.q.val();
+        self.packet_height.next = self.pkt_h.q.val();
+        self.started.next = self.o_started.q.val();
+        self.err_short.next = self.o_short.q.val();
+        self.err_long.next = self.o_long.q.val();
+        self.err_control.next = self.o_control.q.val();
+    }
+}
+
+const _: () = assert!(COORD_BITS == 12 && SIZE_BITS == 13 && DEPTH == 4);
