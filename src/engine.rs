@@ -11,10 +11,11 @@
 //! Each returns the same [`Frame`]s, complete: the statistics of a
 //! proposed architecture include the centre count on every engine.
 
-use crate::design::Design;
+use crate::design::{Design, Interface};
 use crate::model::{Frame, Image, fast};
 use crate::sim::{self, Driver, Traffic};
-use crate::top::Top;
+use crate::stream;
+use crate::top::{Top, video::Wrapped};
 use anyhow::{Result, bail};
 use std::time::Instant;
 
@@ -87,8 +88,8 @@ pub fn run_with_traffic(
             bail!("{e}");
         }
     }
-    let run = match engine {
-        Engine::Model => {
+    let run = match (engine, design.interface()) {
+        (Engine::Model, _) => {
             let start = Instant::now();
             let frames = fast::stream(frames, t, design.pruning());
             Run {
@@ -97,7 +98,7 @@ pub fn run_with_traffic(
                 clocks: None,
             }
         }
-        Engine::Rtl => {
+        (Engine::Rtl, Interface::Raw) => {
             let mut driver = Driver::new(Top::new(design));
             let inputs = inputs();
             let start = Instant::now();
@@ -117,13 +118,34 @@ pub fn run_with_traffic(
                 frames: sim::frame_results(&events),
             }
         }
-        Engine::Verilator => {
+        (Engine::Verilator, Interface::Raw) => {
             let binary = crate::verilator::build(design)?;
             let inputs = inputs();
             let out = crate::verilator::run_with_traffic(&binary, design, &inputs, t, traffic)?;
             Run {
                 frames: out.frames,
                 seconds: out.seconds,
+                clocks: Some(out.clocks),
+            }
+        }
+        (engine, _) => {
+            // A wrapped top: the frames as a video source and host send them.
+            let items = stream::frames_items(design, &settings, || p > 0.0 && rng.chance(p));
+            let drain = traffic.idle_limit(design) + crate::stages::video_in::LATENCY + 8;
+            let (seed, stall, n) = (traffic.seed ^ SINK_SEED, traffic.backpressure, frames.len());
+            let (out, seconds) = if engine == Engine::Rtl {
+                let start = Instant::now();
+                let out = stream::run(Wrapped::new(design), &items, stall, seed, n, drain);
+                (out, start.elapsed().as_secs_f64())
+            } else {
+                let binary = crate::verilator::build(design)?;
+                crate::verilator::run_items(&binary, &items, stall, seed, n, drain)?
+            };
+            progress(out.clocks);
+            let sizes: Vec<_> = frames.iter().map(|f| (f.width, f.height)).collect();
+            Run {
+                frames: out.frames(design.mode().is_some(), &sizes),
+                seconds,
                 clocks: Some(out.clocks),
             }
         }

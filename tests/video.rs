@@ -9,7 +9,7 @@ use common::{fixture, random_image};
 use harris_hdl::design::{Arch, Design, Fraction, FrameSettings, Interface};
 use harris_hdl::model::{Frame, Image, fast};
 use harris_hdl::sim::Rng;
-use harris_hdl::stream::{self, Item, VideoRun};
+use harris_hdl::stream::{self, Item, VideoRun, reg};
 use harris_hdl::top::video::Wrapped;
 
 const T: u32 = 1_000_000;
@@ -74,5 +74,221 @@ fn frames_of_several_sizes_with_gaps_and_stalls_are_exact() {
             assert_eq!(got, model(&design, &frames), "{}", design.label());
             assert!(got[0].corners.len() > 3, "{}", design.label());
         }
+    }
+}
+
+/// `img` as the core receives it when only its first `n` pixels arrive:
+/// the rest of the frame is zeros.
+fn cut(img: &Image, n: usize) -> Image {
+    let mut pixels = img.pixels.clone();
+    pixels[n..].iter_mut().for_each(|p| *p = 0);
+    Image::new(img.width, img.height, pixels).unwrap()
+}
+
+#[test]
+fn short_and_long_lines_and_packets_are_counted_and_recovered_from() {
+    let camera = fixture("camera-160x120.png");
+    let a = Image::from_fn(41, 29, |x, y| camera.at(x + 60, y + 30));
+    let b = Image::from_fn(41, 29, |x, y| camera.at(x + 20, y + 50));
+    let w = a.width;
+    for interface in WRAPPED {
+        for arch in Arch::ALL {
+            let design = Design::with_size(arch, 41, 29)
+                .unwrap()
+                .with_interface(interface);
+            let beats = |img| stream::frame_beats(interface, img);
+            let mut items = Vec::new();
+            let mut want_frames: Vec<Image> = Vec::new();
+            // A good frame.
+            items.extend(beats(&a));
+            want_frames.push(a.clone());
+            // Frame 2 breaks: AXI a line of row 10 ends 5 pixels early (TLAST),
+            // Avalon the packet ends there (endofpacket). Cut after the pixel
+            // with the early end; padded; the rest up to the next start dropped.
+            let n = 10 * w + (w - 5);
+            let header = usize::from(interface == Interface::Avalon);
+            let mut broken = beats(&b);
+            if let Item::Beat(d, f, _) = broken[header + n - 1] {
+                broken[header + n - 1] = Item::Beat(d, f, true);
+            }
+            items.extend(broken);
+            want_frames.push(cut(&b, n));
+            // Frame 3: a line (AXI) or packet (Avalon) too long: the end
+            // mark is missing at row 3's end (AXI) or the frame's end (Avalon).
+            let mut long = beats(&a);
+            let (m, kept) = match interface {
+                Interface::Axis => (3 * w + w - 1, 4 * w),
+                _ => (header + w * a.height - 1, w * a.height),
+            };
+            if let Item::Beat(d, f, _) = long[m] {
+                long[m] = Item::Beat(d, f, false);
+            }
+            if interface == Interface::Avalon {
+                long.push(Item::Beat(7, false, false));
+                long.push(Item::Beat(9, false, true));
+            }
+            items.extend(long);
+            want_frames.push(cut(&a, kept));
+            // Frame 4: a new frame starts inside frame 4 after 100 pixels.
+            let early = beats(&b);
+            items.extend(early[..header + 100].iter().copied());
+            want_frames.push(cut(&b, 100));
+            // Frame 5 and 6: good again.
+            items.extend(beats(&b));
+            want_frames.push(b.clone());
+            items.extend(beats(&a));
+            want_frames.push(a.clone());
+            items.extend((0..400).map(|_| Item::Idle));
+            items.extend([reg::ERR_SHORT, reg::ERR_LONG, reg::FRAMES].map(Item::Read));
+            let run = both(&design, &items, 0.1, want_frames.len());
+            let refs: Vec<_> = want_frames.iter().map(|f| (f, set(T, 205))).collect();
+            let got = run.frames(design.mode().is_some(), &sizes(&refs));
+            assert_eq!(got, model(&design, &refs), "{}", design.label());
+            assert_eq!(
+                run.reads,
+                vec![2, 1, 6],
+                "{} short, long, frames",
+                design.label()
+            );
+        }
+    }
+}
+
+#[test]
+fn register_writes_take_effect_at_the_next_frame_and_status_reads_back() {
+    let camera = fixture("camera-160x120.png");
+    let a = Image::from_fn(41, 29, |x, y| camera.at(x + 60, y + 30));
+    let b = random_image(19, 13, 8, 1);
+    for interface in WRAPPED {
+        for arch in Arch::ALL {
+            let design = Design::with_size(arch, 41, 29)
+                .unwrap()
+                .with_interface(interface);
+            let frames = [
+                (&a, set(T, 205)),
+                (&a, set(300_000, 205)),
+                (&b, set(300_000, 1500)),
+                (&a, set(300_000, 1500)),
+            ];
+            let mut items = stream::frames_items(&design, &frames[..1], || false);
+            // Writes in the middle of frame 1 change nothing until frame 2.
+            let mid = items.len() - 300;
+            items.splice(
+                mid..mid,
+                [
+                    Item::Write(reg::THRESHOLD, 300_000),
+                    Item::Write(reg::CONTROL, 3),
+                ],
+            );
+            let mut rest = stream::frames_items(&design, &frames, || false);
+            // Frame 2 on (the first frame's items and its writes are done).
+            let skip = stream::frames_items(&design, &frames[..1], || false).len();
+            let tail: Vec<Item> = rest
+                .drain(skip..)
+                .filter(|i| !matches!(i, Item::Write(reg::THRESHOLD, _)))
+                .collect();
+            items.extend(tail);
+            items.extend((0..400).map(|_| Item::Idle));
+            let reads = [
+                reg::CONTROL,
+                reg::STATUS,
+                reg::THRESHOLD,
+                reg::PRUNE_NUM,
+                reg::FRAME_SIZE,
+                reg::CORNERS,
+                reg::PRUNED,
+                reg::FRAME_MAX,
+                reg::PRUNE_T,
+                reg::FRAMES,
+                reg::INFO,
+            ];
+            items.extend(reads.map(Item::Read));
+            // Clear the interrupt, then read STATUS again.
+            items.extend([Item::Write(reg::STATUS, 1), Item::Read(reg::STATUS)]);
+            let run = both(&design, &items, 0.2, frames.len());
+            let want = model(&design, &frames);
+            let got = run.frames(design.mode().is_some(), &sizes(&frames));
+            assert_eq!(got, want, "{}", design.label());
+            let last = want.last().unwrap();
+            let p = last.pruning.unwrap_or_default();
+            let code = match arch {
+                Arch::Conventional => 0,
+                Arch::Proposed => 1,
+                Arch::ProposedExact => 2,
+            };
+            assert_eq!(
+                run.reads,
+                vec![
+                    3,
+                    1,
+                    300_000,
+                    1500,
+                    (29 << 16) | 41,
+                    last.corners.len() as u32,
+                    p.pruned as u32,
+                    p.frame_max,
+                    p.prune_threshold,
+                    4,
+                    (code << 30) | (29 << 16) | 41,
+                    0
+                ],
+                "{}",
+                design.label()
+            );
+            assert!(run.irq_clocks > 0, "{}", design.label());
+            // The first frame used T, the second the written threshold.
+            if arch == Arch::Conventional {
+                assert!(
+                    got[1].corners.len() > got[0].corners.len(),
+                    "{}",
+                    design.label()
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn control_packets_resize_bad_ones_and_other_packets_are_skipped_and_disabled_frames_dropped() {
+    let a = random_image(23, 17, 8, 1);
+    let b = random_image(31, 12, 9, 1);
+    for arch in Arch::ALL {
+        let design = Design::with_size(arch, 40, 20)
+            .unwrap()
+            .with_interface(Interface::Avalon);
+        let beats = |img| stream::frame_beats(Interface::Avalon, img);
+        let mut items = stream::control_packet(23, 17);
+        items.extend(beats(&a));
+        // A user packet (type 3) and control packets out of range or cut
+        // short change nothing.
+        items.extend([
+            Item::Beat(3, true, false),
+            Item::Beat(1, false, false),
+            Item::Beat(2, false, true),
+        ]);
+        items.extend(stream::control_packet(41, 12));
+        items.extend(stream::control_packet(31, 6));
+        items.extend(stream::control_packet(31, 12)[..5].iter().copied());
+        items.extend(beats(&a));
+        // A valid one resizes.
+        items.extend(stream::control_packet(31, 12));
+        items.extend(beats(&b));
+        // Disabled: the frame is consumed and dropped; enabled again.
+        items.push(Item::Write(reg::CONTROL, 0));
+        items.extend(beats(&b));
+        items.push(Item::Write(reg::CONTROL, 1));
+        items.extend(beats(&b));
+        items.extend((0..300).map(|_| Item::Idle));
+        items.extend([reg::ERR_CONTROL, reg::WIDTH, reg::HEIGHT, reg::FRAMES].map(Item::Read));
+        let frames = [
+            (&a, set(T, 205)),
+            (&a, set(T, 205)),
+            (&b, set(T, 205)),
+            (&b, set(T, 205)),
+        ];
+        let run = both(&design, &items, 0.0, frames.len());
+        let got = run.frames(design.mode().is_some(), &sizes(&frames));
+        assert_eq!(got, model(&design, &frames), "{}", design.label());
+        assert_eq!(run.reads, vec![3, 31, 12, 4], "{}", design.label());
     }
 }

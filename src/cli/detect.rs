@@ -3,7 +3,7 @@
 
 use super::DesignArgs;
 use anyhow::Result;
-use harris_hdl::design::{Arch, Design, Pruning};
+use harris_hdl::design::{Arch, Design, Interface, Pruning};
 use harris_hdl::engine::{self, Engine};
 use harris_hdl::export::testbench::MAX_GAPS;
 use harris_hdl::io;
@@ -28,6 +28,11 @@ pub struct DetectArgs {
     /// one in the paper's mode or in the exact mode.
     #[arg(long, value_enum, default_value_t = Arch::Conventional)]
     pub arch: Arch,
+    /// The ports the hardware engines drive: the core's own, or the
+    /// Avalon or AXI wrapped top (video in, records out, registers); the
+    /// corners are the same.
+    #[arg(long, value_enum, default_value_t = Interface::Raw)]
+    pub interface: Interface,
     /// Proposed architectures: start from reset with the first image
     /// instead of after one unreported copy of it (steady state, as with
     /// video: each frame prunes with the previous frame's maximum).
@@ -114,7 +119,10 @@ pub fn run(args: &DetectArgs) -> Result<()> {
         let h = images.iter().map(|i| i.height).max().unwrap_or(0);
         (w, h)
     });
-    let design = args.design.design(args.arch, w, h)?;
+    let design = args
+        .design
+        .design(args.arch, w, h)?
+        .with_interface(args.interface);
     for (img, path) in images.iter().zip(&args.images) {
         design
             .check_fits(img.width, img.height)

@@ -2,7 +2,7 @@
 
 use super::DesignArgs;
 use anyhow::Result;
-use harris_hdl::design::Arch;
+use harris_hdl::design::{Arch, Interface};
 use harris_hdl::{export, io};
 use std::path::PathBuf;
 
@@ -12,6 +12,10 @@ pub struct ExportArgs {
     /// Architecture.
     #[arg(long, value_enum, default_value_t = Arch::Conventional)]
     pub arch: Arch,
+    /// The top level's ports: the core's own, or the Avalon wrapped top
+    /// (with a Platform Designer component, `<top>_hw.tcl`) or the AXI one.
+    #[arg(long, value_enum, default_value_t = Interface::Raw)]
+    pub interface: Interface,
     /// The largest frame the core takes, WIDTHxHEIGHT (each side 7 ..= 4096;
     /// the depth of the row buffers).
     #[arg(long, value_name = "WxH", default_value = "1920x1080", value_parser = super::parse_size)]
@@ -61,7 +65,10 @@ pub struct ExportArgs {
 /// Writes the export and says where.
 pub fn run(args: &ExportArgs) -> Result<()> {
     let (mw, mh) = args.max_size;
-    let design = args.design.design(args.arch, mw, mh)?;
+    let design = args
+        .design
+        .design(args.arch, mw, mh)?
+        .with_interface(args.interface);
     let sizes = if args.tb_sizes.is_empty() {
         [(160, 120), (97, 71), (7, 7)]
             .map(|(w, h)| (w.min(mw), h.min(mh)))

@@ -5,11 +5,12 @@
 //! for the paper's Cyclone V 5CGXFC7C7F23C8, and a self-checking testbench
 //! with its stimulus and the model's expected events ([`testbench`]).
 
+pub mod platform;
 pub mod quartus;
 pub mod testbench;
 pub mod verilog;
 
-use crate::design::Design;
+use crate::design::{Design, Interface};
 use crate::model::Image;
 use anyhow::{Result, bail};
 use quartus::{PinMap, qpf, qsf, sdc};
@@ -57,10 +58,14 @@ pub struct ExportOptions {
     pub inputs: Vec<PathBuf>,
 }
 
-/// The names of the files [`export`] writes for top level `top`.
-pub fn file_names(top: &str) -> Vec<String> {
-    let (stim, exp) = data_files(top);
-    vec![
+/// The names of the files [`export`] writes for `design`.
+pub fn file_names(design: &Design) -> Vec<String> {
+    let top = design.module_name();
+    let (stim, exp) = match design.interface() {
+        Interface::Raw => data_files(top),
+        _ => testbench::video_files(top),
+    };
+    let mut names = vec![
         format!("{top}.v"),
         format!("{top}.sdc"),
         format!("{top}.qsf"),
@@ -68,7 +73,11 @@ pub fn file_names(top: &str) -> Vec<String> {
         format!("tb_{top}.v"),
         stim,
         exp,
-    ]
+    ];
+    if design.interface() == Interface::Avalon {
+        names.push(format!("{top}_hw.tcl"));
+    }
+    names
 }
 
 /// Checks the options and every output path, then writes the files;
@@ -98,16 +107,58 @@ pub fn export(o: &ExportOptions) -> Result<Vec<PathBuf>> {
     std::fs::create_dir_all(&o.out)
         .map_err(|e| anyhow::anyhow!("cannot create {}: {e}", o.out.display()))?;
     let mut outputs = crate::io::Outputs::new(o.inputs.iter().map(PathBuf::as_path));
-    let names = file_names(top);
+    let names = file_names(&o.design);
     for name in &names {
         let path = o.out.join(name);
         outputs.check("--out", &path, o.force || made_by_export(&path))?;
     }
     let frames: Vec<&Image> = o.frames.iter().collect();
-    let inputs = stream_inputs(&o.design, &frames, o.threshold, o.gaps, 1);
-    let events = model_events(&o.design, &frames, o.threshold);
     let what = o.design.label();
-    let texts = [
+    let stall_ppm = (o.backpressure * 1e6).round() as u32;
+    let drain = crate::sim::Traffic {
+        backpressure: o.backpressure,
+        ..Default::default()
+    }
+    .idle_limit(&o.design)
+        + 4;
+    let (tb, stim, expected) = if o.design.interface() == Interface::Raw {
+        let inputs = stream_inputs(&o.design, &frames, o.threshold, o.gaps, 1);
+        let events = model_events(&o.design, &frames, o.threshold);
+        (
+            testbench::testbench(
+                &o.design,
+                &ports,
+                inputs.len(),
+                events.len(),
+                o.threshold,
+                stall_ppm,
+                drain,
+            ),
+            stimulus_hex(&inputs),
+            expected_hex(&events),
+        )
+    } else {
+        let settings = o.design.settings(&frames, o.threshold);
+        let mut rng = crate::sim::Rng::new(1);
+        let items = crate::stream::frames_items(&o.design, &settings, || {
+            o.gaps > 0.0 && rng.chance(o.gaps)
+        });
+        let (records, n_records, n_frames) = testbench::records_hex(&o.design, &settings);
+        (
+            testbench::video_testbench(
+                &o.design,
+                &ports,
+                items.len(),
+                n_records,
+                n_frames,
+                stall_ppm,
+                drain + crate::stages::video_in::LATENCY,
+            ),
+            testbench::items_hex(&items),
+            records,
+        )
+    };
+    let mut texts = vec![
         format!("// {MARK} ({what})\n`timescale 1ns/1ps\n{v}"),
         format!(
             "# {MARK} ({what})\n{}",
@@ -118,26 +169,16 @@ pub fn export(o: &ExportOptions) -> Result<Vec<PathBuf>> {
             qsf(top, &ports, &pins, o.evaluation)
         ),
         format!("# {MARK} ({what})\n{}", qpf(top)),
-        format!(
-            "// {MARK} ({what})\n{}",
-            testbench::testbench(
-                &o.design,
-                &ports,
-                inputs.len(),
-                events.len(),
-                o.threshold,
-                (o.backpressure * 1e6).round() as u32,
-                crate::sim::Traffic {
-                    backpressure: o.backpressure,
-                    ..Default::default()
-                }
-                .idle_limit(&o.design)
-                    + 4,
-            )
-        ),
-        format!("// {MARK} ({what})\n{}", stimulus_hex(&inputs)),
-        format!("// {MARK} ({what})\n{}", expected_hex(&events)),
+        format!("// {MARK} ({what})\n{tb}"),
+        format!("// {MARK} ({what})\n{stim}"),
+        format!("// {MARK} ({what})\n{expected}"),
     ];
+    if o.design.interface() == Interface::Avalon {
+        texts.push(format!(
+            "# {MARK} ({what})\n{}",
+            platform::hw_tcl(&o.design, &ports)
+        ));
+    }
     let mut written = Vec::new();
     for (name, text) in names.iter().zip(texts) {
         let path = o.out.join(name);
@@ -150,7 +191,9 @@ pub fn export(o: &ExportOptions) -> Result<Vec<PathBuf>> {
 /// Where `export` writes by default.
 pub fn default_out(design: &Design) -> PathBuf {
     let (w, h) = design.max_size();
-    Path::new("synth")
-        .join("out")
-        .join(format!("{}-{w}x{h}", design.arch().name()))
+    let name = match design.interface() {
+        Interface::Raw => format!("{}-{w}x{h}", design.arch().name()),
+        i => format!("{}-{}-{w}x{h}", design.arch().name(), i.name()),
+    };
+    Path::new("synth").join("out").join(name)
 }

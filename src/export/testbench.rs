@@ -228,3 +228,188 @@ endmodule
         conn = conn.join(",\n"),
     )
 }
+
+/// Items of a wrapped top's testbench, 48-bit hex words: kind in bits
+/// 47..44 (0 idle, 1 beat, 2 register write, 3 register read); a beat has
+/// `first` in bit 9, `last` in bit 8 and the data in 7..0; a write has the
+/// word in 39..36 and the value in 31..0; a read the word in 39..36.
+pub fn items_hex(items: &[crate::stream::Item]) -> String {
+    use crate::stream::Item;
+    let mut s = String::with_capacity(items.len() * 13);
+    for i in items {
+        let word: u64 = match *i {
+            Item::Idle => 0,
+            Item::Beat(d, f, l) => 1 << 44 | u64::from(f) << 9 | u64::from(l) << 8 | u64::from(d),
+            Item::Write(w, v) => 2 << 44 | u64::from(w) << 36 | u64::from(v),
+            Item::Read(w) => 3 << 44 | u64::from(w) << 36,
+        };
+        let _ = writeln!(s, "{word:012x}");
+    }
+    s
+}
+
+/// The model's records for `frames` through a wrapped `design`, as the
+/// 96-bit words of [`crate::top::video`], in hex.
+pub fn records_hex(
+    design: &Design,
+    frames: &[(&Image, crate::design::FrameSettings)],
+) -> (String, usize, usize) {
+    let mut s = String::new();
+    let mut n = 0;
+    let out = fast::stream_with(frames, design.mode());
+    for f in &out {
+        for c in &f.corners {
+            let w = (c.x as u128) << 48 | (c.y as u128) << 32 | c.score as u128;
+            let _ = writeln!(s, "{w:024x}");
+        }
+        let p = f.pruning.unwrap_or_default();
+        let w = crate::top::video::RECORD_EOF
+            | (p.pruned as u128) << 64
+            | (p.frame_max as u128) << 32
+            | p.prune_threshold as u128;
+        let _ = writeln!(s, "{w:024x}");
+        n += f.corners.len() + 1;
+    }
+    (s, n, out.len())
+}
+
+/// The self-checking testbench of a wrapped top: it plays the items as
+/// [`crate::stream`] does (a beat as the protocol allows, register writes
+/// to completion), stalls the record sink in `stall_ppm` of a million
+/// clocks and compares every record taken with the expected words.
+pub fn video_testbench(
+    design: &Design,
+    ports: &[Port],
+    n_items: usize,
+    n_expected: usize,
+    n_frames: usize,
+    stall_ppm: u32,
+    drain: usize,
+) -> String {
+    let top = design.module_name();
+    let avalon = design.interface() == crate::design::Interface::Avalon;
+    let mut decl = String::new();
+    let mut conn = Vec::new();
+    for p in ports {
+        let range = if p.width > 1 {
+            format!("[{}:0] ", p.width - 1)
+        } else {
+            String::new()
+        };
+        let kind = if p.input { "reg " } else { "wire" };
+        let _ = writeln!(decl, "    {kind} {range}{};", p.name);
+        conn.push(format!("        .{0}({0})", p.name));
+    }
+    let (items_file, exp_file) = video_files(top);
+    // The interface's names for the same roles.
+    let (idle, beat, write, rec) = if avalon {
+        (
+            "din_valid = 0; din_startofpacket = 0; din_endofpacket = 0; csr_write = 0; csr_read = 0;",
+            "din_data = it[7:0]; din_startofpacket = it[9]; din_endofpacket = it[8];\n                while (din_ready !== 1'b1) step;\n                din_valid = 1; step; idle;",
+            "csr_address = it[39:36]; csr_writedata = it[31:0]; csr_write = 1; step; idle;",
+            ("dout_valid", "dout_data", "dout_ready"),
+        )
+    } else {
+        (
+            "s_axis_tvalid = 0; s_axis_tuser = 0; s_axis_tlast = 0; s_axi_awvalid = 0; s_axi_wvalid = 0; s_axi_bready = 0; s_axi_arvalid = 0; s_axi_rready = 0;",
+            "s_axis_tdata = it[7:0]; s_axis_tuser = it[9]; s_axis_tlast = it[8]; s_axis_tvalid = 1;\n                taken = 0;\n                while (!taken) begin taken = (s_axis_tready === 1'b1); step; end\n                idle;",
+            "s_axi_awaddr = {it[39:36], 2'b00}; s_axi_wdata = it[31:0]; s_axi_wstrb = 4'hf;\n                aw = 0; wd = 0;\n                while (!(aw && wd)) begin\n                    s_axi_awvalid = !aw; s_axi_wvalid = !wd;\n                    a = (s_axi_awready === 1'b1); d = (s_axi_wready === 1'b1);\n                    step; aw = aw || a; wd = wd || d;\n                end\n                idle; s_axi_bready = 1;\n                taken = 0;\n                while (!taken) begin taken = (s_axi_bvalid === 1'b1); step; end\n                idle;",
+            ("m_axis_tvalid", "m_axis_tdata", "m_axis_tready"),
+        )
+    };
+    let (rec_valid, rec_data, rec_ready) = rec;
+    format!(
+        r#"// Self-checking testbench for {top}, written by `harris-hdl export`.
+// Plays {items_file} (see harris_hdl::export::testbench::items_hex: beats as
+// the protocol allows, register writes to completion), stalls the record
+// sink in STALL_PPM of a million clocks, and compares every record it takes
+// with {exp_file} (the model's 96-bit records), in order.
+// Icarus: iverilog -o tb.vvp tb_{top}.v {top}.v && vvp tb.vvp
+`timescale 1ns/1ps
+module tb_{top};
+    localparam N_ITEMS = {n_items};
+    localparam N_EXPECTED = {n_expected};
+    localparam N_FRAMES = {n_frames};
+    localparam DRAIN = {drain};
+    localparam STALL_PPM = {stall_ppm};
+{decl}
+    reg [47:0] items [0:N_ITEMS-1];
+    reg [47:0] it;
+    reg [95:0] expected [0:N_EXPECTED-1];
+    integer i, e, errors, frames, seed, clocks, idles;
+    reg taken, aw, wd, a, d;
+
+    {top} dut (
+{conn}
+    );
+
+    always #5 clock = ~clock;
+
+    // One clock: the sink's draw, the record it takes (checked), the edge.
+    task step;
+        begin
+            {rec_ready} = !(STALL_PPM > 0 && ({{$random(seed)}} % 1000000) < STALL_PPM);
+            if ({rec_ready} && {rec_valid} === 1'b1) begin
+                if (e >= N_EXPECTED || {rec_data} !== expected[e]) begin
+                    errors = errors + 1;
+                    $display("FAIL: record %0d is %h, expected %h", e, {rec_data}, (e < N_EXPECTED) ? expected[e] : 96'd0);
+                end
+                if ({rec_data}[95]) frames = frames + 1;
+                e = e + 1;
+            end
+            @(posedge clock); #1;
+            clocks = clocks + 1;
+        end
+    endtask
+
+    task idle;
+        begin
+            {idle}
+        end
+    endtask
+
+    initial begin
+        $readmemh("{items_file}", items);
+        $readmemh("{exp_file}", expected);
+        e = 0; errors = 0; frames = 0; seed = 1; clocks = 0;
+        clock = 0;
+        idle;
+        reset = 1;
+        step; step;
+        reset = 0;
+        step;
+        for (i = 0; i < N_ITEMS; i = i + 1) begin
+            it = items[i];
+            case (it[47:44])
+            4'd1: begin
+                {beat}
+            end
+            4'd2: begin
+                {write}
+            end
+            default: step;
+            endcase
+        end
+        idles = 0;
+        while (frames < N_FRAMES && idles < DRAIN) begin
+            step;
+            idles = idles + 1;
+        end
+        if (e != N_EXPECTED) begin
+            errors = errors + 1;
+            $display("FAIL: %0d records of %0d came out", e, N_EXPECTED);
+        end
+        if (errors == 0) $display("PASS: %0d records in %0d frames over %0d clocks", e, frames, clocks);
+        else $display("FAIL: %0d errors", errors);
+        $finish;
+    end
+endmodule
+"#,
+        conn = conn.join(",\n"),
+    )
+}
+
+/// The data files of a wrapped top's testbench: items and expected records.
+pub fn video_files(top: &str) -> (String, String) {
+    (format!("items_{top}.hex"), format!("expected_{top}.hex"))
+}
