@@ -5,7 +5,7 @@
 
 mod common;
 
-use harris_hdl::design::{Arch, Design};
+use harris_hdl::design::{Arch, Design, Interface};
 use harris_hdl::export::testbench::{Expected, model_events, stream_inputs};
 use harris_hdl::export::verilog::{ports, verilog};
 use harris_hdl::model::Image;
@@ -43,12 +43,14 @@ fn run_ok(cmd: &mut Command) -> String {
     text
 }
 
-/// Exports `arch` for the noise fixture into `dir`.
-fn export_noise(arch: Arch, dir: &Path, gaps: &str) {
+/// Exports `arch` behind `interface` for the noise fixture into `dir`.
+fn export_noise(arch: Arch, interface: Interface, dir: &Path, gaps: &str) {
     let out = harris(&[
         "export",
         "--arch",
         arch.name(),
+        "--interface",
+        interface.name(),
         "--max-size",
         "37x23",
         "--image",
@@ -67,15 +69,30 @@ fn export_noise(arch: Arch, dir: &Path, gaps: &str) {
     );
 }
 
+/// Every top: each architecture behind each interface.
+fn every_top() -> Vec<Design> {
+    let mut v = Vec::new();
+    for interface in Interface::ALL {
+        for arch in Arch::ALL {
+            v.push(
+                Design::with_size(arch, 37, 23)
+                    .unwrap()
+                    .with_interface(interface),
+            );
+        }
+    }
+    v
+}
+
 #[test]
 fn icarus_runs_every_exported_testbench_to_pass() {
-    // All three tops share one folder: each keeps its own data files.
+    // All nine tops share one folder: each keeps its own data files.
     let dir = tempfile::tempdir().unwrap();
-    for arch in Arch::ALL {
-        export_noise(arch, dir.path(), "0.3");
+    for d in every_top() {
+        export_noise(d.arch(), d.interface(), dir.path(), "0.3");
     }
-    for arch in Arch::ALL {
-        let top = arch.module_name();
+    for d in every_top() {
+        let (arch, top) = (d.label(), d.module_name());
         let log = run_ok(
             tool("iverilog")
                 .current_dir(dir.path())
@@ -83,19 +100,26 @@ fn icarus_runs_every_exported_testbench_to_pass() {
                 .arg(format!("tb_{top}.v"))
                 .arg(format!("{top}.v")),
         );
-        assert!(!log.contains("warning"), "{arch:?}: iverilog -Wall: {log}");
+        assert!(!log.contains("warning"), "{arch}: iverilog -Wall: {log}");
         let out = run_ok(tool("vvp").current_dir(dir.path()).args(["-n", "tb.vvp"]));
-        assert!(out.contains("PASS: "), "{arch:?}: {out}");
+        assert!(out.contains("PASS: "), "{arch}: {out}");
     }
-    for arch in Arch::ALL {
+    for d in every_top() {
         // The testbench can fail: one wrong expected score is caught.
-        let top = arch.module_name();
+        let (arch, top) = (d.label(), d.module_name());
         let expected = dir.path().join(format!("expected_{top}.hex"));
         let text = std::fs::read_to_string(&expected).unwrap();
         let mut lines: Vec<String> = text.lines().map(String::from).collect();
+        // A corner: kind 1 (raw) or bit 95 clear (wrapped).
         let corner = lines
             .iter_mut()
-            .find(|l| l.starts_with("01"))
+            .find(|l| {
+                l.starts_with(if d.interface() == Interface::Raw {
+                    "01"
+                } else {
+                    "0"
+                })
+            })
             .expect("a corner event");
         let flipped = if corner.ends_with('0') { '1' } else { '0' };
         corner.pop();
@@ -111,7 +135,7 @@ fn icarus_runs_every_exported_testbench_to_pass() {
         let out = run_ok(tool("vvp").current_dir(dir.path()).args(["-n", "tb.vvp"]));
         assert!(
             out.contains("FAIL") && !out.contains("PASS"),
-            "{arch:?}: {out}"
+            "{arch}: {out}"
         );
     }
 }
@@ -119,18 +143,18 @@ fn icarus_runs_every_exported_testbench_to_pass() {
 #[test]
 fn verilator_lints_every_top_with_only_the_stated_waivers() {
     let waivers = Path::new(env!("CARGO_MANIFEST_DIR")).join("synth/verilator.vlt");
-    for arch in Arch::ALL {
+    for d in every_top() {
+        let (arch, top) = (d.label(), d.module_name());
         let dir = tempfile::tempdir().unwrap();
-        let top = arch.module_name();
         let v = dir.path().join(format!("{top}.v"));
-        std::fs::write(&v, verilog(&Design::with_size(arch, 64, 48).unwrap())).unwrap();
+        std::fs::write(&v, verilog(&d)).unwrap();
         let log = run_ok(
             tool("verilator")
                 .args(["--lint-only", "-Wall", "--top-module", top])
                 .arg(&waivers)
                 .arg(&v),
         );
-        assert!(!log.contains("%Warning"), "{arch:?}:\n{log}");
+        assert!(!log.contains("%Warning"), "{arch}:\n{log}");
     }
 }
 
@@ -326,4 +350,33 @@ fn bad_export_options_get_one_line() {
     // An earlier export is replaced.
     assert!(export37(&["--out", &d("again")]).status.success());
     assert!(export37(&["--out", &d("again")]).status.success());
+}
+
+#[test]
+fn the_platform_designer_component_evaluates_in_tclsh_and_names_every_port() {
+    let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/tcl/check_hw.tcl");
+    for arch in Arch::ALL {
+        let dir = tempfile::tempdir().unwrap();
+        export_noise(arch, Interface::Avalon, dir.path(), "0");
+        let d = Design::with_size(arch, 37, 23)
+            .unwrap()
+            .with_interface(Interface::Avalon);
+        let top = d.module_name();
+        let v = std::fs::read_to_string(dir.path().join(format!("{top}.v"))).unwrap();
+        let ports: Vec<String> = ports(&v, top)
+            .iter()
+            .map(|p| {
+                let dir = if p.input { "Input" } else { "Output" };
+                format!("{}:{dir}:{}", p.name, p.width)
+            })
+            .collect();
+        assert_eq!(ports.len(), 18, "{ports:?}");
+        let mut cmd = tool("tclsh");
+        cmd.arg(&script)
+            .arg(dir.path().join(format!("{top}_hw.tcl")))
+            .arg(top)
+            .args(&ports);
+        let log = run_ok(&mut cmd);
+        assert!(log.contains("OK: 18 ports in 6 interfaces"), "{log}");
+    }
 }
