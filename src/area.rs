@@ -18,6 +18,9 @@ use std::process::Command;
 #[derive(Clone, Debug, Default, PartialEq, Eq, Serialize)]
 pub struct Area {
     pub arch: &'static str,
+    /// The ports, for a wrapped top (absent for the raw core).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub interface: Option<&'static str>,
     pub alm_estimate: u64,
     /// LUT cells of every kind (ALUT2..6 and ALUT_ARITH).
     pub luts: u64,
@@ -46,6 +49,7 @@ pub fn parse_stat(arch: &'static str, stat: &str) -> Area {
     let ffs = get("FF");
     Area {
         arch,
+        interface: None,
         alm_estimate: (get("ALUT6") + small.div_ceil(2)).max(ffs.div_ceil(4)),
         luts,
         ffs,
@@ -81,7 +85,11 @@ pub fn synthesise(design: &Design) -> Result<Area> {
     if !out.status.success() || stat.is_empty() {
         bail!("yosys failed on {top}: {}", yosys_error(&out.stderr));
     }
-    Ok(parse_stat(design.arch().name(), &stat))
+    let interface = design.interface();
+    Ok(Area {
+        interface: (interface != crate::design::Interface::Raw).then(|| interface.name()),
+        ..parse_stat(design.arch().name(), &stat)
+    })
 }
 
 /// The first line of yosys's error output that names an error.

@@ -14,6 +14,9 @@ pub struct BenchResult {
     pub engine: &'static str,
     /// The architecture's name.
     pub arch: &'static str,
+    /// The ports, for a wrapped top (absent for the raw core).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub interface: Option<&'static str>,
     /// Frame width.
     pub width: usize,
     /// Frame height.
@@ -62,6 +65,8 @@ pub fn bench(
     Ok(BenchResult {
         engine: engine.name(),
         arch: design.arch().name(),
+        interface: (design.interface() != crate::design::Interface::Raw)
+            .then(|| design.interface().name()),
         width: w,
         height: h,
         frames,

@@ -80,7 +80,7 @@ impl<T: StreamTop> Driver<T> {
     }
 }
 
-/// What came out of the top level in one clock.
+/// A record the sink took, with the clock edge after which it appeared.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Event {
     Corner {
@@ -128,7 +128,8 @@ pub fn run_with_sink<T: StreamTop>(
     let mut step = |driver: &mut Driver<T>, inp: &StreamIn, done: &mut usize| {
         sizes.offer(inp);
         let taken = !inp.sink_stall;
-        let cycle = driver.cycle + 1;
+        // The edge after which the record appeared.
+        let cycle = driver.cycle;
         if taken && shown.corner_valid {
             events.push(Event::Corner {
                 cycle,

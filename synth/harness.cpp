@@ -86,30 +86,8 @@ int main(int argc, char** argv) {
     const auto start = std::chrono::steady_clock::now();
     size_t consumed = 0, idle = 0, i = 0;
     bool ready = true;
-    // One clock beyond the drain: a record is taken in the clock after it
-    // appears.
-    for (; idle <= drain; ++i) {
-        unsigned long long w = consumed < stim.size() ? stim[consumed] : 0;
-        if (consumed < stim.size()) {
-            if (((w >> 8) & 1) && !ready) {
-                w &= ~0x7ffULL;  // the pixel waits: an idle clock
-            } else {
-                ++consumed;
-            }
-        } else {
-            ++idle;
-        }
-        top.clock = 0;
-        top.event_ready = !stall();
-        top.prune_num = (w >> 37) & 0xfff;
-        top.width = (w >> 24) & 0x1fff;
-        top.height = (w >> 11) & 0x1fff;
-        top.reset = (w >> 10) & 1;
-        top.sof = (w >> 9) & 1;
-        top.pixel_valid = (w >> 8) & 1;
-        top.pixel = w & 0xff;
-        top.eval();
-        // The record shown is taken at this clock's edge if the sink is ready.
+    // The record shown is taken at a clock's edge if the sink is ready.
+    auto take = [&]() {
         if (top.event_ready && top.event_valid && !top.event_eof) {
             std::printf("C %u %u %u\n", (unsigned)top.event_x, (unsigned)top.event_y, (unsigned)top.event_score);
         }
@@ -131,6 +109,29 @@ int main(int argc, char** argv) {
             std::printf("F %zu %u %u %u\n", consumed, (unsigned)top.event_pruned, (unsigned)top.event_frame_max,
                         (unsigned)top.event_prune_threshold);
         }
+    };
+    for (; idle < drain; ++i) {
+        unsigned long long w = consumed < stim.size() ? stim[consumed] : 0;
+        if (consumed < stim.size()) {
+            if (((w >> 8) & 1) && !ready) {
+                w &= ~0x7ffULL;  // the pixel waits: an idle clock
+            } else {
+                ++consumed;
+            }
+        } else {
+            ++idle;
+        }
+        top.clock = 0;
+        top.event_ready = !stall();
+        top.prune_num = (w >> 37) & 0xfff;
+        top.width = (w >> 24) & 0x1fff;
+        top.height = (w >> 11) & 0x1fff;
+        top.reset = (w >> 10) & 1;
+        top.sof = (w >> 9) & 1;
+        top.pixel_valid = (w >> 8) & 1;
+        top.pixel = w & 0xff;
+        top.eval();
+        take();
 #ifdef TRACE
         if (tracing) vcd.dump(now);
         now += half;
@@ -143,6 +144,10 @@ int main(int argc, char** argv) {
 #endif
         ready = top.pixel_ready;
     }
+    // A record shown after the last edge goes to a ready sink, without a
+    // clock of its own (so the clocks are the stimulus and the drain).
+    top.event_ready = 1;
+    take();
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::printf("clocks %zu\n", i);
     std::printf("seconds %.6f\n", seconds);

@@ -169,11 +169,7 @@ fn verilator_matches_the_model_with_gaps_and_two_frames() {
             let frames: Vec<&Image> = vec![img, img];
             let inputs = stream_inputs(&design, &frames, 1_000_000, 0.25, 7);
             let got = harris_hdl::verilator::run(&binary, &design, &inputs, 1_000_000).unwrap();
-            // The drain and one clock to take the last record.
-            assert_eq!(
-                got.clocks as usize,
-                inputs.len() + design.drain_clocks() + 1
-            );
+            assert_eq!(got.clocks as usize, inputs.len() + design.drain_clocks());
             let mut events = Vec::new();
             for f in got.frames {
                 events.extend(f.corners.into_iter().map(Expected::Corner));

@@ -292,3 +292,75 @@ fn control_packets_resize_bad_ones_and_other_packets_are_skipped_and_disabled_fr
         assert_eq!(run.reads, vec![3, 31, 12, 4], "{}", design.label());
     }
 }
+
+#[test]
+fn frames_of_three_sizes_through_a_larger_core_on_every_engine_and_interface() {
+    // 97 x 71, 320 x 240 and 7 x 7 back to back through a core built for
+    // 640 x 480, with random gaps and a stalling sink, as `detect` runs them.
+    use harris_hdl::engine::{self, Engine};
+    use harris_hdl::sim::Traffic;
+    let camera = harris_hdl::bench::camera().unwrap();
+    let mid = harris_hdl::io::resize(&camera, 320, 240).unwrap();
+    let small = Image::from_fn(97, 71, |x, y| mid.at(x * 3, y * 3));
+    let tiny = Image::from_fn(7, 7, |x, y| mid.at(x + 150, y + 100));
+    let frames = [&small, &mid, &tiny, &small];
+    let traffic = Traffic {
+        gaps: 0.2,
+        backpressure: 0.3,
+        seed: 11,
+    };
+    for arch in Arch::ALL {
+        let raw = Design::with_size(arch, 640, 480).unwrap();
+        let want = engine::run(Engine::Model, &raw, &frames, 200_000, &mut |_| {}).unwrap();
+        assert!(want.frames[1].corners.len() > 20);
+        for interface in WRAPPED {
+            let design = raw.with_interface(interface);
+            for e in [Engine::Rtl, Engine::Verilator] {
+                let got =
+                    engine::run_with_traffic(e, &design, &frames, 200_000, traffic, &mut |_| {})
+                        .unwrap();
+                assert_eq!(got.frames, want.frames, "{} {e:?}", design.label());
+            }
+        }
+    }
+}
+
+#[test]
+fn detect_gives_the_same_json_on_every_engine_and_interface() {
+    let img = common::fixtures_dir().join("camera-160x120.png");
+    let img = img.to_str().unwrap();
+    let run = |args: &[&str]| {
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_harris-hdl"))
+            .args([
+                "detect", img, img, "--arch", "proposed", "--json", "--gaps", "0.1",
+            ])
+            .args(args)
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        String::from_utf8(out.stdout)
+            .unwrap()
+            .replace("\"engine\":\"rtl\"", "")
+            .replace("\"engine\":\"verilator\"", "")
+            .replace("\"engine\":\"model\"", "")
+    };
+    let want = run(&["--engine", "model"]);
+    assert_eq!(want.lines().count(), 2);
+    for interface in ["avalon", "axis"] {
+        for engine in ["rtl", "verilator"] {
+            let got = run(&[
+                "--engine",
+                engine,
+                "--interface",
+                interface,
+                "--backpressure",
+                "0.4",
+            ]);
+            assert_eq!(got, want, "{interface} {engine}");
+        }
+    }
+}

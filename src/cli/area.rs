@@ -2,7 +2,7 @@
 
 use super::DesignArgs;
 use anyhow::Result;
-use harris_hdl::design::Arch;
+use harris_hdl::design::{Arch, Interface};
 
 /// Options of `area`.
 #[derive(clap::Args)]
@@ -13,6 +13,9 @@ pub struct AreaArgs {
     /// All three architectures.
     #[arg(long)]
     pub all: bool,
+    /// The ports: the core's own, or the Avalon or AXI wrapped top.
+    #[arg(long, value_enum, default_value_t = Interface::Raw)]
+    pub interface: Interface,
     /// The largest frame the core takes, WIDTHxHEIGHT (the depth of the
     /// row buffers; 640x480 is the paper's).
     #[arg(long, value_name = "WxH", default_value = "640x480", value_parser = super::parse_size)]
@@ -26,11 +29,16 @@ pub struct AreaArgs {
 
 /// Synthesises and prints the area table.
 pub fn run(args: &AreaArgs) -> Result<()> {
-    let designs = args.design.designs(
-        &super::archs(args.arch, args.all),
-        args.max_size.0,
-        args.max_size.1,
-    )?;
+    let designs = args
+        .design
+        .designs(
+            &super::archs(args.arch, args.all),
+            args.max_size.0,
+            args.max_size.1,
+        )?
+        .into_iter()
+        .map(|d| d.with_interface(args.interface))
+        .collect::<Vec<_>>();
     let bar = super::bar(designs.len() as u64, "yosys {bar:20} {pos}/{len} {msg}");
     let mut results = Vec::new();
     for d in &designs {
@@ -44,8 +52,10 @@ pub fn run(args: &AreaArgs) -> Result<()> {
         return Ok(());
     }
     println!(
-        "yosys synth_intel_alm -family cyclonev, frames up to {} x {}:",
-        args.max_size.0, args.max_size.1
+        "yosys synth_intel_alm -family cyclonev, frames up to {} x {}, {} interface:",
+        args.max_size.0,
+        args.max_size.1,
+        args.interface.name()
     );
     println!("| architecture | ALMs (estimate) | LUT cells | FFs | M10K | DSP blocks |");
     println!("|---|---|---|---|---|---|");

@@ -2,7 +2,7 @@
 
 use super::DesignArgs;
 use anyhow::Result;
-use harris_hdl::design::Arch;
+use harris_hdl::design::{Arch, Interface};
 use harris_hdl::engine::Engine;
 use harris_hdl::io;
 use indicatif::ProgressBar;
@@ -20,6 +20,9 @@ pub struct BenchArgs {
     /// All three architectures.
     #[arg(long)]
     pub all: bool,
+    /// The ports the hardware engines drive (raw, avalon or axis).
+    #[arg(long, value_enum, default_value_t = Interface::Raw)]
+    pub interface: Interface,
     /// Frame size, WIDTHxHEIGHT.
     #[arg(long, default_value = "640x480", value_parser = super::parse_size)]
     pub size: (usize, usize),
@@ -66,6 +69,8 @@ pub fn run(args: &BenchArgs) -> Result<()> {
     for design in args
         .design
         .designs(&super::archs(args.arch, args.all), w, h)?
+        .into_iter()
+        .map(|d| d.with_interface(args.interface))
     {
         let clocks = (w * h * frames) as u64;
         let bar = if args.engine == Engine::Rtl {
@@ -89,9 +94,10 @@ pub fn run(args: &BenchArgs) -> Result<()> {
                 .clocks_per_s
                 .map_or(String::new(), |c| format!(", {:.0} clocks/s", c));
             println!(
-                "{} {} {}x{}: {} frames in {:.3} s: {:.1} frames/s, {:.1} Mpixel/s{}",
+                "{} {}{} {}x{}: {} frames in {:.3} s: {:.1} frames/s, {:.1} Mpixel/s{}",
                 r.engine,
                 r.arch,
+                r.interface.map_or(String::new(), |i| format!(" {i}")),
                 r.width,
                 r.height,
                 r.frames,

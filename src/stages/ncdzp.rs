@@ -49,7 +49,7 @@ pub type Q = Bits<Q_BITS>;
 
 /// The sub-blocks that are not plain data path (see [`Part`]).
 #[rustfmt::skip]
-pub const PARTS: Parts = &[("s1_xy", Part::Control), ("s2_xy", Part::Control), ("mul_q", Part::Multiplier), ("mul_t", Part::Multiplier)];
+pub const PARTS: Parts = &[("s1_xy", Part::Control), ("s2_xy", Part::Control), ("mul_q", Part::Multiplier), ("mul_t", Part::Multiplier), ("frame_num", Part::Control)];
 
 /// Non-corner detection and zero propagation (see the module doc).
 #[derive(LogicBlock)]

@@ -41,6 +41,7 @@ pub const PARTS: Parts = &[
     ("mul_kk", Part::Multiplier),
     ("tags", Part::Control),
     ("tap0_xy", Part::Control),
+    ("frame_t", Part::Control),
 ];
 
 /// `score = R` where `R = ac - bb - kk > T`, else 0; combinational. Since
