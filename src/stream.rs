@@ -2,9 +2,9 @@
 //! host do, as a list of [`Item`]s, played clock by clock natively (here)
 //! or in Verilator (`synth/harness_video.cpp`, the same rules).
 //!
-//! - A beat is presented as the protocol allows: Avalon-ST (ready latency
-//!   1) only in a clock after one with `ready` high; AXI4-Stream with
-//!   `valid` held until a clock with `ready` high.
+//! - A beat is presented as the protocol allows: Avalon-ST, with ready
+//!   latency 1, only in a clock after one with `ready` high; AXI4-Stream
+//!   with `valid` held until a clock with `ready` high.
 //! - A register write or read runs its bus protocol to completion before
 //!   the next item: Avalon-MM one command clock (a read's data two clocks
 //!   later); AXI4-Lite address and data until both are taken, then the

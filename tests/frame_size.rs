@@ -130,7 +130,7 @@ fn threshold_and_fraction_are_taken_with_each_frame_and_held() {
         if let Some(p) = got[3].pruning {
             assert_eq!(
                 p.prune_threshold,
-                (u64::from(got[2].pruning.unwrap().frame_max) * 4095 >> 12) as u32
+                ((u64::from(got[2].pruning.unwrap().frame_max) * 4095) >> 12) as u32
             );
         }
     }

@@ -200,6 +200,8 @@ impl CsrFile {
 }
 
 impl Logic for CsrFile {
+    // hdl_gen takes no match guards.
+    #[allow(clippy::collapsible_match)]
     #[hdl_gen]
     fn update(&mut self) {
         dff_setup!(

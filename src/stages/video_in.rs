@@ -11,7 +11,7 @@
 //!     clock after one with `ready` high; every beat with `valid` is taken.
 //!   - AXI4-Stream (ready latency 0): a beat is taken in a clock with
 //!     `valid` and `ready` both high.
-//!   The taken beats enter a FIFO of [`DEPTH`] beats; `ready` is high while
+//! - The taken beats enter a FIFO of [`DEPTH`] beats; `ready` is high while
 //!   at most `DEPTH - 2` are stored, which leaves room for the two beats
 //!   that can still arrive after it falls (the one in the input register
 //!   and the one in flight), so no beat is ever lost.
@@ -37,7 +37,7 @@
 //!     inside a frame;
 //!   - `err_long`: a line does not end at the row's last pixel (no `TLAST`),
 //!     or a video packet goes on past the frame's last pixel.
-//!   After either, the rest of the frame goes to the core as zero pixels,
+//! - After a broken line or packet, the rest of the frame goes to the core as zero pixels,
 //!   so the core finishes it (its frame-end record and statistics keep
 //!   their order); beats up to the next start of frame are dropped.
 //! - Output to the core, registered: `pixel`, `pixel_valid`, `sof` (at
