@@ -8,7 +8,7 @@ use common::twos;
 use harris_hdl::model;
 use harris_hdl::sim::Rng;
 use harris_hdl::stages::arith::sign_extend;
-use harris_hdl::stages::tag::{tag, untag};
+use harris_hdl::stages::tag::{tag, tag_ends, untag};
 use harris_hdl::stages::{gradient, nms, product, response, smoothing, window};
 use rust_hdl::prelude::*;
 
@@ -232,7 +232,9 @@ fn response_matches_model_threshold_and_centre_mask() {
         uut.b.next = twos(b as i64, 17).into();
         uut.c.next = (c as u64).into();
         uut.threshold.next = (t as u64).into();
-        uut.tag_in.next = tag(true, x, y);
+        // Each slot ends its own frame, so the next one takes a new T (the
+        // stage holds T for the rest of a frame: tests/frame_size.rs).
+        uut.tag_in.next = tag_ends(true, x, y, false, true);
         sent.push((a, b, c, x, y));
         thresholds.push(t);
         tick!(uut);
