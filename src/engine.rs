@@ -131,6 +131,7 @@ pub fn run_with_traffic(
         (engine, _) => {
             // A wrapped top: the frames as a video source and host send them.
             let items = stream::frames_items(design, &settings, || p > 0.0 && rng.chance(p));
+            // The drain, the video input's latency and room for its beat FIFO.
             let drain = traffic.idle_limit(design) + crate::stages::video_in::LATENCY + 8;
             let (seed, stall, n) = (traffic.seed ^ SINK_SEED, traffic.backpressure, frames.len());
             let (out, seconds) = if engine == Engine::Rtl {
