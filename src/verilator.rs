@@ -300,11 +300,7 @@ pub fn run_items(
     let mut seconds = 0.0;
     for line in String::from_utf8_lossy(&out.stdout).lines() {
         let f: Vec<&str> = line.split_whitespace().collect();
-        let n = |i: usize| -> Result<u64> {
-            f.get(i)
-                .and_then(|s| s.parse().ok())
-                .with_context(|| format!("bad harness line {line:?}"))
-        };
+        let n = |i: usize| field::<u64>(&f, i, line);
         match f.first() {
             Some(&"C") => run.records.push(Decoded::Corner(
                 n(1)? as usize,
@@ -317,12 +313,7 @@ pub fn run_items(
             Some(&"R") => run.reads.push(n(1)? as u32),
             Some(&"clocks") => run.clocks = n(1)?,
             Some(&"irq") => run.irq_clocks = n(1)?,
-            Some(&"seconds") => {
-                seconds = f
-                    .get(1)
-                    .and_then(|s| s.parse().ok())
-                    .with_context(|| format!("bad harness line {line:?}"))?
-            }
+            Some(&"seconds") => seconds = field(&f, 1, line)?,
             _ => bail!("bad harness line {line:?}"),
         }
     }
@@ -407,6 +398,14 @@ fn run_dir() -> Result<Scratch> {
     Ok(Scratch(dir))
 }
 
+/// Word `i` of a harness output line, parsed.
+fn field<T: std::str::FromStr>(words: &[&str], i: usize, line: &str) -> Result<T> {
+    words
+        .get(i)
+        .and_then(|s| s.parse().ok())
+        .with_context(|| format!("bad harness line {line:?}"))
+}
+
 fn parse_events(text: &str, design: &Design, inputs: &[StreamIn]) -> Result<Output> {
     let stats = design.mode().is_some();
     let mut sizes = crate::sim::FrameSizes::default();
@@ -416,11 +415,7 @@ fn parse_events(text: &str, design: &Design, inputs: &[StreamIn]) -> Result<Outp
     let (mut clocks, mut seconds) = (0, 0.0);
     for line in text.lines() {
         let f: Vec<&str> = line.split_whitespace().collect();
-        let n = |i: usize| -> Result<u64> {
-            f.get(i)
-                .and_then(|s| s.parse().ok())
-                .with_context(|| format!("bad harness line {line:?}"))
-        };
+        let n = |i: usize| field::<u64>(&f, i, line);
         match f.first() {
             Some(&"C") => corners.push(Corner {
                 x: n(1)? as usize,
@@ -452,12 +447,7 @@ fn parse_events(text: &str, design: &Design, inputs: &[StreamIn]) -> Result<Outp
             }
             Some(&"clocks") => clocks = n(1)?,
             Some(&"measured") => {}
-            Some(&"seconds") => {
-                seconds = f
-                    .get(1)
-                    .and_then(|s| s.parse().ok())
-                    .with_context(|| format!("bad harness line {line:?}"))?
-            }
+            Some(&"seconds") => seconds = field(&f, 1, line)?,
             _ => bail!("bad harness line {line:?}"),
         }
     }

@@ -104,6 +104,24 @@ pub fn stream_inputs(
     inputs
 }
 
+/// A testbench's declarations of the top's ports (inputs as `reg`, outputs
+/// as `wire`) and its instance connections.
+fn port_wiring(ports: &[Port]) -> (String, Vec<String>) {
+    let mut decl = String::new();
+    let mut conn = Vec::new();
+    for p in ports {
+        let range = if p.width > 1 {
+            format!("[{}:0] ", p.width - 1)
+        } else {
+            String::new()
+        };
+        let kind = if p.input { "reg " } else { "wire" };
+        let _ = writeln!(decl, "    {kind} {range}{};", p.name);
+        conn.push(format!("        .{0}({0})", p.name));
+    }
+    (decl, conn)
+}
+
 /// The self-checking testbench: it honours `pixel_ready` (a valid pixel
 /// waits while the clock before had it low) and stalls the event sink with
 /// probability `stall_ppm / 1e6` in each clock.
@@ -118,18 +136,7 @@ pub fn testbench(
 ) -> String {
     let top = design.module_name();
     let has_stats = ports.iter().any(|p| p.name == "event_pruned");
-    let mut decl = String::new();
-    let mut conn = Vec::new();
-    for p in ports {
-        let range = if p.width > 1 {
-            format!("[{}:0] ", p.width - 1)
-        } else {
-            String::new()
-        };
-        let kind = if p.input { "reg " } else { "wire" };
-        let _ = writeln!(decl, "    {kind} {range}{};", p.name);
-        conn.push(format!("        .{0}({0})", p.name));
-    }
+    let (decl, conn) = port_wiring(ports);
     let stats_check = if has_stats {
         "            if ({event_pruned, event_frame_max, event_prune_threshold} !== want[78:0]) begin\n\
                         errors = errors + 1;\n\
@@ -288,18 +295,7 @@ pub fn video_testbench(
 ) -> String {
     let top = design.module_name();
     let avalon = design.interface() == crate::design::Interface::Avalon;
-    let mut decl = String::new();
-    let mut conn = Vec::new();
-    for p in ports {
-        let range = if p.width > 1 {
-            format!("[{}:0] ", p.width - 1)
-        } else {
-            String::new()
-        };
-        let kind = if p.input { "reg " } else { "wire" };
-        let _ = writeln!(decl, "    {kind} {range}{};", p.name);
-        conn.push(format!("        .{0}({0})", p.name));
-    }
+    let (decl, conn) = port_wiring(ports);
     let (items_file, exp_file) = video_files(top);
     // The interface's names for the same roles.
     let (idle, beat, write, rec) = if avalon {
