@@ -54,7 +54,7 @@ pub const E_DSP_PIN: f64 = 60e-15;
 /// Energy per toggle at an M10K address, data or enable pin, joules.
 pub const E_RAM_PIN: f64 = 30e-15;
 
-const M10K_MODEL: &str = include_str!("../../synth/cells/m10k_sim.v");
+const RAM_MODEL: &str = include_str!("../../synth/cells/ram_sim.v");
 const HARNESS: &str = include_str!("../../synth/harness.cpp");
 /// yosys's Cyclone V cell models that the netlist needs.
 const CELL_MODELS: [&str; 4] = ["alm_sim.v", "dff_sim.v", "dsp_sim.v", "misc_sim.v"];
@@ -133,10 +133,10 @@ pub fn build(design: &Design) -> Result<(PathBuf, PathBuf)> {
     (
         &verilog,
         HARNESS,
-        M10K_MODEL,
+        RAM_MODEL,
         tool_version("yosys")?,
         tool_version("verilator")?,
-        "gate-2",
+        "gate-3",
     )
         .hash(&mut h);
     let name = format!("{top}-{width}x{height}-gate-{:016x}", h.finish());
@@ -153,7 +153,7 @@ pub fn build(design: &Design) -> Result<(PathBuf, PathBuf)> {
             .collect();
         let script = format!(
             "read_verilog top.v; hierarchy -top {top}; setattr -mod -set keep_hierarchy 1 {}; \
-             synth_intel_alm -family cyclonev -nolutram -top {top}; \
+             synth_intel_alm -family cyclonev -top {top}; \
              rename -hide w:* i:* %d o:* %d; rename -enumerate -pattern n_%; \
              write_json net.json; write_verilog -noattr net.v",
             stages.join(" ")
@@ -169,21 +169,22 @@ pub fn build(design: &Design) -> Result<(PathBuf, PathBuf)> {
                 crate::area::yosys_error(&out.stderr)
             );
         }
-        std::fs::write(dir.join("m10k_sim.v"), M10K_MODEL)?;
+        gate_clocks(dir)?;
+        std::fs::write(dir.join("ram_sim.v"), RAM_MODEL)?;
         std::fs::write(dir.join("harness.cpp"), HARNESS)?;
         // Coverage of the netlist's nets, not of the cells' insides.
         let mut vlt = String::from("`verilator_config\nlint_off\n");
         for m in CELL_MODELS {
             vlt += &format!("coverage_off -file \"{}\"\n", cells.join(m).display());
         }
-        vlt += "coverage_off -file \"*m10k_sim.v\"\n";
+        vlt += "coverage_off -file \"*ram_sim.v\"\n";
         std::fs::write(dir.join("cells.vlt"), vlt)?;
         // -O1 keeps the C++ of the flat netlist quick to compile.
         let out = crate::verilator::harness_build(dir, design, "-O1 -DCOVERAGE")
             .args(["-Wno-UNOPTFLAT", "-Wno-MULTIDRIVEN", "--coverage-toggle"])
             .args(["cells.vlt", "net.v"])
             .args(CELL_MODELS.map(|m| cells.join(m)))
-            .args(["m10k_sim.v", "harness.cpp"])
+            .args(["ram_sim.v", "harness.cpp"])
             .output()
             .context("cannot run verilator")?;
         if !out.status.success() || !dir.join("obj/sim").exists() {
@@ -195,6 +196,85 @@ pub fn build(design: &Design) -> Result<(PathBuf, PathBuf)> {
         Ok(())
     })?;
     Ok((dir.join("obj").join("sim"), dir.join("net.json")))
+}
+
+/// The clock enables of a netlist module: each distinct `ENA` net of its
+/// registers (`MISTRAL_FF`) that is not a constant, numbered in the order
+/// of its bit, with the register's clock bit.
+fn enables(module: &Value) -> BTreeMap<i64, (usize, i64)> {
+    let mut out = BTreeMap::new();
+    for cell in module["cells"]
+        .as_object()
+        .into_iter()
+        .flat_map(|c| c.values())
+    {
+        if cell["type"] != "MISTRAL_FF" {
+            continue;
+        }
+        let bit = |port: &str| cell["connections"][port][0].as_i64();
+        if let (Some(ena), Some(clk)) = (bit("ENA"), bit("CLK")) {
+            out.entry(ena).or_insert((0, clk));
+        }
+    }
+    for (k, v) in out.values_mut().enumerate() {
+        v.0 = k;
+    }
+    out
+}
+
+/// The name of a net bit of `module` in the Verilog netlist.
+fn bit_name(module: &Value, bit: i64) -> Option<String> {
+    let nets = module["netnames"].as_object()?;
+    nets.iter().find_map(|(name, net)| {
+        let bits = net["bits"].as_array()?;
+        let i = bits.iter().position(|b| b.as_i64() == Some(bit))?;
+        if bits.len() == 1 {
+            Some(format!("\\{name} "))
+        } else if net["upto"].as_i64().unwrap_or(0) == 0 {
+            Some(format!(
+                "\\{name} [{}]",
+                i as i64 + net["offset"].as_i64().unwrap_or(0)
+            ))
+        } else {
+            None
+        }
+    })
+}
+
+/// Adds to each module of the netlist `net.v` one toggle flop per clock
+/// enable of [`enables`], `hh_on_K`, which flips on every clock that
+/// enable is high: its toggle count is the number of clocks the LAB clock
+/// of those registers runs (see [`weigh`]).
+fn gate_clocks(dir: &std::path::Path) -> Result<()> {
+    let json: Value = serde_json::from_str(&std::fs::read_to_string(dir.join("net.json"))?)?;
+    let verilog = std::fs::read_to_string(dir.join("net.v"))?;
+    let mut out = String::with_capacity(verilog.len());
+    let mut extra = String::new();
+    for line in verilog.lines() {
+        if let Some(rest) = line.strip_prefix("module ") {
+            let name = rest.trim_start_matches('\\');
+            let name = &name[..name.find(['(', ' ']).unwrap_or(name.len())];
+            extra.clear();
+            if let Some(module) = json["modules"].get(name) {
+                for (ena, (k, clk)) in enables(module) {
+                    let (Some(e), Some(c)) = (bit_name(module, ena), bit_name(module, clk)) else {
+                        bail!("the netlist names no net for a clock enable of {name}");
+                    };
+                    extra += &format!(
+                        "  reg hh_on_{k} = 1'b0;\n  always @(posedge {c}) if ({e}) hh_on_{k} <= !hh_on_{k};\n"
+                    );
+                }
+            }
+        }
+        if line == "endmodule" {
+            out += &extra;
+            extra.clear();
+        }
+        out += line;
+        out.push('\n');
+    }
+    std::fs::write(dir.join("net.v"), out)?;
+    Ok(())
 }
 
 /// Runs `img` as two identical frames through the netlist of `arch`,
@@ -303,6 +383,13 @@ pub fn weigh(
         }
         names.insert(module, map);
     }
+    // Clocks each clock enable was high (its `hh_on_K` toggle flop), by
+    // instance path and K.
+    let clocked: HashMap<(&str, &str), u64> = points
+        .iter()
+        .filter(|p| p.name.starts_with("hh_on_"))
+        .map(|p| ((p.hier.as_str(), &p.name["hh_on_".len()..]), p.count))
+        .collect();
     for p in points {
         if let Some((_, module)) = instances.iter().find(|(path, _)| *path == p.hier)
             && let Some(&bit) = names[module].get(&unescape(&p.name))
@@ -329,6 +416,7 @@ pub fn weigh(
         let Some(cells) = modules[*module]["cells"].as_object() else {
             continue;
         };
+        let enable = enables(&modules[*module]);
         for cell in cells.values() {
             let ty = cell["type"].as_str().unwrap_or("");
             let Some(kind) = ty.strip_prefix("MISTRAL_") else {
@@ -358,6 +446,19 @@ pub fn weigh(
                     .sum();
                 match dirs[port.as_str()].as_str() {
                     Some("output") => s.net_toggles += n,
+                    // A register's clock runs only while it is enabled.
+                    Some("input") if kind == "FF" && port == "CLK" => {
+                        let ena = cell["connections"]["ENA"][0].as_i64();
+                        s.clock_pin_toggles += match ena.and_then(|e| enable.get(&e)) {
+                            Some((k, _)) => {
+                                2 * clocked
+                                    .get(&(path.as_str(), &*k.to_string()))
+                                    .copied()
+                                    .unwrap_or(0)
+                            }
+                            None => n,
+                        }
+                    }
                     Some("input") if matches!(port.as_str(), "CLK" | "CLK1") => {
                         s.clock_pin_toggles += n
                     }

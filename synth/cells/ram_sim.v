@@ -1,5 +1,6 @@
-// A simulation model of yosys's MISTRAL_M10K cell (Cyclone V M10K block RAM,
-// simple dual port) for the gate-level power flow of harris-hdl.
+// Simulation models of yosys's Cyclone V memory cells for the gate-level
+// power flow of harris-hdl: MISTRAL_M10K (M10K block RAM, simple dual port)
+// and MISTRAL_MLAB (one bit of an MLAB, 32 words).
 //
 // yosys 0.23's own model (intel_alm/common/mem_sim.v) slices its memory with a
 // variable address, which neither Icarus 11 nor Verilator 5.006 elaborates.
@@ -32,5 +33,20 @@ always @(posedge CLK1) begin
     if (B1EN)
         B1DATA <= mem[B1ADDR];
 end
+
+endmodule
+
+// MISTRAL_MLAB: yosys's 32 x 1 slice of an MLAB (LUT RAM): A1EN high writes
+// A1DATA at A1ADDR on the rising edge of CLK1, B1DATA reads B1ADDR
+// combinationally. yosys's own model, without its timing.
+module MISTRAL_MLAB(input [4:0] A1ADDR, input A1DATA, A1EN, CLK1,
+    input [4:0] B1ADDR, output B1DATA);
+
+reg [31:0] mem = 32'b0;
+
+always @(posedge CLK1)
+    if (A1EN) mem[A1ADDR] <= A1DATA;
+
+assign B1DATA = mem[B1ADDR];
 
 endmodule
