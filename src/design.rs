@@ -15,7 +15,7 @@ use crate::model::Image;
 use crate::params::{FRAC_NUM_BITS, FRAC_SHIFT, check_frame_size};
 use serde::Serialize;
 
-/// The three architectures.
+/// The four architectures.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, clap::ValueEnum)]
 pub enum Arch {
     /// The five stages in a row.
@@ -24,11 +24,19 @@ pub enum Arch {
     Proposed,
     /// The proposed architecture in exact mode: candidates keep every column.
     ProposedExact,
+    /// Exact mode's rule with clock enables: the later stages hold where
+    /// exact mode feeds them zeros (the paper's clock-gating alternative).
+    ProposedGated,
 }
 
 impl Arch {
     /// Every architecture, in the order the reports use.
-    pub const ALL: [Arch; 3] = [Arch::Conventional, Arch::Proposed, Arch::ProposedExact];
+    pub const ALL: [Arch; 4] = [
+        Arch::Conventional,
+        Arch::Proposed,
+        Arch::ProposedExact,
+        Arch::ProposedGated,
+    ];
 
     /// The name used on the command line and in reports.
     pub fn name(self) -> &'static str {
@@ -36,6 +44,7 @@ impl Arch {
             Arch::Conventional => "conventional",
             Arch::Proposed => "proposed",
             Arch::ProposedExact => "proposed-exact",
+            Arch::ProposedGated => "proposed-gated",
         }
     }
 
@@ -45,6 +54,7 @@ impl Arch {
             Arch::Conventional => "harris_conventional",
             Arch::Proposed => "harris_proposed",
             Arch::ProposedExact => "harris_proposed_exact",
+            Arch::ProposedGated => "harris_proposed_gated",
         }
     }
 
@@ -53,8 +63,14 @@ impl Arch {
         match self {
             Arch::Conventional => None,
             Arch::Proposed => Some(Mode::Paper),
-            Arch::ProposedExact => Some(Mode::Exact),
+            Arch::ProposedExact | Arch::ProposedGated => Some(Mode::Exact),
         }
+    }
+
+    /// Whether pruned columns and centres are held (clock enables) rather
+    /// than fed zeros.
+    pub fn gated(self) -> bool {
+        self == Arch::ProposedGated
     }
 }
 
@@ -267,9 +283,11 @@ impl Design {
             (Conventional, Avalon) => "harris_conventional_avalon",
             (Proposed, Avalon) => "harris_proposed_avalon",
             (ProposedExact, Avalon) => "harris_proposed_exact_avalon",
+            (ProposedGated, Avalon) => "harris_proposed_gated_avalon",
             (Conventional, Axis) => "harris_conventional_axis",
             (Proposed, Axis) => "harris_proposed_axis",
             (ProposedExact, Axis) => "harris_proposed_exact_axis",
+            (ProposedGated, Axis) => "harris_proposed_gated_axis",
         }
     }
 

@@ -295,6 +295,11 @@ pub fn corners(
     (f.corners, f.pruning)
 }
 
+/// The architectures whose corners differ: the gated one finds exactly
+/// the corners of `proposed-exact` (the model is the same), so the accuracy
+/// tables leave it out.
+pub const ACCURACY: [Arch; 3] = [Arch::Conventional, Arch::Proposed, Arch::ProposedExact];
+
 /// Table I and II figures of one set under one policy.
 #[derive(Clone, Debug, Serialize)]
 pub struct SetResult {
@@ -380,7 +385,7 @@ pub fn evaluate(
                         .map(|&i| {
                             let img = &set.images[i];
                             let t = threshold_for(img, policy);
-                            (i, Arch::ALL.map(|a| corners(img, a, fraction, t)))
+                            (i, ACCURACY.map(|a| corners(img, a, fraction, t)))
                         })
                         .collect::<Vec<_>>()
                 })

@@ -215,6 +215,7 @@ fn register_writes_take_effect_at_the_next_frame_and_status_reads_back() {
                 Arch::Conventional => 0,
                 Arch::Proposed => 1,
                 Arch::ProposedExact => 2,
+                Arch::ProposedGated => 3,
             };
             assert_eq!(
                 run.reads,

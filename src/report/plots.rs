@@ -96,7 +96,7 @@ pub fn repeatability_plot(results: &[SetResult], policy: Policy) -> Result<Vec<u
                 .x_label_formatter(&|x| format!("{x:.0}"))
                 .draw()
                 .map_err(plot_err)?;
-            for (a, name) in Arch::ALL.map(Arch::name).iter().enumerate() {
+            for (a, name) in crate::eval::ACCURACY.map(Arch::name).iter().enumerate() {
                 let color = COLORS[a];
                 let pts: Vec<(f64, f64)> = r.repeatability[a]
                     .iter()
@@ -145,7 +145,7 @@ fn bars(
     title: &str,
     y_desc: &str,
     groups: &[String],
-    values: &[[f64; 3]],
+    values: &[[f64; 4]],
 ) -> Result<()> {
     let top = values
         .iter()
@@ -183,8 +183,8 @@ fn bars(
         let color = COLORS[a];
         chart
             .draw_series(values.iter().enumerate().map(|(g, v)| {
-                let x0 = g as f64 + 0.12 + a as f64 * 0.26;
-                Rectangle::new([(x0, 0.0), (x0 + 0.24, v[a])], color.filled())
+                let x0 = g as f64 + 0.1 + a as f64 * 0.2;
+                Rectangle::new([(x0, 0.0), (x0 + 0.18, v[a])], color.filled())
             }))
             .map_err(plot_err)?
             .label(*name)
@@ -200,7 +200,7 @@ fn bars(
         .map_err(plot_err)
 }
 
-fn arch_values(results: &[ArchPower], f: impl Fn(&ArchPower) -> Option<f64>) -> [f64; 3] {
+fn arch_values(results: &[ArchPower], f: impl Fn(&ArchPower) -> Option<f64>) -> [f64; 4] {
     Arch::ALL.map(Arch::name).map(|a| {
         results
             .iter()
@@ -213,11 +213,11 @@ fn arch_values(results: &[ArchPower], f: impl Fn(&ArchPower) -> Option<f64>) -> 
 /// Total power per set and architecture: RTL and gate level side by side.
 pub fn power_plot(power: &[(String, Vec<ArchPower>)], clock_mhz: f64) -> Result<Vec<u8>> {
     let groups: Vec<String> = power.iter().map(|(s, _)| s.clone()).collect();
-    let rtl: Vec<[f64; 3]> = power
+    let rtl: Vec<[f64; 4]> = power
         .iter()
         .map(|(_, r)| arch_values(r, |p| p.rtl.as_ref().map(|x| x.total_mw)))
         .collect();
-    let gate: Vec<[f64; 3]> = power
+    let gate: Vec<[f64; 4]> = power
         .iter()
         .map(|(_, r)| arch_values(r, |p| p.gate.as_ref().map(|x| x.total_mw)))
         .collect();
@@ -270,7 +270,7 @@ pub fn stage_plot(set: &str, results: &[ArchPower]) -> Result<Vec<u8>> {
         .collect::<std::collections::BTreeSet<_>>()
         .into_iter()
         .collect();
-    let values: Vec<[f64; 3]> = stages
+    let values: Vec<[f64; 4]> = stages
         .iter()
         .map(|st| {
             arch_values(results, |p| {

@@ -21,7 +21,7 @@
 //! | 12 | ERR_SHORT | RO | 0 | short lines or packets, frames started inside frames |
 //! | 13 | ERR_LONG | RO | 0 | long lines or packets |
 //! | 14 | ERR_CONTROL | RO | 0 | Avalon control packets cut short or out of range |
-//! | 15 | INFO | RO | | bits 31..30 architecture (0 conventional, 1 proposed, 2 exact), 28..16 maximum height, 12..0 maximum width |
+//! | 15 | INFO | RO | | bits 31..30 architecture (0 conventional, 1 proposed, 2 exact, 3 gated), 28..16 maximum height, 12..0 maximum width |
 //!
 //! THRESHOLD, PRUNE_NUM, WIDTH, HEIGHT and CONTROL's enable are taken by the
 //! video input at each frame start, so a write takes effect with the next

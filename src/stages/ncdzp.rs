@@ -18,6 +18,10 @@
 //!   flushed on the next clocks (their right neighbours lie outside the
 //!   centre domain: NC), in the slots of the next row's first two pixels,
 //!   which start no column of any centre: nothing waits for the next row.
+//! - Holding (the gated architecture, [`Ncdzp::holding`]): a column that
+//!   would be replaced by zeros is not passed on at all: the output
+//!   registers keep the last column passed on, and `skip_out` says so, for
+//!   the clock enables of the later stages.
 //! - Widths (unsigned): `|Ix|` 8 bits, column sums 10, `a'`, `c'` 12, `q`
 //!   and `t` 23 (`num` 12, the `>> 12` is wiring), pruned count 24.
 //! - Output: the column with its tag (its trigger, as from Gradient
@@ -75,6 +79,8 @@ pub struct Ncdzp {
     pub tag_out: Signal<Out, Tag>,
     /// The NC flag of the centre of `tag_out`'s slot.
     pub nc_out: Signal<Out, bool>,
+    /// The slot's column is pruned (zeros, or held when holding).
+    pub skip_out: Signal<Out, bool>,
     /// NC centres of the last finished frame.
     pub stat_pruned: Signal<Out, Bits<COUNT_BITS>>,
     /// Maximum `q` of the last finished frame.
@@ -133,6 +139,7 @@ pub struct Ncdzp {
     out_iy: [DFF<Grad>; 3],
     out_tag: ClearDff<Tag>,
     out_nc: DFF<bool>,
+    out_skip: DFF<bool>,
     m_cur: ClearDff<Q>,
     m_prev: ClearDff<Q>,
     m_next: Signal<Local, Q>,
@@ -143,6 +150,8 @@ pub struct Ncdzp {
     stat_t_r: ClearDff<PruneT>,
     /// Exact mode (read by the top level for its latency).
     pub(crate) exact: Constant<bool>,
+    /// Pruned columns are held, not zeroed.
+    hold: Constant<bool>,
     flush_len: Constant<Bits<2>>,
     /// `num` of the frame of the slot being decided.
     frame_num: FrameLatch<FRAC_NUM_BITS>,
@@ -174,6 +183,7 @@ impl Ncdzp {
             iy_out: Default::default(),
             tag_out: Default::default(),
             nc_out: Default::default(),
+            skip_out: Default::default(),
             stat_pruned: Default::default(),
             stat_frame_max: Default::default(),
             stat_prune_threshold: Default::default(),
@@ -221,6 +231,7 @@ impl Ncdzp {
             out_iy: Default::default(),
             out_tag: Default::default(),
             out_nc: Default::default(),
+            out_skip: Default::default(),
             m_cur: Default::default(),
             m_prev: Default::default(),
             m_next: Default::default(),
@@ -230,6 +241,7 @@ impl Ncdzp {
             stat_max_r: Default::default(),
             stat_t_r: Default::default(),
             exact: Constant::new(exact),
+            hold: Constant::new(false),
             flush_len: Constant::new(if exact { 2 } else { 1 }.into()),
             frame_num: Default::default(),
             c2: Constant::new(2.into()),
@@ -246,6 +258,16 @@ impl Ncdzp {
     }
 }
 
+impl Ncdzp {
+    /// The same stage holding pruned columns instead of zeroing them.
+    pub fn holding(self) -> Self {
+        Self {
+            hold: Constant::new(true),
+            ..self
+        }
+    }
+}
+
 impl Logic for Ncdzp {
     #[hdl_gen]
     fn update(&mut self) {
@@ -256,6 +278,7 @@ impl Logic for Ncdzp {
             self,
             clock,
             out_nc,
+            out_skip,
             m_cur,
             m_prev,
             count,
@@ -409,7 +432,9 @@ impl Logic for Ncdzp {
         } else {
             self.zero.next = self.buf_nc[0].q.val() & self.nc_cur.val();
         }
-        if self.emit.val() {
+        self.out_skip.d.next = false;
+        // The column, unless it is held.
+        if self.emit.val() & !(self.zero.val() & self.hold.val()) {
             if self.exact.val() {
                 self.out_ix[0].d.next = self.buf_ix0[1].q.val();
                 self.out_ix[1].d.next = self.buf_ix1[1].q.val();
@@ -417,8 +442,6 @@ impl Logic for Ncdzp {
                 self.out_iy[0].d.next = self.buf_iy0[1].q.val();
                 self.out_iy[1].d.next = self.buf_iy1[1].q.val();
                 self.out_iy[2].d.next = self.buf_iy2[1].q.val();
-                self.out_tag.d.next = self.buf_tag[1].q.val();
-                self.out_nc.d.next = self.buf_nc[1].q.val();
             } else {
                 self.out_ix[0].d.next = self.buf_ix0[0].q.val();
                 self.out_ix[1].d.next = self.buf_ix1[0].q.val();
@@ -426,10 +449,19 @@ impl Logic for Ncdzp {
                 self.out_iy[0].d.next = self.buf_iy0[0].q.val();
                 self.out_iy[1].d.next = self.buf_iy1[0].q.val();
                 self.out_iy[2].d.next = self.buf_iy2[0].q.val();
+            }
+        }
+        if self.emit.val() {
+            // Its tag and flags (a held column's too).
+            if self.exact.val() {
+                self.out_tag.d.next = self.buf_tag[1].q.val();
+                self.out_nc.d.next = self.buf_nc[1].q.val();
+            } else {
                 self.out_tag.d.next = self.buf_tag[0].q.val();
                 self.out_nc.d.next = self.buf_nc[0].q.val();
             }
-            if self.zero.val() {
+            self.out_skip.d.next = self.zero.val();
+            if self.zero.val() & !self.hold.val() {
                 for k in 0..3 {
                     self.out_ix[k].d.next = self.zero_grad.val();
                     self.out_iy[k].d.next = self.zero_grad.val();
@@ -498,6 +530,7 @@ impl Logic for Ncdzp {
         }
         self.tag_out.next = self.out_tag.q.val();
         self.nc_out.next = self.out_nc.q.val();
+        self.skip_out.next = self.out_skip.q.val();
         self.stat_pruned.next = self.stat_pruned_r.q.val();
         self.stat_frame_max.next = self.stat_max_r.q.val();
         self.stat_prune_threshold.next = self.stat_t_r.q.val();

@@ -5,7 +5,8 @@
 //! - Input: `ix[k]`, `iy[k]`, 9-bit two's complement.
 //! - Output: `xx[k]`, `yy[k]` 16-bit unsigned (0 ..= 65 025), `xy[k]` 17-bit
 //!   two's complement (-65 025 ..= 65 025). Nine [`Mul`] blocks (DSPs).
-//! - Latency 1 (output registers).
+//! - Latency 1 (output registers). `hold` (the gated architecture) keeps
+//!   them as they are instead: a clock enable, low on every other top.
 //! - Border rule: none (a product of whatever gradients come in).
 
 use super::arith::Mul;
@@ -44,6 +45,8 @@ pub struct Product {
     pub iy: [Signal<In, Grad>; 3],
     /// The tag (valid, x, y) of the input slot.
     pub tag_in: Signal<In, Tag>,
+    /// Keep the output registers (the input column is skipped).
+    pub hold: Signal<In, bool>,
     /// `Ix^2` of three rows.
     pub xx: [Signal<Out, Square>; 3],
     /// `Iy^2` of three rows.
@@ -77,9 +80,14 @@ impl Logic for Product {
             self.xx_r[k].clock.next = self.clock.val();
             self.yy_r[k].clock.next = self.clock.val();
             self.xy_r[k].clock.next = self.clock.val();
-            self.xx_r[k].d.next = self.mul_xx[k].p.val();
-            self.yy_r[k].d.next = self.mul_yy[k].p.val();
-            self.xy_r[k].d.next = self.mul_xy[k].p.val();
+            self.xx_r[k].d.next = self.xx_r[k].q.val();
+            self.yy_r[k].d.next = self.yy_r[k].q.val();
+            self.xy_r[k].d.next = self.xy_r[k].q.val();
+            if !self.hold.val() {
+                self.xx_r[k].d.next = self.mul_xx[k].p.val();
+                self.yy_r[k].d.next = self.mul_yy[k].p.val();
+                self.xy_r[k].d.next = self.mul_xy[k].p.val();
+            }
             self.xx[k].next = self.xx_r[k].q.val();
             self.yy[k].next = self.yy_r[k].q.val();
             self.xy[k].next = self.xy_r[k].q.val();

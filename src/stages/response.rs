@@ -12,6 +12,10 @@
 //!   [`crate::params`]). A positive `R` is below 2^32.
 //! - Output: `score` = `S`, 32-bit unsigned.
 //! - Latency 2: the three products (DSPs), then `R`, compare and mask.
+//! - `hold` (the gated architecture; low on every other top): the input
+//!   slot's centre is NC, so the product registers keep their value (a
+//!   clock enable) and, a clock later, its score is 0, as `R` of
+//!   `a = b = c = 0` would give.
 //!   `R` and its compare live in [`Threshold`], a block that simulates with
 //!   native integers (rust-hdl's `Bits` wider than 32 go through BigUint).
 //! - Border rule: the trigger `(x, y)` of the slot belongs to the centre
@@ -100,6 +104,8 @@ pub struct Response {
     pub threshold: Signal<In, Score>,
     /// The tag (valid, x, y) of the input slot.
     pub tag_in: Signal<In, Tag>,
+    /// The input slot's centre is NC: keep the products, score 0.
+    pub hold: Signal<In, bool>,
     /// `S` of the centre `(x-2, y-2)` of the trigger in `tag_out`.
     pub score: Signal<Out, Score>,
     /// The tag of the output slot.
@@ -116,6 +122,7 @@ pub struct Response {
     /// `T` of the frame of the slot being compared.
     frame_t: FrameLatch<SCORE_BITS>,
     score_r: DFF<Score>,
+    hold_r: DFF<bool>,
     tags: TagPipe<LATENCY>,
     tap0_xy: TagFields,
     four: Constant<Coord>,
@@ -144,6 +151,8 @@ impl Default for Response {
             threshold_r: Default::default(),
             frame_t: Default::default(),
             score_r: Default::default(),
+            hold: Default::default(),
+            hold_r: Default::default(),
             tags: Default::default(),
             tap0_xy: Default::default(),
             four: Constant::new(4.into()),
@@ -155,7 +164,7 @@ impl Default for Response {
 impl Logic for Response {
     #[hdl_gen]
     fn update(&mut self) {
-        dff_setup!(self, clock, ac_r, bb_r, kk_r, score_r);
+        dff_setup!(self, clock, ac_r, bb_r, kk_r, score_r, hold_r);
         self.tags.clock.next = self.clock.val();
         self.tags.reset.next = self.reset.val();
         self.tags.tag_in.next = self.tag_in.val();
@@ -168,9 +177,12 @@ impl Logic for Response {
         self.trace.next = bit_cast::<17, 16>(self.a.val()) + bit_cast::<17, 16>(self.c.val());
         self.mul_kk.a.next = bit_cast::<18, 17>(self.trace.val());
         self.mul_kk.b.next = bit_cast::<18, 17>(self.trace.val());
-        self.ac_r.d.next = self.mul_ac.p.val();
-        self.bb_r.d.next = self.mul_bb.p.val();
-        self.kk_r.d.next = self.mul_kk.p.val();
+        if !self.hold.val() {
+            self.ac_r.d.next = self.mul_ac.p.val();
+            self.bb_r.d.next = self.mul_bb.p.val();
+            self.kk_r.d.next = self.mul_kk.p.val();
+        }
+        self.hold_r.d.next = self.hold.val();
         // Clock 2: R, threshold, centre mask.
         self.threshold_r.ac.next = self.ac_r.q.val();
         self.threshold_r.bb.next = self.bb_r.q.val();
@@ -181,7 +193,10 @@ impl Logic for Response {
         self.frame_t.d.next = self.threshold.val();
         self.threshold_r.threshold.next = self.frame_t.q.val();
         self.score_r.d.next = self.zero.val();
-        if (self.tap0_xy.x.val() >= self.four.val()) & (self.tap0_xy.y.val() >= self.four.val()) {
+        if (self.tap0_xy.x.val() >= self.four.val())
+            & (self.tap0_xy.y.val() >= self.four.val())
+            & !self.hold_r.q.val()
+        {
             self.score_r.d.next = self.threshold_r.score.val();
         }
         self.score.next = self.score_r.q.val();

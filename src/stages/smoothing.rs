@@ -12,6 +12,10 @@
 //!   complement (-65 025 ..= 65 025), at the centre `(x-2, y-2)`. The sums are
 //!   20 bits unsigned (`16 * 65 025 < 2^20`) and 21 bits two's complement.
 //! - Latency 2: the window registers, then the sum registers.
+//! - Holds (the gated architecture; low on every other top): `hold_column`,
+//!   the input column is skipped, so the window does not shift;
+//!   `hold_centre`, the sums are not wanted, so their registers keep their
+//!   value. Both are clock enables.
 //! - Border rule: defined at the centres `2 <= x <= W-3`, `2 <= y <= H-3`,
 //!   whose windows hold gradients of the gradient domain only; elsewhere the
 //!   outputs are masked downstream.
@@ -51,6 +55,10 @@ pub struct Smoothing {
     pub xy: [Signal<In, Cross>; 3],
     /// The tag (valid, x, y) of the input slot.
     pub tag_in: Signal<In, Tag>,
+    /// Do not shift the input column in.
+    pub hold_column: Signal<In, bool>,
+    /// Keep the sum registers (the centre whose sums they would take is NC).
+    pub hold_centre: Signal<In, bool>,
     /// Smoothed `Ix^2`.
     pub a: Signal<Out, Ac>,
     /// Smoothed `Ix*Iy`.
@@ -88,7 +96,7 @@ impl Logic for Smoothing {
             self.yy_w[i].d.next = self.yy_w[i].q.val();
             self.xy_w[i].d.next = self.xy_w[i].q.val();
         }
-        if self.tag_in.val().get_bit(0) {
+        if self.tag_in.val().get_bit(0) & !self.hold_column.val() {
             for r in 0..3 {
                 self.xx_w[r * 3].d.next = self.xx_w[r * 3 + 1].q.val();
                 self.xx_w[r * 3 + 1].d.next = self.xx_w[r * 3 + 2].q.val();
@@ -106,9 +114,11 @@ impl Logic for Smoothing {
             self.gauss_yy.w[i].next = self.yy_w[i].q.val();
             self.gauss_xy.w[i].next = self.xy_w[i].q.val();
         }
-        self.a_r.d.next = self.gauss_xx.out.val();
-        self.c_r.d.next = self.gauss_yy.out.val();
-        self.b_r.d.next = self.gauss_xy.out.val();
+        if !self.hold_centre.val() {
+            self.a_r.d.next = self.gauss_xx.out.val();
+            self.c_r.d.next = self.gauss_yy.out.val();
+            self.b_r.d.next = self.gauss_xy.out.val();
+        }
         self.a.next = self.a_r.q.val();
         self.b.next = self.b_r.q.val();
         self.c.next = self.c_r.q.val();

@@ -257,6 +257,11 @@ impl Logic for HarrisConventional {
             self.smoothing.xy[k].next = self.product.xy[k].val();
         }
         self.smoothing.tag_in.next = self.product.tag_out.val();
+        // Nothing is held here (the gated architecture's clock enables).
+        self.product.hold.next = false;
+        self.smoothing.hold_column.next = false;
+        self.smoothing.hold_centre.next = false;
+        self.response.hold.next = false;
         // Corner Response and threshold.
         self.response.a.next = self.smoothing.a.val();
         self.response.b.next = self.smoothing.b.val();

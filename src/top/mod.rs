@@ -34,9 +34,21 @@ impl Top {
         let (w, h) = design.max_size();
         match design.mode() {
             None => Top::Conventional(HarrisConventional::new(w, h).expect("a valid design")),
-            Some(mode) => Top::Proposed(HarrisProposed::new(w, h, mode).expect("a valid design")),
+            Some(_) => Top::Proposed(proposed_top(design)),
         }
     }
+}
+
+/// The proposed top level of `design`, whose architecture is a proposed one.
+pub(crate) fn proposed_top(design: &Design) -> HarrisProposed {
+    let (w, h) = design.max_size();
+    let mode = design.mode().expect("a proposed architecture");
+    if design.arch().gated() {
+        HarrisProposed::gated(w, h)
+    } else {
+        HarrisProposed::new(w, h, mode)
+    }
+    .expect("a valid design")
 }
 
 /// Dispatches a call to the architecture's own top level.

@@ -9,6 +9,17 @@
 //!                                    └────────────── NC flag ───────────────┘
 //! ```
 //!
+//! The gated variant ([`HarrisProposed::gated`], `--arch proposed-gated`),
+//! the paper's alternative ("clock gating to switch these stages to
+//! idle"), takes exact mode's rule and, where that would feed zeros, holds
+//! instead (marked `GATED`): NCDZP keeps its output column, Product keeps
+//! its registers for a skipped column, Smoothing does not shift it in and
+//! keeps its sums at an NC centre, Response keeps its products there and
+//! gives the score 0; RPG is not used. Every held register has a clock
+//! enable, which Quartus promotes to the LAB clock enable. A centre that is
+//! not NC uses three columns none of which is skipped, so its window and its
+//! score are exact mode's; an NC centre's score is 0 in both.
+//!
 //! Ports: those of [`super::conventional`]; here `prune_num` sets each
 //! frame's prune threshold `t = (M_prev * prune_num) >> 12`, and the
 //! pruning statistics of each frame are valid with its frame-end record
@@ -117,6 +128,12 @@ pub struct HarrisProposed {
     nms: Nms,
     done: ClearDff<bool>,
     events: EventFifo,
+    /// GATED: the stages hold pruned columns and centres.
+    gated: Constant<bool>,
+    /// GATED: `skip_out` one clock later, with the column's products.
+    skip_d: DFF<bool>,
+    /// GATED: `nc_out` one, two and three clocks later.
+    nc_d: [DFF<bool>; 3],
     /// The largest frame the core takes (its row buffers' depth).
     _max_size: (usize, usize),
 }
@@ -160,8 +177,28 @@ impl HarrisProposed {
             nms: Nms::new(width),
             done: Default::default(),
             events: EventFifo::new(super::latency(Some(mode)) - events::LATENCY),
+            gated: Constant::new(false),
+            skip_d: Default::default(),
+            nc_d: Default::default(),
             _max_size: (width, height),
         })
+    }
+
+    /// The gated variant (exact mode's rule): Product, Smoothing and
+    /// Response hold their registers (clock enables) where zero
+    /// propagation would feed them zeros, and NCDZP holds its output.
+    pub fn gated(width: usize, height: usize) -> Result<Self, String> {
+        let top = Self::new(width, height, Mode::Exact)?;
+        Ok(Self {
+            ncdzp: top.ncdzp.holding(),
+            gated: Constant::new(true),
+            ..top
+        })
+    }
+
+    /// Whether this is the gated variant.
+    pub fn is_gated(&self) -> bool {
+        self.gated.val()
     }
 
     /// The zero-propagation mode the top level was built for.
@@ -191,7 +228,10 @@ impl HarrisProposed {
 impl Logic for HarrisProposed {
     #[hdl_gen]
     fn update(&mut self) {
-        dff_setup!(self, clock, done, frame_t, frame_num);
+        dff_setup!(self, clock, done, frame_t, frame_num, skip_d);
+        for i in 0..3 {
+            self.nc_d[i].clock.next = self.clock.val();
+        }
         // Every input port is registered first (see stages::boundary).
         self.inputs.clock.next = self.clock.val();
         self.inputs.reset.next = self.reset.val();
@@ -252,6 +292,15 @@ impl Logic for HarrisProposed {
             self.product.iy[k].next = self.ncdzp.iy_out[k].val();
         }
         self.product.tag_in.next = self.ncdzp.tag_out.val();
+        // GATED: what zero propagation feeds zeros is held instead.
+        self.skip_d.d.next = self.ncdzp.skip_out.val();
+        self.nc_d[0].d.next = self.ncdzp.nc_out.val();
+        self.nc_d[1].d.next = self.nc_d[0].q.val();
+        self.nc_d[2].d.next = self.nc_d[1].q.val();
+        self.product.hold.next = self.gated.val() & self.ncdzp.skip_out.val();
+        self.smoothing.hold_column.next = self.gated.val() & self.skip_d.q.val();
+        self.smoothing.hold_centre.next = self.gated.val() & self.nc_d[1].q.val();
+        self.response.hold.next = self.gated.val() & self.nc_d[2].q.val();
         // Gaussian Smoothing.
         for k in 0..3 {
             self.smoothing.xx[k].next = self.product.xx[k].val();
@@ -260,7 +309,7 @@ impl Logic for HarrisProposed {
         }
         self.smoothing.tag_in.next = self.product.tag_out.val();
         // PROPOSED: RPG resets a, b, c of NC centres.
-        self.rpg.nc_in.next = self.ncdzp.nc_out.val();
+        self.rpg.nc_in.next = !self.gated.val() & self.ncdzp.nc_out.val();
         self.rpg.a_in.next = self.smoothing.a.val();
         self.rpg.b_in.next = self.smoothing.b.val();
         self.rpg.c_in.next = self.smoothing.c.val();

@@ -697,10 +697,11 @@ impl Wrapped {
             crate::design::Arch::Conventional => 0,
             crate::design::Arch::Proposed => 1,
             crate::design::Arch::ProposedExact => 2,
+            crate::design::Arch::ProposedGated => 3,
         };
         let t = crate::params::DEFAULT_THRESHOLD;
         let conv = || HarrisConventional::new(w, h).expect("a valid design");
-        let prop = |m| HarrisProposed::new(w, h, m).expect("a valid design");
+        let prop = |_| super::proposed_top(design);
         match (design.interface(), design.mode()) {
             (Interface::Avalon, None) => {
                 Self::AvalonConventional(AvalonConventional::wrap(conv(), code, t))
