@@ -348,3 +348,89 @@ fn zeros_really_reach_the_product_stage() {
         );
     }
 }
+
+/// The gated variant's held stages see no input change on a held clock: the
+/// Product inputs (NCDZP's output column) while a column is skipped, the
+/// Smoothing inputs while the window does not shift, the Response inputs
+/// at NC centres; and it holds as often as the model prunes.
+#[test]
+fn gated_stages_hold_their_inputs_still() {
+    let img = fixture("camera-160x120.png");
+    let top = HarrisProposed::gated(img.width, img.height).unwrap();
+    assert!(top.is_gated());
+    let mut driver = Driver::new(top);
+    let mut inputs = frame_inputs(&[&img, &img], T, || false);
+    inputs.extend(std::iter::repeat_n(
+        StreamIn {
+            threshold: T,
+            ..Default::default()
+        },
+        harris_hdl::top::latency(Some(Mode::Exact)) + 1,
+    ));
+    type Seen = (Vec<u64>, Vec<u64>, Vec<u64>);
+    let seen = |t: &HarrisProposed| -> Seen {
+        let p = &t.product;
+        let s = &t.smoothing;
+        let r = &t.response;
+        (
+            p.ix.iter().chain(&p.iy).map(|v| v.val().to_u64()).collect(),
+            s.xx.iter()
+                .chain(&s.yy)
+                .map(|v| v.val().to_u64())
+                .chain(s.xy.iter().map(|v| v.val().to_u64()))
+                .collect(),
+            vec![r.a.val().to_u64(), r.b.val().to_u64(), r.c.val().to_u64()],
+        )
+    };
+    let mut last: Option<Seen> = None;
+    let mut held = [0usize; 3];
+    for inp in &inputs {
+        driver.step(inp);
+        let t = driver.uut();
+        let now = seen(t);
+        if let Some(before) = &last {
+            if t.product.hold.val() {
+                assert_eq!(
+                    now.0, before.0,
+                    "Product inputs changed on a skipped column"
+                );
+                held[0] += 1;
+            }
+            if t.smoothing.hold_column.val() {
+                assert_eq!(
+                    now.1, before.1,
+                    "Smoothing inputs changed on a skipped column"
+                );
+                held[1] += 1;
+            }
+            if t.response.hold.val() {
+                assert_eq!(now.2, before.2, "Response inputs changed at an NC centre");
+                held[2] += 1;
+            }
+        }
+        last = Some(now);
+    }
+    // Every skipped column of both frames was held, once: the column of
+    // each trigger (x >= 2, any row), skipped when the model zeroes it or
+    // when its rows lie above the gradient domain (y < 4). Every NC centre
+    // too (the flag also comes with slots that have no centre, NC as well).
+    let frames = proposed::detect_stream(&[&img, &img], T, Mode::Exact, Fraction::default());
+    let (w, h) = (img.width, img.height);
+    let columns: usize = frames
+        .iter()
+        .map(|f| {
+            (0..h)
+                .flat_map(|y| (2..w).map(move |x| (x, y)))
+                .filter(|&(x, y)| y < 4 || f.zeroed.at(x - 1, y - 2))
+                .count()
+        })
+        .sum();
+    let nc: u64 = frames.iter().map(|f| f.pruning.pruned).sum();
+    assert!(columns > 10_000 && nc > 10_000, "{columns} {nc}");
+    assert_eq!(
+        held[..2],
+        [columns, columns],
+        "clocks held, of {columns} skipped columns"
+    );
+    assert!(held[2] as u64 >= nc, "{held:?} of {nc} centres");
+}

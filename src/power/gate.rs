@@ -8,14 +8,28 @@
 //! name, then `write_json` (the netlist, to compute fanout) and
 //! `write_verilog` (to simulate). Verilator compiles the netlist with the
 //! cell models of `<yosys>/share/yosys/intel_alm/common` and this crate's
-//! own M10K model (`synth/cells/m10k_sim.v`: yosys's does not elaborate in
-//! Verilator 5.006), with toggle coverage on the netlist's nets only. Every
-//! row buffer is mapped to M10K (`-nolutram`): yosys would put a row buffer
-//! of a small build (under about 64 pixels) into MLAB memory, which has no
-//! model here; at the frame sizes the figures are given for (640 and more)
-//! yosys chooses M10K anyway. The
-//! run is checked against the model: the netlist must find the same
-//! corners, or no figure is given.
+//! own memory models (`synth/cells/ram_sim.v`: M10K, since yosys's does not
+//! elaborate in Verilator 5.006, and MLAB), with toggle coverage on the
+//! netlist's nets only. Memories go where yosys puts them on Cyclone V: the
+//! row buffers into M10K, the event FIFO (and the row buffers of builds
+//! under about 64 pixels wide) into MLAB. The run is checked against the
+//! model: the netlist must find the same corners, or no figure is given.
+//!
+//! Clock enables. A register's clock pin is counted only on the clocks its
+//! clock enable is high. Intel documents this for the 28 nm LAB: "use the
+//! LAB-wide clock enable to gate the LAB-wide clock. The Quartus Prime
+//! software automatically promotes register-level clock enable signals to
+//! the LAB-level. All registers within the LAB that share a common clock and
+//! clock enable are controlled by a shared, gated clock" (Stratix V Device
+//! Handbook, vol. 1, 1.3 "LAB Power Management Techniques"; Cyclone V's LAB
+//! has the same `labclkena` signals, and its own handbook was not found
+//! saying it in so many words, so this is the one assumption of the model
+//! that a Quartus Power Analyzer run should check). To count those clocks
+//! the flow adds to each netlist module, per distinct clock-enable net of
+//! its registers, a toggle flop `hh_on_K` that flips on every clock the net
+//! is high ([`gate_clocks`]); registers without an enable are clocked every
+//! clock. A held register also saves its data toggles, which are counted as
+//! they happen in any case.
 //!
 //! A net that toggles costs its driver and its routing once and each load
 //! pin it reaches once more, for Cyclone V's 28 nm fabric at 1.1 V
@@ -25,9 +39,10 @@
 //! |---|---|---|
 //! | net toggle (driver and routing) | 5 fJ | a LUT or flip-flop output stage and a local routing wire, about 8 fF |
 //! | logic load pin, per toggle | 3 fJ | a LUT or flip-flop input and the routing multiplexer in front of it, about 5 fF; with about 2.3 loads a net costs the RTL estimate's 12 fJ |
-//! | clock pin of a flip-flop or M10K, per toggle | 3 fJ | as a load pin; two toggles per clock give the RTL estimate's 6 fJ per flip-flop and clock |
+//! | clock pin of a flip-flop, M10K or MLAB, per toggle | 3 fJ | as a load pin; two toggles per clock give the RTL estimate's 6 fJ per flip-flop and clock (a flip-flop's only on the clocks it is enabled) |
 //! | multiplier input pin, per toggle | 60 fJ | a DSP input bit flips a column of the partial-product array (as in the RTL estimate) |
 //! | M10K address, data or enable pin, per toggle | 30 fJ | decoders and bit lines (as in the RTL estimate) |
+//! | MLAB pin, per toggle | 3 fJ | an MLAB is a LAB of LUTs used as memory: its pins are logic load pins |
 //!
 //! I/O buffers are not counted (nor does the RTL estimate count I/O).
 //! Quartus's Power Analyzer knows the real routing and the clock tree: this

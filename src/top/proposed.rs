@@ -64,6 +64,8 @@ pub const STAGES: super::Stages = &[
     member("product", "product", product::PARTS),
     member("smoothing", "smoothing", smoothing::PARTS),
     member("rpg", "rpg", rpg::PARTS),
+    member("skip_d", "rpg", &[]),
+    member("nc_d", "rpg", &[]),
     member("response", "response", response::PARTS),
     member("nms", "nms", nms::PARTS),
     member("done", "control", &[]),
@@ -122,17 +124,20 @@ pub struct HarrisProposed {
     pub ncdzp: Ncdzp,
     /// Public for probing (tests, activity counts).
     pub product: Product,
-    smoothing: Smoothing,
+    /// Public for probing (tests, activity counts).
+    pub smoothing: Smoothing,
     rpg: Rpg,
-    response: Response,
+    /// Public for probing (tests, activity counts).
+    pub response: Response,
     nms: Nms,
     done: ClearDff<bool>,
     events: EventFifo,
     /// GATED: the stages hold pruned columns and centres.
     gated: Constant<bool>,
-    /// GATED: `skip_out` one clock later, with the column's products.
+    /// GATED: `skip_out` one clock later, with the column's products
+    /// (0 on the other proposed tops).
     skip_d: DFF<bool>,
-    /// GATED: `nc_out` one, two and three clocks later.
+    /// GATED: `nc_out` one, two and three clocks later (0 on the others).
     nc_d: [DFF<bool>; 3],
     /// The largest frame the core takes (its row buffers' depth).
     _max_size: (usize, usize),
@@ -293,14 +298,14 @@ impl Logic for HarrisProposed {
         }
         self.product.tag_in.next = self.ncdzp.tag_out.val();
         // GATED: what zero propagation feeds zeros is held instead.
-        self.skip_d.d.next = self.ncdzp.skip_out.val();
-        self.nc_d[0].d.next = self.ncdzp.nc_out.val();
+        self.skip_d.d.next = self.gated.val() & self.ncdzp.skip_out.val();
+        self.nc_d[0].d.next = self.gated.val() & self.ncdzp.nc_out.val();
         self.nc_d[1].d.next = self.nc_d[0].q.val();
         self.nc_d[2].d.next = self.nc_d[1].q.val();
         self.product.hold.next = self.gated.val() & self.ncdzp.skip_out.val();
-        self.smoothing.hold_column.next = self.gated.val() & self.skip_d.q.val();
-        self.smoothing.hold_centre.next = self.gated.val() & self.nc_d[1].q.val();
-        self.response.hold.next = self.gated.val() & self.nc_d[2].q.val();
+        self.smoothing.hold_column.next = self.skip_d.q.val();
+        self.smoothing.hold_centre.next = self.nc_d[1].q.val();
+        self.response.hold.next = self.nc_d[2].q.val();
         // Gaussian Smoothing.
         for k in 0..3 {
             self.smoothing.xx[k].next = self.product.xx[k].val();
