@@ -100,6 +100,27 @@ impl Interface {
     }
 }
 
+/// Where the row buffers and the NMS score rows are built.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, clap::ValueEnum)]
+pub enum RowBuffers {
+    /// Block RAM (M10K on Cyclone V).
+    #[default]
+    Bram,
+    /// Registers, as the paper's design had them (the like-for-like build
+    /// for its Tables III and IV).
+    Registers,
+}
+
+impl RowBuffers {
+    /// The name used on the command line and in reports.
+    pub fn name(self) -> &'static str {
+        match self {
+            RowBuffers::Bram => "bram",
+            RowBuffers::Registers => "registers",
+        }
+    }
+}
+
 /// Where zero propagation replaces a gradient column.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize)]
 pub enum Mode {
@@ -198,6 +219,7 @@ pub struct Design {
     height: usize,
     fraction: Fraction,
     interface: Interface,
+    row_buffers: RowBuffers,
 }
 
 impl Design {
@@ -216,12 +238,26 @@ impl Design {
             height,
             fraction,
             interface: Interface::Raw,
+            row_buffers: RowBuffers::Bram,
         })
     }
 
     /// The same design behind `interface`.
     pub fn with_interface(self, interface: Interface) -> Self {
         Self { interface, ..self }
+    }
+
+    /// The same design with its row buffers in `row_buffers`.
+    pub fn with_row_buffers(self, row_buffers: RowBuffers) -> Self {
+        Self {
+            row_buffers,
+            ..self
+        }
+    }
+
+    /// Where the row buffers are built.
+    pub fn row_buffers(&self) -> RowBuffers {
+        self.row_buffers
     }
 
     /// The ports.
@@ -303,6 +339,10 @@ impl Design {
                 self.width,
                 self.height
             ),
+        };
+        let base = match self.row_buffers {
+            RowBuffers::Bram => base,
+            r => format!("{base} {} row buffers", r.name()),
         };
         if self.arch.mode().is_some() && self.fraction != Fraction::default() {
             format!(

@@ -330,10 +330,11 @@ pub struct SweepPoint {
     /// Mean and maximum over the five pairs of `|r_proposed - r_conventional|`.
     pub delta_mean: f64,
     pub delta_max: f64,
-    /// Power saving against the conventional architecture of proposed and
-    /// proposed-exact, percent, at the level in `power_level`.
+    /// Power saving against the conventional architecture of proposed,
+    /// proposed-exact and proposed-gated, percent, at the level in
+    /// `power_level`.
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub saving_percent: Option<[f64; 2]>,
+    pub saving_percent: Option<[f64; 3]>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub power_level: Option<&'static str>,
 }

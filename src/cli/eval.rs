@@ -166,8 +166,11 @@ pub fn run(args: &EvalArgs) -> Result<()> {
             let mut point = ev::SweepPoint::new(&r, f);
             if let Some(level) = level {
                 let img = &set.images[0];
-                let designs =
-                    DesignArgs { prune_fraction: f }.designs(&Arch::ALL, img.width, img.height)?;
+                let designs = DesignArgs {
+                    prune_fraction: f,
+                    ..args.design
+                }
+                .designs(&Arch::ALL, img.width, img.height)?;
                 let settings = power::Settings {
                     level,
                     clock_mhz: args.clock_mhz,
@@ -185,7 +188,8 @@ pub fn run(args: &EvalArgs) -> Result<()> {
                         a.rtl_reduction_percent
                     }
                 };
-                point.saving_percent = saving(&p[1]).zip(saving(&p[2])).map(|(a, b)| [a, b]);
+                point.saving_percent =
+                    (|| Some([saving(&p[1])?, saving(&p[2])?, saving(&p[3])?]))();
                 point.power_level = Some(if gate { "gate" } else { "rtl" });
             }
             sweep.push(point);

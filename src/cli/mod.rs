@@ -8,7 +8,7 @@ pub mod eval;
 pub mod export;
 pub mod power;
 
-use harris_hdl::design::{Arch, Design, Fraction};
+use harris_hdl::design::{Arch, Design, Fraction, RowBuffers};
 use indicatif::{ProgressBar, ProgressStyle};
 
 /// Parses `WIDTHxHEIGHT` and checks it against the hardware's limits.
@@ -34,12 +34,19 @@ pub struct DesignArgs {
     /// prune threshold is (M_prev * round(F * 4096)) >> 12.
     #[arg(long, value_name = "F", default_value = "0.05", value_parser = parse_fraction)]
     pub prune_fraction: Fraction,
+    /// Where the row buffers and the NMS score rows are built: block RAM, or
+    /// registers as in the paper's design (the Verilog's `ramstyle`
+    /// attribute; the behaviour is the same).
+    #[arg(long, value_name = "WHERE", default_value = "bram")]
+    pub row_buffers: RowBuffers,
 }
 
 impl DesignArgs {
     /// The design of `arch` for `width x height` frames.
     pub fn design(&self, arch: Arch, width: usize, height: usize) -> anyhow::Result<Design> {
-        Design::new(arch, width, height, self.prune_fraction).map_err(anyhow::Error::msg)
+        Design::new(arch, width, height, self.prune_fraction)
+            .map(|d| d.with_row_buffers(self.row_buffers))
+            .map_err(anyhow::Error::msg)
     }
 
     /// The designs of `archs` for `width x height` frames.

@@ -1,11 +1,14 @@
 //! The Verilog of a design, and the ports of a generated module.
 
-use crate::design::{Design, Interface};
+use crate::design::{Design, Interface, RowBuffers};
+use crate::stages::ram::STYLE_MARK;
 use crate::top::{Top, video::Wrapped};
 use rust_hdl::prelude::*;
 
 /// The Verilog of a design's top level, its module named
-/// [`Design::module_name`].
+/// [`Design::module_name`], its row buffers in block RAM or in registers
+/// ([`Design::row_buffers`]: the `ramstyle` attribute that Quartus and
+/// yosys both follow).
 pub fn verilog(design: &Design) -> String {
     let text = if design.interface() == Interface::Raw {
         let mut top = Top::new(design);
@@ -17,7 +20,12 @@ pub fn verilog(design: &Design) -> String {
         generate_verilog(&top)
     };
     let name = design.module_name();
-    text.replace("module top(", &format!("module {name}("))
+    let style = match design.row_buffers() {
+        RowBuffers::Bram => "",
+        RowBuffers::Registers => "(* ramstyle = \"logic\", mem2reg *) ",
+    };
+    text.replace(STYLE_MARK, style)
+        .replace("module top(", &format!("module {name}("))
         .replace("endmodule // top\n", &format!("endmodule // {name}\n"))
         .replace("top$", &format!("{name}$"))
 }

@@ -118,7 +118,7 @@ pub fn table_two(results: &[SetResult], policy: Policy) -> String {
 pub fn sweep_table(points: &[SweepPoint]) -> String {
     let level = points.iter().find_map(|p| p.power_level).unwrap_or("none");
     let mut s = format!(
-        "| set | F (num/4096) | pruned | mean abs(dr) | max abs(dr) | saving, proposed ({level}) | saving, exact ({level}) |\n|---|---:|---:|---:|---:|---:|---:|\n"
+        "| set | F (num/4096) | pruned | mean abs(dr) | max abs(dr) | saving, proposed ({level}) | saving, exact ({level}) | saving, gated ({level}) |\n|---|---:|---:|---:|---:|---:|---:|---:|\n"
     );
     for p in points {
         let saving = |i: usize| {
@@ -127,7 +127,7 @@ pub fn sweep_table(points: &[SweepPoint]) -> String {
         };
         let _ = writeln!(
             s,
-            "| {} | {:.4} ({}) | {:.2} % | {:.5} | {:.5} | {} | {} |",
+            "| {} | {:.4} ({}) | {:.2} % | {:.5} | {:.5} | {} | {} | {} |",
             p.set,
             p.fraction,
             p.fraction_num,
@@ -135,7 +135,8 @@ pub fn sweep_table(points: &[SweepPoint]) -> String {
             p.delta_mean,
             p.delta_max,
             saving(0),
-            saving(1)
+            saving(1),
+            saving(2)
         );
     }
     s
@@ -144,7 +145,7 @@ pub fn sweep_table(points: &[SweepPoint]) -> String {
 /// Table IV, ours (RTL and gate level) beside the paper's.
 pub fn table_four(power: &[(String, Vec<ArchPower>)]) -> String {
     let mut s = String::from(
-        "| set | conventional mW RTL / gate | proposed mW RTL / gate | reduction RTL / gate | exact reduction RTL / gate | paper reduction |\n|---|---:|---:|---:|---:|---:|\n",
+        "| set | conventional mW RTL / gate | proposed mW RTL / gate | reduction RTL / gate | exact reduction RTL / gate | gated reduction RTL / gate | paper reduction |\n|---|---:|---:|---:|---:|---:|---:|\n",
     );
     let mw = |p: Option<&ArchPower>| {
         let rtl = p
@@ -170,11 +171,12 @@ pub fn table_four(power: &[(String, Vec<ArchPower>)]) -> String {
         });
         let _ = writeln!(
             s,
-            "| {set} | {} | {} | {} | {} | {theirs} |",
+            "| {set} | {} | {} | {} | {} | {} | {theirs} |",
             mw(get(Arch::Conventional.name())),
             mw(get(Arch::Proposed.name())),
             cut(get(Arch::Proposed.name())),
             cut(get(Arch::ProposedExact.name())),
+            cut(get(Arch::ProposedGated.name())),
         );
     }
     s

@@ -302,8 +302,9 @@ pub fn stage_plot(set: &str, results: &[ArchPower]) -> Result<Vec<u8>> {
 /// A panel of the sweep plot: its title and the value it shows.
 type Panel = (&'static str, fn(&SweepPoint) -> Option<f64>);
 
-/// The prune-fraction sweep: power saving of the proposed architecture and
-/// mean repeatability change against the fraction, one line per set.
+/// The prune-fraction sweep: power saving of the proposed and gated
+/// architectures and mean repeatability change against the fraction, one
+/// line per set.
 pub fn sweep_plot(points: &[SweepPoint]) -> Result<Vec<u8>> {
     let mut sets: Vec<&str> = Vec::new();
     for p in points {
@@ -312,15 +313,18 @@ pub fn sweep_plot(points: &[SweepPoint]) -> Result<Vec<u8>> {
         }
     }
     let f_max = points.iter().map(|p| p.fraction).fold(0.0, f64::max) * 1.1;
-    let panels: [Panel; 2] = [
+    let panels: [Panel; 3] = [
         ("power saving, proposed (%)", |p| {
             p.saving_percent.map(|v| v[0])
         }),
+        ("power saving, gated (%)", |p| {
+            p.saving_percent.map(|v| v[2])
+        }),
         ("mean abs(dr), proposed", |p| Some(p.delta_mean)),
     ];
-    png((1120, 420), |root| {
+    png((1500, 420), |root| {
         root.fill(&WHITE).map_err(plot_err)?;
-        for (area, (desc, value)) in root.split_evenly((1, 2)).iter().zip(panels) {
+        for (area, (desc, value)) in root.split_evenly((1, 3)).iter().zip(panels) {
             let values: Vec<f64> = points.iter().filter_map(value).collect();
             let top = values.iter().copied().fold(0.0, f64::max).max(1e-6) * 1.2;
             let bottom = values.iter().copied().fold(0.0, f64::min).min(0.0) * 1.2;

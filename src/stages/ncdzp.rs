@@ -22,6 +22,10 @@
 //!   would be replaced by zeros is not passed on at all: the output
 //!   registers keep the last column passed on, and `skip_out` says so, for
 //!   the clock enables of the later stages.
+//! - Low power: the output registers load zeros once per run of zeroed
+//!   columns, the frame maximum loads only when it grows and the pruned
+//!   count only on NC centres; a register that does not load holds, and
+//!   Quartus gates the LAB clock of a held register.
 //! - Widths (unsigned): `|Ix|` 8 bits, column sums 10, `a'`, `c'` 12, `q`
 //!   and `t` 23 (`num` 12, the `>> 12` is wiring), pruned count 24.
 //! - Output: the column with its tag (its trigger, as from Gradient
@@ -140,6 +144,8 @@ pub struct Ncdzp {
     out_tag: ClearDff<Tag>,
     out_nc: DFF<bool>,
     out_skip: DFF<bool>,
+    /// The output column holds zeros that zero propagation put there.
+    out_zeros: DFF<bool>,
     m_cur: ClearDff<Q>,
     m_prev: ClearDff<Q>,
     m_next: Signal<Local, Q>,
@@ -232,6 +238,7 @@ impl Ncdzp {
             out_tag: Default::default(),
             out_nc: Default::default(),
             out_skip: Default::default(),
+            out_zeros: Default::default(),
             m_cur: Default::default(),
             m_prev: Default::default(),
             m_next: Default::default(),
@@ -279,6 +286,7 @@ impl Logic for Ncdzp {
             clock,
             out_nc,
             out_skip,
+            out_zeros,
             m_cur,
             m_prev,
             count,
@@ -433,8 +441,9 @@ impl Logic for Ncdzp {
             self.zero.next = self.buf_nc[0].q.val() & self.nc_cur.val();
         }
         self.out_skip.d.next = false;
-        // The column, unless it is held.
-        if self.emit.val() & !(self.zero.val() & self.hold.val()) {
+        // The column, unless it is zeroed or held.
+        if self.emit.val() & !self.zero.val() {
+            self.out_zeros.d.next = false;
             if self.exact.val() {
                 self.out_ix[0].d.next = self.buf_ix0[1].q.val();
                 self.out_ix[1].d.next = self.buf_ix1[1].q.val();
@@ -461,11 +470,13 @@ impl Logic for Ncdzp {
                 self.out_nc.d.next = self.buf_nc[0].q.val();
             }
             self.out_skip.d.next = self.zero.val();
-            if self.zero.val() & !self.hold.val() {
+            // Zeros are loaded once per run of zeroed columns.
+            if self.zero.val() & !self.hold.val() & !self.out_zeros.q.val() {
                 for k in 0..3 {
                     self.out_ix[k].d.next = self.zero_grad.val();
                     self.out_iy[k].d.next = self.zero_grad.val();
                 }
+                self.out_zeros.d.next = true;
             }
         }
         // Shift the held columns.
@@ -515,8 +526,13 @@ impl Logic for Ncdzp {
             }
         }
         if self.arrival.val() & self.centre.val() {
-            self.m_cur.d.next = self.m_next.val();
-            self.count.d.next = self.count_next.val();
+            // Each loads only when it changes (or at the frame's first centre).
+            if (self.s2_tag.q.val() == self.first.val()) | (self.q2.q.val() > self.m_cur.q.val()) {
+                self.m_cur.d.next = self.m_next.val();
+            }
+            if (self.s2_tag.q.val() == self.first.val()) | self.nc_cur.val() {
+                self.count.d.next = self.count_next.val();
+            }
             if self.s2_xy.eof.val() {
                 self.m_prev.d.next = self.m_next.val();
                 self.stat_max_r.d.next = self.m_next.val();

@@ -14,12 +14,20 @@
 //!   and Quartus infer as block RAM. Native simulation reads an unwritten
 //!   word as 0; no decision of the pipeline depends on one.
 //! - Latency 1.
+//! - Implementation: the memory declaration carries [`STYLE_MARK`], which
+//!   the export replaces with `(* ramstyle = "logic", mem2reg *)` (Quartus
+//!   and yosys build the memory from registers) for a build with
+//!   its row buffers in registers (`--row-buffers registers`, as the paper's
+//!   design had them) and removes otherwise: the behaviour is the same.
 //! - Power: the words are not counted, only the ports (the native probe
 //!   cannot see them, and Verilator's toggle coverage is switched off for
 //!   the array, which it would count for shallow builds).
 
 use crate::params::ADDR_BITS;
 use rust_hdl::prelude::*;
+
+/// Where the export puts a row buffer's implementation attribute.
+pub const STYLE_MARK: &str = "/*harris-hdl:ramstyle*/";
 
 /// A row-buffer address.
 pub type Address = Bits<ADDR_BITS>;
@@ -86,7 +94,7 @@ impl<D: Synth> Logic for LineRam<D> {
         Verilog::Custom(format!(
             "\
 /*verilator coverage_off*/
-reg [{msb}:0] mem [0:{last}];
+{STYLE_MARK}reg [{msb}:0] mem [0:{last}];
 /*verilator coverage_on*/
 
 always @(posedge clock) begin
