@@ -136,6 +136,11 @@ fn threshold_and_fraction_are_taken_with_each_frame_and_held() {
     }
 }
 
+/// The architectures the 1080p builds are checked on: the conventional
+/// one and the one with the most logic (every proposed one shares its
+/// stages, row buffers and counters, checked at every size below).
+const LARGE: [Arch; 2] = [Arch::Conventional, Arch::ProposedGated];
+
 #[test]
 fn a_full_vga_frame_between_small_ones_in_a_core_built_for_1080p() {
     let camera = harris_hdl::bench::camera().unwrap();
@@ -144,7 +149,7 @@ fn a_full_vga_frame_between_small_ones_in_a_core_built_for_1080p() {
     let frames = [&small, &vga, &small];
     // The camera scaled up four times is smooth: a lower threshold.
     let t = 20_000;
-    for arch in Arch::ALL {
+    for arch in LARGE {
         let design = Design::with_size(arch, 1920, 1080).unwrap();
         let want = engine::run(Engine::Model, &design, &frames, t, &mut |_| {}).unwrap();
         for e in [Engine::Rtl, Engine::Verilator] {
@@ -211,7 +216,7 @@ fn detect_streams_images_of_several_sizes_one_json_line_each() {
 fn a_1080p_frame_is_the_same_on_the_model_and_in_verilator() {
     let scene = common::fixtures_dir().join("scene-1920x1080.png");
     let scene = scene.display().to_string();
-    for arch in Arch::ALL {
+    for arch in LARGE {
         let a = arch.name();
         let model = detect_json(&[&scene, "--arch", a, "--engine", "model"]);
         let verilator = detect_json(&[&scene, "--arch", a, "--engine", "verilator"]);

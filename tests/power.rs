@@ -192,12 +192,16 @@ fn fanout_weighting_of_a_known_netlist() {
               "ff": {"type": "MISTRAL_FF",
                      "port_directions": {"DATAIN": "input", "CLK": "input", "ENA": "input", "Q": "output"},
                      "connections": {"DATAIN": [7], "CLK": [4], "ENA": ["1"], "Q": [5]}},
+              "held": {"type": "MISTRAL_FF",
+                     "port_directions": {"DATAIN": "input", "CLK": "input", "ENA": "input", "Q": "output"},
+                     "connections": {"DATAIN": [7], "CLK": [4], "ENA": [11], "Q": [12]}},
               "mul": {"type": "MISTRAL_MUL9X9",
                       "port_directions": {"A": "input", "B": "input", "Y": "output"},
                       "connections": {"A": [5, 6], "B": [7, "0"], "Y": [8, 9]}}
             },
             "netnames": {"clock": {"bits": [4]}, "x$0": {"bits": [5, 6]}, "n_1": {"bits": [7]},
-                         "alias": {"bits": [7]}, "y": {"bits": [8, 9]}}
+                         "alias": {"bits": [7]}, "y": {"bits": [8, 9]},
+                         "en": {"bits": [11]}, "q2": {"bits": [12]}}
           }
         }}"#,
     )
@@ -212,6 +216,10 @@ fn fanout_weighting_of_a_known_netlist() {
         point("TOP.t.product", "alias", 3), // the same net again
         point("TOP.t.product", "y[0]", 2),
         point("TOP.t.product", "y[1]", 1),
+        point("TOP.t.product", "en", 5),
+        point("TOP.t.product", "q2", 2),
+        // The flop the flow adds for the enable `en`: 3 enabled clocks.
+        point("TOP.t.product", "hh_on_0", 3),
     ]
     .concat();
     let clocks = 10;
@@ -225,18 +233,20 @@ fn fanout_weighting_of_a_known_netlist() {
     )
     .unwrap();
     let p = &s["product"];
-    // Driven nets: the LUT's 3, the flip-flop's 4, the product's 2 + 1.
-    assert_eq!(p.net_toggles, 10);
-    // Logic load pins: LUT A (4) and B (6), the flip-flop's data (3); a
-    // constant enable never toggles.
-    assert_eq!(p.pin_toggles, 13);
-    assert_eq!(p.clock_pin_toggles, 20);
+    // Driven nets: the LUT's 3, the flip-flops' 4 and 2, the product's 2 + 1.
+    assert_eq!(p.net_toggles, 12);
+    // Logic load pins: LUT A (4) and B (6), the flip-flops' data (3 + 3),
+    // the second one's enable (5); a constant enable never toggles.
+    assert_eq!(p.pin_toggles, 21);
+    // The always-enabled flip-flop's clock pin toggles with the clock (20);
+    // the held one's only on its 3 enabled clocks, twice each.
+    assert_eq!(p.clock_pin_toggles, 26);
     // Multiplier inputs: A is x (4 + 6), B the LUT output (3) and a constant.
     assert_eq!(p.dsp_pin_toggles, 13);
-    assert_eq!((p.ram_pin_toggles, p.cells), (0, 3));
+    assert_eq!((p.ram_pin_toggles, p.cells), (0, 4));
     // The input buffer drives the design's input net; I/O is not a cell.
     assert_eq!((s["ports"].net_toggles, s["ports"].cells), (9, 0));
-    let e = 10.0 * E_WIRE + 33.0 * E_PIN + 13.0 * E_DSP_PIN;
+    let e = 12.0 * E_WIRE + 47.0 * E_PIN + 13.0 * E_DSP_PIN;
     // 10 clocks at 50 MHz = 0.2 us.
     assert!((p.mw - e / 0.2e-6 * 1e3).abs() < 1e-12);
 }
@@ -315,4 +325,25 @@ fn every_instance_has_a_declared_stage_and_every_declared_part_exists() {
             }
         }
     }
+}
+
+#[test]
+fn gated_netlist_holds_where_exact_mode_zeroes() {
+    // The same corners (gate::estimate checks them against the model), and
+    // in the gated netlist the held stages' registers are clocked on fewer
+    // clocks and their data and multipliers move less than exact mode's.
+    let camera = common::fixture("camera-160x120.png");
+    let img = Image::from_fn(40, 30, |x, y| camera.at(x + 50, y + 40));
+    let run = |arch| {
+        let d = Design::with_size(arch, img.width, img.height).unwrap();
+        gate::estimate(&img, &d, 1_000_000, 65.0).unwrap()
+    };
+    let (exact, gated) = (run(Arch::ProposedExact), run(Arch::ProposedGated));
+    assert_eq!(exact.clocks, gated.clocks);
+    for stage in ["product", "smoothing", "response"] {
+        let (e, g) = (&exact.stages[stage], &gated.stages[stage]);
+        assert!(g.clock_pin_toggles < e.clock_pin_toggles, "{stage}");
+        assert!(g.mw < e.mw, "{stage}: {} mW gated, {} exact", g.mw, e.mw);
+    }
+    assert!(gated.total_mw < exact.total_mw);
 }

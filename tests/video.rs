@@ -15,6 +15,11 @@ use harris_hdl::top::video::Wrapped;
 const T: u32 = 1_000_000;
 const WRAPPED: [Interface; 2] = [Interface::Avalon, Interface::Axis];
 
+/// The cores the wrapped tops are simulated with here: the wrappers are the
+/// same for every core, and the gated core's wrapped tops run their
+/// exported testbenches in `tests/cosim.rs`.
+const CORES: [Arch; 3] = [Arch::Conventional, Arch::Proposed, Arch::ProposedExact];
+
 fn set(threshold: u32, num: u32) -> FrameSettings {
     FrameSettings {
         threshold,
@@ -57,7 +62,7 @@ fn frames_of_several_sizes_with_gaps_and_stalls_are_exact() {
     let b = random_image(23, 17, 8, 1);
     let c = random_image(7, 7, 3, 1);
     for interface in WRAPPED {
-        for arch in Arch::ALL {
+        for arch in CORES {
             let design = Design::with_size(arch, 48, 32)
                 .unwrap()
                 .with_interface(interface);
@@ -92,7 +97,7 @@ fn short_and_long_lines_and_packets_are_counted_and_recovered_from() {
     let b = Image::from_fn(41, 29, |x, y| camera.at(x + 20, y + 50));
     let w = a.width;
     for interface in WRAPPED {
-        for arch in Arch::ALL {
+        for arch in CORES {
             let design = Design::with_size(arch, 41, 29)
                 .unwrap()
                 .with_interface(interface);
@@ -160,7 +165,7 @@ fn register_writes_take_effect_at_the_next_frame_and_status_reads_back() {
     let a = Image::from_fn(41, 29, |x, y| camera.at(x + 60, y + 30));
     let b = random_image(19, 13, 8, 1);
     for interface in WRAPPED {
-        for arch in Arch::ALL {
+        for arch in CORES {
             let design = Design::with_size(arch, 41, 29)
                 .unwrap()
                 .with_interface(interface);
@@ -253,7 +258,7 @@ fn register_writes_take_effect_at_the_next_frame_and_status_reads_back() {
 fn control_packets_resize_bad_ones_and_other_packets_are_skipped_and_disabled_frames_dropped() {
     let a = random_image(23, 17, 8, 1);
     let b = random_image(31, 12, 9, 1);
-    for arch in Arch::ALL {
+    for arch in CORES {
         let design = Design::with_size(arch, 40, 20)
             .unwrap()
             .with_interface(Interface::Avalon);
@@ -310,7 +315,7 @@ fn frames_of_three_sizes_through_a_larger_core_on_every_engine_and_interface() {
         backpressure: 0.3,
         seed: 11,
     };
-    for arch in Arch::ALL {
+    for arch in CORES {
         let raw = Design::with_size(arch, 640, 480).unwrap();
         let want = engine::run(Engine::Model, &raw, &frames, 200_000, &mut |_| {}).unwrap();
         assert!(want.frames[1].corners.len() > 20);
