@@ -86,7 +86,7 @@ fn every_top() -> Vec<Design> {
 
 #[test]
 fn icarus_runs_every_exported_testbench_to_pass() {
-    // All nine tops share one folder: each keeps its own data files.
+    // All twelve tops share one folder: each keeps its own data files.
     let dir = tempfile::tempdir().unwrap();
     for d in every_top() {
         export_noise(d.arch(), d.interface(), dir.path(), "0.3");
