@@ -27,7 +27,7 @@
 //! that a Quartus Power Analyzer run should check). To count those clocks
 //! the flow adds to each netlist module, per distinct clock-enable net of
 //! its registers, a toggle flop `hh_on_K` that flips on every clock the net
-//! is high ([`gate_clocks`]); registers without an enable are clocked every
+//! is high (`gate_clocks`); registers without an enable are clocked every
 //! clock. A held register also saves its data toggles, which are counted as
 //! they happen in any case.
 //!
