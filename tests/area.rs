@@ -44,7 +44,15 @@ fn area_of_every_architecture_as_json() {
     let v: serde_json::Value = serde_json::from_str(&text).unwrap();
     let r = v["results"].as_array().unwrap();
     let archs: Vec<&str> = r.iter().map(|x| x["arch"].as_str().unwrap()).collect();
-    assert_eq!(archs, ["conventional", "proposed", "proposed-exact"]);
+    assert_eq!(
+        archs,
+        [
+            "conventional",
+            "proposed",
+            "proposed-exact",
+            "proposed-gated"
+        ]
+    );
     for x in r {
         // Row buffers 640 deep became block RAM: 4 pixel rows (one M10K
         // each) and 2 score rows of 32 bits (4 M10K each); yosys folds the
@@ -60,4 +68,37 @@ fn area_of_every_architecture_as_json() {
     }
     // NCDZP and RPG cost logic.
     assert!(r[1]["luts"].as_u64() > r[0]["luts"].as_u64());
+}
+
+#[test]
+fn the_register_build_puts_the_row_buffers_into_flip_flops() {
+    let area = |rows: &str| -> serde_json::Value {
+        let out = Command::new(env!("CARGO_BIN_EXE_harris-hdl"))
+            .args([
+                "area",
+                "--json",
+                "--max-size",
+                "32x23",
+                "--row-buffers",
+                rows,
+            ])
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        v["results"][0].clone()
+    };
+    let (bram, regs) = (area("bram"), area("registers"));
+    let ffs = |v: &serde_json::Value| v["ffs"].as_u64().unwrap();
+    // Four pixel rows of 8 bits and two score rows of 32, 32 words each.
+    let bits = 32 * (4 * 8 + 2 * 32);
+    assert!(ffs(&regs) >= ffs(&bram) + bits, "{bram} {regs}");
+    assert!(
+        regs["m10k"].as_u64() <= bram["m10k"].as_u64(),
+        "{bram} {regs}"
+    );
 }

@@ -263,9 +263,7 @@ impl Ncdzp {
             zero2: Constant::new(0.into()),
         }
     }
-}
 
-impl Ncdzp {
     /// The same stage holding pruned columns instead of zeroing them.
     pub fn holding(self) -> Self {
         Self {
