@@ -510,7 +510,7 @@ fn prune_fraction_sweep_agrees_with_single_runs() {
         assert_eq!(point["delta_max"], alone["delta_proposed"][0], "F = {f}");
         assert_eq!(point["delta_mean"], alone["delta_proposed"][2], "F = {f}");
         let power = rtl_power_json(&img1, &["--prune-fraction", f]);
-        for a in 0..2 {
+        for a in 0..3 {
             assert_eq!(
                 point["saving_percent"][a],
                 power["results"][a + 1]["rtl_reduction_percent"],
@@ -523,5 +523,5 @@ fn prune_fraction_sweep_agrees_with_single_runs() {
     let md = std::fs::read_to_string(report.join("report.md")).unwrap();
     assert!(md.contains("prune-fraction sweep") && md.contains("fraction-sweep.png"));
     let plot = image::open(report.join("fraction-sweep.png")).unwrap();
-    assert_eq!(plot.width(), 1120);
+    assert_eq!(plot.width(), 1500);
 }
