@@ -30,16 +30,7 @@ fn alm_estimate_follows_the_packing_rule() {
 
 #[test]
 fn area_of_every_architecture_as_json() {
-    let out = Command::new(env!("CARGO_BIN_EXE_harris-hdl"))
-        .args(["area", "--all", "--json", "--max-size", "640x23"])
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let text = String::from_utf8(out.stdout).unwrap();
+    let text = area_stdout(&["--all", "--json", "--max-size", "640x23"]);
     assert_eq!(text.trim_end().lines().count(), 1);
     let v: serde_json::Value = serde_json::from_str(&text).unwrap();
     let r = v["results"].as_array().unwrap();
@@ -73,24 +64,8 @@ fn area_of_every_architecture_as_json() {
 #[test]
 fn the_register_build_puts_the_row_buffers_into_flip_flops() {
     let area = |rows: &str| -> serde_json::Value {
-        let out = Command::new(env!("CARGO_BIN_EXE_harris-hdl"))
-            .args([
-                "area",
-                "--json",
-                "--max-size",
-                "32x23",
-                "--row-buffers",
-                rows,
-            ])
-            .output()
-            .unwrap();
-        assert!(
-            out.status.success(),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
-        );
-        let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-        v["results"][0].clone()
+        let text = area_stdout(&["--json", "--max-size", "32x23", "--row-buffers", rows]);
+        serde_json::from_str::<serde_json::Value>(&text).unwrap()["results"][0].clone()
     };
     let (bram, regs) = (area("bram"), area("registers"));
     let ffs = |v: &serde_json::Value| v["ffs"].as_u64().unwrap();
@@ -101,4 +76,19 @@ fn the_register_build_puts_the_row_buffers_into_flip_flops() {
         regs["m10k"].as_u64() <= bram["m10k"].as_u64(),
         "{bram} {regs}"
     );
+}
+
+/// `harris-hdl area ARGS...`: its standard output, the run successful.
+fn area_stdout(args: &[&str]) -> String {
+    let out = Command::new(env!("CARGO_BIN_EXE_harris-hdl"))
+        .arg("area")
+        .args(args)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8(out.stdout).unwrap()
 }
