@@ -10,7 +10,7 @@ pub struct AreaArgs {
     /// Architecture.
     #[arg(long, value_enum, default_value_t = Arch::Conventional, conflicts_with = "all")]
     pub arch: Arch,
-    /// All three architectures.
+    /// All four architectures.
     #[arg(long)]
     pub all: bool,
     /// The ports: the core's own, or the Avalon or AXI wrapped top.

@@ -17,7 +17,7 @@ pub struct BenchArgs {
     /// Architecture.
     #[arg(long, value_enum, default_value_t = Arch::Conventional, conflicts_with = "all")]
     pub arch: Arch,
-    /// All three architectures.
+    /// All four architectures.
     #[arg(long)]
     pub all: bool,
     /// The ports the hardware engines drive (raw, avalon or axis).

@@ -2,7 +2,7 @@
 
 use super::DesignArgs;
 use anyhow::{Result, bail};
-use harris_hdl::design::Arch;
+use harris_hdl::design::{Arch, RowBuffers};
 use harris_hdl::power;
 use std::path::PathBuf;
 
@@ -42,6 +42,12 @@ pub struct EvalArgs {
     /// Engine that counts the RTL estimate's toggles.
     #[arg(long, value_enum, default_value_t = harris_hdl::power::Engine::Verilator)]
     pub power_engine: harris_hdl::power::Engine,
+    /// Also the gate-level power of the register build (row buffers and NMS
+    /// score rows in flip-flops, as in the paper's design): a second Table
+    /// IV, like for like with the paper's. Slow: its netlists have some
+    /// 60,000 flip-flops (about 20 minutes to build each, once).
+    #[arg(long)]
+    pub register_build: bool,
     /// Clock of the power estimate.
     #[arg(long, default_value_t = 65.0)]
     pub clock_mhz: f64,
@@ -103,6 +109,16 @@ pub fn run(args: &EvalArgs) -> Result<()> {
         (None, _, Some(_)) => Some(harris_hdl::power::Level::Both),
         (None, _, None) => None,
     };
+    if args.register_build {
+        if level.is_none() {
+            bail!("--register-build measures power: give --power or --report");
+        }
+        if args.design.row_buffers == RowBuffers::Registers {
+            bail!(
+                "--register-build: the build is the register build already (--row-buffers registers)"
+            );
+        }
+    }
     if let Some(dir) = &args.report {
         harris_hdl::report::check(
             dir,
@@ -120,14 +136,20 @@ pub fn run(args: &EvalArgs) -> Result<()> {
         Some(_) => 3,
     };
     let sweep_steps = args.prune_fractions.len() * (1 + power_steps);
+    let register_steps = if args.register_build {
+        Arch::ALL.len()
+    } else {
+        0
+    };
     let bar = super::bar(
-        (set_names.len() * (policies.len() + power_steps + sweep_steps)) as u64,
+        (set_names.len() * (policies.len() + power_steps + sweep_steps + register_steps)) as u64,
         "eval {bar:30} {pos}/{len} {msg} [{elapsed}]",
     );
     let fraction = args.design.prune_fraction;
     let mut results = Vec::new();
     let mut sets = Vec::new();
     let mut power = Vec::new();
+    let mut power_registers = Vec::new();
     let mut sweep = Vec::new();
     for name in &set_names {
         bar.set_message(name.clone());
@@ -158,6 +180,23 @@ pub fn run(args: &EvalArgs) -> Result<()> {
             .map_err(|e| anyhow::anyhow!("set {name}: {e:#}"))?;
             bar.inc(1);
             power.push((name.clone(), p));
+            if args.register_build {
+                let registers = DesignArgs {
+                    row_buffers: RowBuffers::Registers,
+                    ..args.design
+                };
+                let designs = registers.designs(&Arch::ALL, img.width, img.height)?;
+                let settings = power::Settings {
+                    level: power::Level::Gate,
+                    ..settings
+                };
+                let p = power::compare(img, &designs, t, settings, |what| {
+                    bar.set_message(format!("{name}: power, register build, {what}"));
+                })
+                .map_err(|e| anyhow::anyhow!("set {name}: {e:#}"))?;
+                bar.inc(register_steps as u64);
+                power_registers.push((name.clone(), p));
+            }
         }
         for &f in &args.prune_fractions {
             bar.set_message(format!("{name}: F = {}", f.value()));
@@ -211,6 +250,7 @@ pub fn run(args: &EvalArgs) -> Result<()> {
                 sets: &sets,
                 results: &results,
                 power: &power,
+                power_registers: &power_registers,
                 clock_mhz: args.clock_mhz,
                 fraction,
                 sweep: &sweep,
@@ -221,6 +261,9 @@ pub fn run(args: &EvalArgs) -> Result<()> {
     }
     if args.json {
         let mut v = serde_json::json!({ "epsilon": args.epsilon, "size": args.size, "results": results, "power": power });
+        if args.register_build {
+            v["power_registers"] = serde_json::to_value(&power_registers)?;
+        }
         if !sweep.is_empty() {
             v["sweep"] = serde_json::to_value(&sweep)?;
         }
@@ -244,6 +287,10 @@ pub fn run(args: &EvalArgs) -> Result<()> {
             args.clock_mhz
         );
         println!("{}", report::table_four(&power));
+    }
+    if !power_registers.is_empty() {
+        println!("Table IV, register build (gate level):");
+        println!("{}", report::table_four(&power_registers));
     }
     if !sweep.is_empty() {
         println!(

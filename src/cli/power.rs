@@ -15,7 +15,7 @@ pub struct PowerArgs {
     /// Architecture.
     #[arg(long, value_enum, default_value_t = Arch::Conventional, conflicts_with = "all")]
     pub arch: Arch,
-    /// All three architectures, with the reduction against the conventional one.
+    /// All four architectures, with the reduction against the conventional one.
     #[arg(long)]
     pub all: bool,
     /// Engine that counts the toggles of the RTL estimate.

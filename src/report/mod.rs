@@ -64,6 +64,8 @@ pub struct Inputs<'a> {
     pub results: &'a [SetResult],
     /// Power of img1 per set (under the first policy), when measured.
     pub power: &'a [(String, Vec<ArchPower>)],
+    /// The same at the gate level for the register build, when asked for.
+    pub power_registers: &'a [(String, Vec<ArchPower>)],
     pub clock_mhz: f64,
     /// The pruning fraction of the proposed architectures.
     pub fraction: Fraction,
@@ -277,6 +279,12 @@ pub fn write(dir: &Path, inp: &Inputs, force: bool) -> Result<Vec<PathBuf>> {
         );
         md += &table_four(inp.power);
         md += "\nPaper (Quartus Power Analyzer, whole device): Bikes 144.39 -> 125.29 mW. Ours: core dynamic power only, estimated from switching activity (RTL: register and port toggles; gate level: the yosys Cyclone V netlist, net toggles weighted by fanout); coefficients in `src/power/`. Quartus adds real routing, the clock tree, I/O and static power.\n\n";
+        if !inp.power_registers.is_empty() {
+            md += "### The register build, like for like with the paper (gate level)\n\n";
+            md += "The four row buffers and the two NMS score rows built from flip-flops (`--row-buffers registers`), as the paper's design evidently had them; the rest of the design and the rule of the estimate are the same.\n\n";
+            md += &table_four(inp.power_registers);
+            md += "\n";
+        }
         md += "![power](power.png)\n\n";
         files.push(("power.png".into(), power_plot(inp.power, inp.clock_mhz)?));
         for (set, results) in inp.power {

@@ -24,13 +24,21 @@
 //!   the clock enables of the later stages.
 //! - Low power: the output registers load zeros once per run of zeroed
 //!   columns, the frame maximum loads only when it grows and the pruned
-//!   count only on NC centres; a register that does not load holds, and
-//!   Quartus gates the LAB clock of a held register.
+//!   count only on NC centres, `t` only in the first four rows of a frame;
+//!   a register that does not load holds, and Quartus gates the LAB clock
+//!   of a held register. The slots in flight carry eight flags, not their
+//!   27-bit tags: the tag of a column passed on is made from the last one
+//!   passed on (the next column of its row; after a row's last column,
+//!   column 2 of the next row; after a frame's last, column 2 of row 0),
+//!   since every pixel at `x >= 2` starts a column and the columns leave in
+//!   order. A row's last column leaves at its flush's last step.
 //! - Widths (unsigned): `|Ix|` 8 bits, column sums 10, `a'`, `c'` 12, `q`
 //!   and `t` 23 (`num` 12, the `>> 12` is wiring), pruned count 24.
 //! - Output: the column with its tag (its trigger, as from Gradient
 //!   Computation), `nc_out` (the NC flag of that slot's centre, for RPG) and
-//!   the frame statistics `stat_*`, set at each frame's last centre.
+//!   the frame statistics `stat_*`, set at each frame's last centre. A
+//!   slot without a column has its tag's valid bit low; its other bits are
+//!   the last column's.
 //! - Latency: three register stages (column sums; `a'`, `c'`, `q`; decision
 //!   and output) after the arrival that completes a column's decision, that
 //!   of `x+1` (paper) or `x+2` (exact), or the flush after the row's last
@@ -39,7 +47,7 @@
 use super::arith::Mul;
 use super::gradient::Grad;
 use super::reg::{ClearDff, FrameLatch};
-use super::tag::{Coord, Tag, TagFields};
+use super::tag::{Coord, Tag, TagFields, TagJoin};
 use super::{Part, Parts};
 use crate::design::Mode;
 use crate::params::{ABSSUM_BITS, COUNT_BITS, FRAC_NUM_BITS, FRAC_SHIFT, PRUNE_T_BITS, Q_BITS};
@@ -50,6 +58,12 @@ pub const fn latency(mode: Mode) -> usize {
     3 + if let Mode::Exact = mode { 2 } else { 1 }
 }
 
+/// Flags of a slot, carried to the decision in place of its tag: valid,
+/// `x >= 2` (it starts a column), `x >= 3` (paper) or `x >= 4` (exact: its
+/// arrival lets a held column leave), a centre, `y < 4`, end of row, end of
+/// frame, the frame's first centre `(4, 4)`.
+const FLAGS: usize = 8;
+
 /// The prune threshold `t` on the statistics port.
 pub type PruneT = Bits<PRUNE_T_BITS>;
 /// A value of `q`.
@@ -57,7 +71,7 @@ pub type Q = Bits<Q_BITS>;
 
 /// The sub-blocks that are not plain data path (see [`Part`]).
 #[rustfmt::skip]
-pub const PARTS: Parts = &[("s1_xy", Part::Control), ("s2_xy", Part::Control), ("mul_q", Part::Multiplier), ("mul_t", Part::Multiplier), ("frame_num", Part::Control)];
+pub const PARTS: Parts = &[("in_xy", Part::Control), ("s2_join", Part::Control), ("out_join", Part::Control), ("mul_q", Part::Multiplier), ("mul_t", Part::Multiplier), ("frame_num", Part::Control)];
 
 /// Non-corner detection and zero propagation (see the module doc).
 #[derive(LogicBlock)]
@@ -98,18 +112,21 @@ pub struct Ncdzp {
     neg_iy: [Signal<Local, Grad>; 3],
     sum_x: Signal<Local, Bits<10>>,
     sum_y: Signal<Local, Bits<10>>,
-    /// Clock 1: the arriving column, its tag and its sums.
+    /// The arriving slot's tag, and its flags (`F_*`) for the later clocks.
+    in_xy: TagFields,
+    in_f: [Signal<Local, bool>; FLAGS],
+    /// Clock 1: the arriving column, its flags and its sums.
     s1_ix: [DFF<Grad>; 3],
     s1_iy: [DFF<Grad>; 3],
-    s1_tag: ClearDff<Tag>,
-    s1_xy: TagFields,
+    s1_f: [ClearDff<bool>; FLAGS],
     s1_sx: DFF<Bits<10>>,
     s1_sy: DFF<Bits<10>>,
-    /// Clock 2: the column, its tag and its centre's q.
+    /// Clock 2: the column, its flags and its centre's q.
     s2_ix: [DFF<Grad>; 3],
     s2_iy: [DFF<Grad>; 3],
-    s2_tag: ClearDff<Tag>,
-    s2_xy: TagFields,
+    s2_f: [ClearDff<bool>; FLAGS],
+    /// The valid and end-of-frame bits of the slot at clock 3, as a tag.
+    s2_join: TagJoin,
     q2: DFF<Q>,
     /// Column sums of the previous two arrivals.
     sum_x_w: [DFF<Bits<10>>; 2],
@@ -135,13 +152,29 @@ pub struct Ncdzp {
     buf_iy0: [DFF<Grad>; 2],
     buf_iy1: [DFF<Grad>; 2],
     buf_iy2: [DFF<Grad>; 2],
-    buf_tag: [ClearDff<Tag>; 2],
+    /// The held column is a pixel's (not a flush step's).
+    buf_v: [ClearDff<bool>; 2],
     buf_nc: [DFF<bool>; 2],
     /// Flush steps still to make at the end of a row.
     flush: ClearDff<Bits<2>>,
     out_ix: [DFF<Grad>; 3],
     out_iy: [DFF<Grad>; 3],
-    out_tag: ClearDff<Tag>,
+    /// The output slot holds a column; the tag of the last column passed
+    /// on (the next one's is its successor in the stream, see the module doc).
+    out_v: ClearDff<bool>,
+    ot_x: DFF<Coord>,
+    ot_y: DFF<Coord>,
+    ot_eol: DFF<bool>,
+    ot_eof: DFF<bool>,
+    /// A column has been passed on since `reset`.
+    started: ClearDff<bool>,
+    /// The row being flushed is its frame's last.
+    row_eof: DFF<bool>,
+    next_x: Signal<Local, Coord>,
+    next_y: Signal<Local, Coord>,
+    /// A pixel's column leaves in this clock.
+    pass: Signal<Local, bool>,
+    out_join: TagJoin,
     out_nc: DFF<bool>,
     out_skip: DFF<bool>,
     /// The output column holds zeros that zero propagation put there.
@@ -161,12 +194,12 @@ pub struct Ncdzp {
     flush_len: Constant<Bits<2>>,
     /// `num` of the frame of the slot being decided.
     frame_num: FrameLatch<FRAC_NUM_BITS>,
+    one: Constant<Coord>,
     c2: Constant<Coord>,
-    c3: Constant<Coord>,
     c4: Constant<Coord>,
-    first: Constant<Tag>,
+    c_emit: Constant<Coord>,
+    c0: Constant<Coord>,
     zero_grad: Constant<Grad>,
-    none: Constant<Tag>,
     one_count: Constant<Bits<COUNT_BITS>>,
     zero_count: Constant<Bits<COUNT_BITS>>,
     one2: Constant<Bits<2>>,
@@ -199,16 +232,17 @@ impl Ncdzp {
             neg_iy: Default::default(),
             sum_x: Default::default(),
             sum_y: Default::default(),
+            in_xy: Default::default(),
+            in_f: Default::default(),
             s1_ix: Default::default(),
             s1_iy: Default::default(),
-            s1_tag: Default::default(),
-            s1_xy: Default::default(),
+            s1_f: Default::default(),
             s1_sx: Default::default(),
             s1_sy: Default::default(),
             s2_ix: Default::default(),
             s2_iy: Default::default(),
-            s2_tag: Default::default(),
-            s2_xy: Default::default(),
+            s2_f: Default::default(),
+            s2_join: Default::default(),
             q2: Default::default(),
             sum_x_w: Default::default(),
             sum_y_w: Default::default(),
@@ -230,12 +264,22 @@ impl Ncdzp {
             buf_iy0: Default::default(),
             buf_iy1: Default::default(),
             buf_iy2: Default::default(),
-            buf_tag: Default::default(),
+            buf_v: Default::default(),
             buf_nc: Default::default(),
             flush: Default::default(),
             out_ix: Default::default(),
             out_iy: Default::default(),
-            out_tag: Default::default(),
+            out_v: Default::default(),
+            ot_x: Default::default(),
+            ot_y: Default::default(),
+            ot_eol: Default::default(),
+            ot_eof: Default::default(),
+            started: Default::default(),
+            row_eof: Default::default(),
+            next_x: Default::default(),
+            next_y: Default::default(),
+            pass: Default::default(),
+            out_join: Default::default(),
             out_nc: Default::default(),
             out_skip: Default::default(),
             out_zeros: Default::default(),
@@ -251,12 +295,12 @@ impl Ncdzp {
             hold: Constant::new(false),
             flush_len: Constant::new(if exact { 2 } else { 1 }.into()),
             frame_num: Default::default(),
+            one: Constant::new(1.into()),
             c2: Constant::new(2.into()),
-            c3: Constant::new(3.into()),
             c4: Constant::new(4.into()),
-            first: Constant::new(super::tag::tag(true, 4, 4)),
+            c_emit: Constant::new(if exact { 4 } else { 3 }.into()),
+            c0: Constant::new(0.into()),
             zero_grad: Constant::new(0.into()),
-            none: Constant::new(0.into()),
             one_count: Constant::new(1.into()),
             zero_count: Constant::new(0.into()),
             one2: Constant::new(1.into()),
@@ -277,7 +321,7 @@ impl Logic for Ncdzp {
     #[hdl_gen]
     fn update(&mut self) {
         dff_setup!(
-            self, clock, s1_tag, s1_sx, s1_sy, q2, s2_tag, t_r, flush, out_tag
+            self, clock, s1_sx, s1_sy, q2, t_r, flush, out_v, ot_x, ot_y, ot_eol, ot_eof
         );
         dff_setup!(
             self,
@@ -285,6 +329,8 @@ impl Logic for Ncdzp {
             out_nc,
             out_skip,
             out_zeros,
+            started,
+            row_eof,
             m_cur,
             m_prev,
             count,
@@ -292,18 +338,25 @@ impl Logic for Ncdzp {
             stat_max_r,
             stat_t_r
         );
-        // `reset` clears the tags in flight, the flush, the statistics, t.
-        self.s1_tag.clear.next = self.reset.val();
-        self.s2_tag.clear.next = self.reset.val();
+        // `reset` clears the slots in flight, the flush, the statistics, t.
         self.t_r.clear.next = self.reset.val();
         self.flush.clear.next = self.reset.val();
-        self.out_tag.clear.next = self.reset.val();
+        self.out_v.clear.next = self.reset.val();
+        self.started.clear.next = self.reset.val();
         self.m_cur.clear.next = self.reset.val();
         self.m_prev.clear.next = self.reset.val();
         self.count.clear.next = self.reset.val();
         self.stat_pruned_r.clear.next = self.reset.val();
         self.stat_max_r.clear.next = self.reset.val();
         self.stat_t_r.clear.next = self.reset.val();
+        for i in 0..8 {
+            self.s1_f[i].clock.next = self.clock.val();
+            self.s2_f[i].clock.next = self.clock.val();
+            self.s1_f[i].clear.next = self.reset.val();
+            self.s2_f[i].clear.next = self.reset.val();
+            self.s1_f[i].d.next = self.in_f[i].val();
+            self.s2_f[i].d.next = self.s1_f[i].q.val();
+        }
         for i in 0..2 {
             self.sum_x_w[i].clock.next = self.clock.val();
             self.sum_y_w[i].clock.next = self.clock.val();
@@ -315,8 +368,8 @@ impl Logic for Ncdzp {
             self.buf_iy0[i].clock.next = self.clock.val();
             self.buf_iy1[i].clock.next = self.clock.val();
             self.buf_iy2[i].clock.next = self.clock.val();
-            self.buf_tag[i].clock.next = self.clock.val();
-            self.buf_tag[i].clear.next = self.reset.val();
+            self.buf_v[i].clock.next = self.clock.val();
+            self.buf_v[i].clear.next = self.reset.val();
             self.buf_nc[i].clock.next = self.clock.val();
             self.buf_ix0[i].d.next = self.buf_ix0[i].q.val();
             self.buf_ix1[i].d.next = self.buf_ix1[i].q.val();
@@ -324,7 +377,7 @@ impl Logic for Ncdzp {
             self.buf_iy0[i].d.next = self.buf_iy0[i].q.val();
             self.buf_iy1[i].d.next = self.buf_iy1[i].q.val();
             self.buf_iy2[i].d.next = self.buf_iy2[i].q.val();
-            self.buf_tag[i].d.next = self.buf_tag[i].q.val();
+            self.buf_v[i].d.next = self.buf_v[i].q.val();
             self.buf_nc[i].d.next = self.buf_nc[i].q.val();
         }
         for k in 0..3 {
@@ -339,6 +392,20 @@ impl Logic for Ncdzp {
             self.neg_ix[k].next = self.zero_grad.val() - self.ix[k].val();
             self.neg_iy[k].next = self.zero_grad.val() - self.iy[k].val();
         }
+        // The arriving slot's flags (F_*): the later clocks need only these.
+        self.in_xy.tag.next = self.tag_in.val();
+        self.in_f[0].next = self.tag_in.val().get_bit(0);
+        self.in_f[1].next = self.tag_in.val().get_bit(0) & (self.in_xy.x.val() >= self.c2.val());
+        self.in_f[2].next = self.in_xy.x.val() >= self.c_emit.val();
+        self.in_f[3].next =
+            (self.in_xy.x.val() >= self.c4.val()) & (self.in_xy.y.val() >= self.c4.val());
+        self.in_f[4].next = self.in_xy.y.val() < self.c4.val();
+        self.in_f[5].next = self.in_xy.eol.val();
+        self.in_f[6].next = self.in_xy.eof.val();
+        self.in_f[7].next = self.tag_in.val().get_bit(0)
+            & (self.in_xy.x.val() == self.c4.val())
+            & (self.in_xy.y.val() == self.c4.val())
+            & !self.in_xy.eol.val();
         // |Ix|, |Iy| in 8 bits (-255 ..= 255), written out: `bit_cast` takes no loop index.
         self.abs_ix[0].next = bit_cast::<8, 9>(self.ix[0].val());
         if self.ix[0].val().get_bit(8) {
@@ -371,9 +438,6 @@ impl Logic for Ncdzp {
             + bit_cast::<10, 8>(self.abs_iy[1].val())
             + bit_cast::<10, 8>(self.abs_iy[2].val());
         // Clock 1 registers the column with its sums (of q for the centre (x-2, y-2)).
-        self.s1_tag.d.next = self.tag_in.val();
-        self.s1_xy.tag.next = self.s1_tag.q.val();
-        self.s2_xy.tag.next = self.s2_tag.q.val();
         self.s1_sx.d.next = self.sum_x.val();
         self.s1_sy.d.next = self.sum_y.val();
         for k in 0..3 {
@@ -389,35 +453,40 @@ impl Logic for Ncdzp {
             + bit_cast::<12, 10>(self.s1_sy.q.val());
         self.mul_q.a.next = bit_cast::<13, 12>(self.a1.val());
         self.mul_q.b.next = bit_cast::<13, 12>(self.c1.val());
-        if self.s1_tag.q.val().get_bit(0) & (self.s1_xy.x.val() >= self.c2.val()) {
+        if self.s1_f[1].q.val() {
             self.sum_x_w[1].d.next = self.sum_x_w[0].q.val();
             self.sum_y_w[1].d.next = self.sum_y_w[0].q.val();
             self.sum_x_w[0].d.next = self.s1_sx.q.val();
             self.sum_y_w[0].d.next = self.s1_sy.q.val();
         }
         self.q2.d.next = self.mul_q.p.val();
-        self.s2_tag.d.next = self.s1_tag.q.val();
         for k in 0..3 {
             self.s2_ix[k].d.next = self.s1_ix[k].q.val();
             self.s2_iy[k].d.next = self.s1_iy[k].q.val();
         }
         // Clock 3: NC, zero propagation, the held columns, statistics.
         self.mul_t.a.next = bit_cast::<24, 23>(self.m_prev.q.val());
+        self.s2_join.valid.next = self.s2_f[0].q.val();
+        self.s2_join.x.next = self.c0.val();
+        self.s2_join.y.next = self.c0.val();
+        self.s2_join.eol.next = self.s2_f[5].q.val();
+        self.s2_join.eof.next = self.s2_f[6].q.val();
         self.frame_num.clock.next = self.clock.val();
         self.frame_num.reset.next = self.reset.val();
-        self.frame_num.tag.next = self.s2_tag.q.val();
+        self.frame_num.tag.next = self.s2_join.tag.val();
         self.frame_num.d.next = self.prune_num.val();
         self.mul_t.b.next = bit_cast::<13, 12>(self.frame_num.q.val());
-        // t changes only when a frame ends; registered, ready long before.
-        self.t_r.d.next = self.mul_t.p.val();
+        // t changes only when a frame ends; it is loaded in the first four
+        // rows of each frame, long before the first centre needs it.
+        self.t_r.d.next = self.t_r.q.val();
+        if self.s2_f[0].q.val() & self.s2_f[4].q.val() {
+            self.t_r.d.next = self.mul_t.p.val();
+        }
         self.t.next = self.t_r.q.val();
-        self.centre.next =
-            (self.s2_xy.x.val() >= self.c4.val()) & (self.s2_xy.y.val() >= self.c4.val());
+        self.centre.next = self.s2_f[3].q.val();
         self.nc_cur.next = !self.centre.val() | (self.q2.q.val() <= self.t.val());
         // An arrival step: a pixel that starts a column of some centre (x >= 2).
-        self.arrival.next = self.s2_tag.q.val().get_bit(0)
-            & (self.s2_xy.x.val() >= self.c2.val())
-            & (self.flush.q.val() == self.zero2.val());
+        self.arrival.next = self.s2_f[1].q.val() & (self.flush.q.val() == self.zero2.val());
         self.step.next = self.arrival.val() | (self.flush.q.val() != self.zero2.val());
         if !self.arrival.val() {
             // Flush steps: the centre beyond the row's end is NC.
@@ -426,13 +495,8 @@ impl Logic for Ncdzp {
         // Emit the oldest held column once its right neighbours are known.
         self.emit.next = self.step.val() & !self.arrival.val();
         if self.arrival.val() {
-            if self.exact.val() {
-                self.emit.next = self.s2_xy.x.val() >= self.c4.val();
-            } else {
-                self.emit.next = self.s2_xy.x.val() >= self.c3.val();
-            }
+            self.emit.next = self.s2_f[2].q.val();
         }
-        self.out_tag.d.next = self.none.val();
         if self.exact.val() {
             self.zero.next = self.buf_nc[1].q.val() & self.buf_nc[0].q.val() & self.nc_cur.val();
         } else {
@@ -458,13 +522,24 @@ impl Logic for Ncdzp {
                 self.out_iy[2].d.next = self.buf_iy2[0].q.val();
             }
         }
+        // The tag of the column passed on: the successor of the last one
+        // (the next column of its row, or the first of the next row or frame).
+        self.next_x.next = self.ot_x.q.val() + self.one.val();
+        self.next_y.next = self.ot_y.q.val();
+        if !self.started.q.val() | self.ot_eol.q.val() {
+            self.next_x.next = self.c2.val();
+            self.next_y.next = self.ot_y.q.val() + self.one.val();
+            if !self.started.q.val() | self.ot_eof.q.val() {
+                self.next_y.next = self.c0.val();
+            }
+        }
+        self.pass.next = false;
         if self.emit.val() {
-            // Its tag and flags (a held column's too).
             if self.exact.val() {
-                self.out_tag.d.next = self.buf_tag[1].q.val();
+                self.pass.next = self.buf_v[1].q.val();
                 self.out_nc.d.next = self.buf_nc[1].q.val();
             } else {
-                self.out_tag.d.next = self.buf_tag[0].q.val();
+                self.pass.next = self.buf_v[0].q.val();
                 self.out_nc.d.next = self.buf_nc[0].q.val();
             }
             self.out_skip.d.next = self.zero.val();
@@ -477,6 +552,15 @@ impl Logic for Ncdzp {
                 self.out_zeros.d.next = true;
             }
         }
+        self.out_v.d.next = self.pass.val();
+        if self.pass.val() {
+            // A row's last column leaves at its flush's last step.
+            self.started.d.next = true;
+            self.ot_x.d.next = self.next_x.val();
+            self.ot_y.d.next = self.next_y.val();
+            self.ot_eol.d.next = self.flush.q.val() == self.one2.val();
+            self.ot_eof.d.next = (self.flush.q.val() == self.one2.val()) & self.row_eof.q.val();
+        }
         // Shift the held columns.
         if self.step.val() {
             self.buf_ix0[1].d.next = self.buf_ix0[0].q.val();
@@ -485,7 +569,7 @@ impl Logic for Ncdzp {
             self.buf_iy0[1].d.next = self.buf_iy0[0].q.val();
             self.buf_iy1[1].d.next = self.buf_iy1[0].q.val();
             self.buf_iy2[1].d.next = self.buf_iy2[0].q.val();
-            self.buf_tag[1].d.next = self.buf_tag[0].q.val();
+            self.buf_v[1].d.next = self.buf_v[0].q.val();
             self.buf_nc[1].d.next = self.buf_nc[0].q.val();
             self.buf_ix0[0].d.next = self.s2_ix[0].q.val();
             self.buf_ix1[0].d.next = self.s2_ix[1].q.val();
@@ -493,18 +577,16 @@ impl Logic for Ncdzp {
             self.buf_iy0[0].d.next = self.s2_iy[0].q.val();
             self.buf_iy1[0].d.next = self.s2_iy[1].q.val();
             self.buf_iy2[0].d.next = self.s2_iy[2].q.val();
-            self.buf_tag[0].d.next = self.s2_tag.q.val();
-            if !self.arrival.val() {
-                self.buf_tag[0].d.next = self.none.val();
-            }
+            self.buf_v[0].d.next = self.arrival.val();
             self.buf_nc[0].d.next = self.nc_cur.val();
         }
         // The row's last pixel starts the flush.
         if self.flush.q.val() != self.zero2.val() {
             self.flush.d.next = self.flush.q.val() - self.one2.val();
         }
-        if self.arrival.val() & self.s2_xy.eol.val() {
+        if self.arrival.val() & self.s2_f[5].q.val() {
             self.flush.d.next = self.flush_len.val();
+            self.row_eof.d.next = self.s2_f[6].q.val();
         }
         // Frame statistics: maximum q and pruned count over the centres.
         self.m_next.next = self.m_cur.q.val();
@@ -515,7 +597,7 @@ impl Logic for Ncdzp {
         if self.nc_cur.val() {
             self.count_next.next = self.count.q.val() + self.one_count.val();
         }
-        if self.s2_tag.q.val() == self.first.val() {
+        if self.s2_f[7].q.val() {
             // The frame's first centre restarts both.
             self.m_next.next = self.q2.q.val();
             self.count_next.next = self.zero_count.val();
@@ -525,24 +607,29 @@ impl Logic for Ncdzp {
         }
         if self.arrival.val() & self.centre.val() {
             // Each loads only when it changes (or at the frame's first centre).
-            if (self.s2_tag.q.val() == self.first.val()) | (self.q2.q.val() > self.m_cur.q.val()) {
+            if self.s2_f[7].q.val() | (self.q2.q.val() > self.m_cur.q.val()) {
                 self.m_cur.d.next = self.m_next.val();
             }
-            if (self.s2_tag.q.val() == self.first.val()) | self.nc_cur.val() {
+            if self.s2_f[7].q.val() | self.nc_cur.val() {
                 self.count.d.next = self.count_next.val();
             }
-            if self.s2_xy.eof.val() {
+            if self.s2_f[6].q.val() {
                 self.m_prev.d.next = self.m_next.val();
                 self.stat_max_r.d.next = self.m_next.val();
                 self.stat_pruned_r.d.next = self.count_next.val();
                 self.stat_t_r.d.next = bit_cast::<32, 23>(self.t.val());
             }
         }
+        self.out_join.valid.next = self.out_v.q.val();
+        self.out_join.x.next = self.ot_x.q.val();
+        self.out_join.y.next = self.ot_y.q.val();
+        self.out_join.eol.next = self.ot_eol.q.val();
+        self.out_join.eof.next = self.ot_eof.q.val();
         for k in 0..3 {
             self.ix_out[k].next = self.out_ix[k].q.val();
             self.iy_out[k].next = self.out_iy[k].q.val();
         }
-        self.tag_out.next = self.out_tag.q.val();
+        self.tag_out.next = self.out_join.tag.val();
         self.nc_out.next = self.out_nc.q.val();
         self.skip_out.next = self.out_skip.q.val();
         self.stat_pruned.next = self.stat_pruned_r.q.val();
@@ -551,6 +638,7 @@ impl Logic for Ncdzp {
     }
 }
 
-// hdl_gen needs literal widths; they are these.
-const _: () =
-    assert!(ABSSUM_BITS == 12 && Q_BITS == 23 && PRUNE_T_BITS == 32 && FRAC_NUM_BITS == 12);
+// hdl_gen needs literal widths and flag indices; they are these.
+const _: () = assert!(
+    ABSSUM_BITS == 12 && Q_BITS == 23 && PRUNE_T_BITS == 32 && FRAC_NUM_BITS == 12 && FLAGS == 8
+);
