@@ -3,8 +3,8 @@
 
 mod common;
 
-use harris_hdl::design::{Arch, Design};
-use harris_hdl::model::Image;
+use harris_hdl::design::{Arch, Design, Fraction, Mode, RowBuffers};
+use harris_hdl::model::{self, Image};
 use harris_hdl::power::gate::{self, E_DSP_PIN, E_PIN, E_WIRE};
 use harris_hdl::power::{self, E_CLOCK, E_DSP, E_NET, E_RAM, Engine, parse_coverage};
 
@@ -346,4 +346,34 @@ fn gated_netlist_holds_where_exact_mode_zeroes() {
         assert!(g.mw < e.mw, "{stage}: {} mW gated, {} exact", g.mw, e.mw);
     }
     assert!(gated.total_mw < exact.total_mw);
+}
+
+#[test]
+fn register_build_netlist_finds_the_models_corners_without_block_ram() {
+    // The register build as yosys synthesises it (its row buffers and NMS
+    // score rows from flip-flops): gate::estimate checks its corners
+    // against the model, and neither stage has a block-RAM pin left.
+    let camera = common::fixture("camera-160x120.png");
+    let img = Image::from_fn(24, 20, |x, y| camera.at(x + 60, y + 45));
+    let d = Design::with_size(Arch::Proposed, img.width, img.height)
+        .unwrap()
+        .with_row_buffers(RowBuffers::Registers);
+    // Steady state: the second frame uses the first one's maximum q.
+    let first = model::proposed::detect_frame(&img, 1_000_000, 0, Mode::Paper, Fraction::default());
+    let second = model::proposed::detect_frame(
+        &img,
+        1_000_000,
+        first.pruning.frame_max,
+        Mode::Paper,
+        Fraction::default(),
+    );
+    assert!(!second.corners.is_empty() && second.pruning.pruned > 0);
+    let r = gate::estimate(&img, &d, 1_000_000, 65.0).unwrap();
+    for stage in ["row buffers and window", "nms"] {
+        let s = &r.stages[stage];
+        assert_eq!(s.ram_pin_toggles, 0, "{stage}");
+        assert!(s.clock_pin_toggles > 0 && s.mw > 0.0, "{stage}");
+    }
+    // The four pixel rows alone are 4 x 24 x 8 flip-flops.
+    assert!(r.stages["row buffers and window"].cells >= 4 * 24 * 8);
 }

@@ -12,7 +12,7 @@ use harris_hdl::model::{self, Image};
 use harris_hdl::sim::{self, Driver, Rng, frame_inputs, frame_results};
 use harris_hdl::stages::arith::sign_extend;
 use harris_hdl::stages::ncdzp::Ncdzp;
-use harris_hdl::stages::tag::{tag, tag_ends, untag};
+use harris_hdl::stages::tag::{Tag, tag, tag_ends, untag};
 use harris_hdl::top::{HarrisConventional, HarrisProposed, StreamIn};
 use rust_hdl::prelude::*;
 
@@ -49,14 +49,21 @@ fn check_ncdzp(frames: &[&Image], mode: Mode, reset_before: usize, gaps: f64, se
     let mut m_prev = 0;
     let mut expected = std::collections::VecDeque::new();
     let mut checked = 0;
-    let tick = |uut: &mut Ncdzp, t, cols: [(i32, i32); 3], reset: bool| {
+    // Each slot is driven one clock after it is made: `ix_next` and
+    // `iy_next` show the next slot's column, as Gradient Computation's
+    // register inputs do.
+    let mut pending: (Tag, [(i32, i32); 3], bool) = (tag(false, 0, 0), [(0, 0); 3], false);
+    let mut tick = |uut: &mut Ncdzp, t, cols: [(i32, i32); 3], reset: bool| {
+        let (t_now, now, reset_now) = std::mem::replace(&mut pending, (t, cols, reset));
         for k in 0..3 {
-            uut.ix[k].next = twos(cols[k].0 as i64, 9).into();
-            uut.iy[k].next = twos(cols[k].1 as i64, 9).into();
+            uut.ix[k].next = twos(now[k].0 as i64, 9).into();
+            uut.iy[k].next = twos(now[k].1 as i64, 9).into();
+            uut.ix_next[k].next = twos(cols[k].0 as i64, 9).into();
+            uut.iy_next[k].next = twos(cols[k].1 as i64, 9).into();
         }
-        uut.tag_in.next = t;
+        uut.tag_in.next = t_now;
         uut.prune_num.next = u64::from(Fraction::default().num()).into();
-        uut.reset.next = reset;
+        uut.reset.next = reset_now;
         tick!(*uut);
     };
     for (n, img) in frames.iter().enumerate() {

@@ -6,7 +6,8 @@
 //! - Output: three pairs `ix[k]`, `iy[k]` (9-bit two's complement,
 //!   -255 ..= 255) at column `x-1` of rows `y-3+k`, `k = 0..3`: the three
 //!   middle rows of the window, as in the paper.
-//! - Latency 1 (output registers).
+//! - Latency 1 (output registers); `ix_next`, `iy_next` are the registers'
+//!   inputs, the gradients of the next clock (for NCDZP, latency 0).
 //! - Border rule: defined for `1 <= x <= W-2`, `1 <= y <= H-2`; elsewhere
 //!   the outputs are whatever the window holds and are never used.
 
@@ -42,6 +43,11 @@ pub struct Gradient {
     pub iy: [Signal<Out, Grad>; 3],
     /// The tag of the output slot.
     pub tag_out: Signal<Out, Tag>,
+    /// The `Ix` that `ix` holds from the next clock on (its register's
+    /// input): NCDZP's sums start from it, one clock ahead of the column.
+    pub ix_next: [Signal<Out, Grad>; 3],
+    /// The `Iy` that `iy` holds from the next clock on.
+    pub iy_next: [Signal<Out, Grad>; 3],
     ix_r: [DFF<Grad>; 3],
     iy_r: [DFF<Grad>; 3],
     tags: TagPipe<LATENCY>,
@@ -73,6 +79,10 @@ impl Logic for Gradient {
             - bit_cast::<GRAD_BITS, PIXEL_BITS>(self.window[9].val());
         self.iy_r[2].d.next = bit_cast::<GRAD_BITS, PIXEL_BITS>(self.window[13].val())
             - bit_cast::<GRAD_BITS, PIXEL_BITS>(self.window[7].val());
+        for k in 0..3 {
+            self.ix_next[k].next = self.ix_r[k].d.val();
+            self.iy_next[k].next = self.iy_r[k].d.val();
+        }
         self.tag_out.next = self.tags.taps[0].val();
     }
 }

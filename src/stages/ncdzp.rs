@@ -39,10 +39,14 @@
 //!   the frame statistics `stat_*`, set at each frame's last centre. A
 //!   slot without a column has its tag's valid bit low; its other bits are
 //!   the last column's.
-//! - Latency: three register stages (column sums; `a'`, `c'`, `q`; decision
-//!   and output) after the arrival that completes a column's decision, that
-//!   of `x+1` (paper) or `x+2` (exact), or the flush after the row's last
-//!   pixel: [`latency`] clocks at one pixel per clock.
+//! - Lookahead: the NC path takes its column sums from `ix_next`, `iy_next`
+//!   (Gradient Computation's register inputs: the column that arrives on
+//!   `ix`, `iy` in the next clock), so its sums are registered in the clock
+//!   the column arrives and the column waits one register less.
+//! - Latency: two register stages (`a'`, `c'`, `q`; decision and output)
+//!   after the arrival that completes a column's decision, that of `x+1`
+//!   (paper) or `x+2` (exact), or the flush after the row's last pixel:
+//!   [`latency`] clocks at one pixel per clock.
 
 use super::arith::Mul;
 use super::gradient::Grad;
@@ -55,7 +59,7 @@ use rust_hdl::prelude::*;
 
 /// Clocks from a column's arrival to its departure at one pixel per clock.
 pub const fn latency(mode: Mode) -> usize {
-    3 + if let Mode::Exact = mode { 2 } else { 1 }
+    2 + if let Mode::Exact = mode { 2 } else { 1 }
 }
 
 /// Flags of a slot, carried to the decision in place of its tag: valid,
@@ -84,6 +88,11 @@ pub struct Ncdzp {
     pub ix: [Signal<In, Grad>; 3],
     /// The arriving gradient column: `Iy` of three rows.
     pub iy: [Signal<In, Grad>; 3],
+    /// The column that arrives on `ix` in the next clock (Gradient
+    /// Computation's register inputs): the NC path starts a clock ahead.
+    pub ix_next: [Signal<In, Grad>; 3],
+    /// The `Iy` of that column.
+    pub iy_next: [Signal<In, Grad>; 3],
     /// The tag (valid, x, y) of the input slot.
     pub tag_in: Signal<In, Tag>,
     /// The pruning numerator `num` (`t = (M_prev * num) >> 12`), taken for
@@ -115,17 +124,14 @@ pub struct Ncdzp {
     /// The arriving slot's tag, and its flags (`F_*`) for the later clocks.
     in_xy: TagFields,
     in_f: [Signal<Local, bool>; FLAGS],
-    /// Clock 1: the arriving column, its flags and its sums.
-    s1_ix: [DFF<Grad>; 3],
-    s1_iy: [DFF<Grad>; 3],
-    s1_f: [ClearDff<bool>; FLAGS],
+    /// The arriving column's sums (from `ix_next` a clock before).
     s1_sx: DFF<Bits<10>>,
     s1_sy: DFF<Bits<10>>,
-    /// Clock 2: the column, its flags and its centre's q.
+    /// Clock 1: the column, its flags and its centre's q.
     s2_ix: [DFF<Grad>; 3],
     s2_iy: [DFF<Grad>; 3],
     s2_f: [ClearDff<bool>; FLAGS],
-    /// The valid and end-of-frame bits of the slot at clock 3, as a tag.
+    /// The valid and end-of-frame bits of the slot at clock 2, as a tag.
     s2_join: TagJoin,
     q2: DFF<Q>,
     /// Column sums of the previous two arrivals.
@@ -216,6 +222,8 @@ impl Ncdzp {
             reset: Default::default(),
             ix: Default::default(),
             iy: Default::default(),
+            ix_next: Default::default(),
+            iy_next: Default::default(),
             tag_in: Default::default(),
             prune_num: Default::default(),
             ix_out: Default::default(),
@@ -234,9 +242,6 @@ impl Ncdzp {
             sum_y: Default::default(),
             in_xy: Default::default(),
             in_f: Default::default(),
-            s1_ix: Default::default(),
-            s1_iy: Default::default(),
-            s1_f: Default::default(),
             s1_sx: Default::default(),
             s1_sy: Default::default(),
             s2_ix: Default::default(),
@@ -349,14 +354,6 @@ impl Logic for Ncdzp {
         self.stat_pruned_r.clear.next = self.reset.val();
         self.stat_max_r.clear.next = self.reset.val();
         self.stat_t_r.clear.next = self.reset.val();
-        for i in 0..8 {
-            self.s1_f[i].clock.next = self.clock.val();
-            self.s2_f[i].clock.next = self.clock.val();
-            self.s1_f[i].clear.next = self.reset.val();
-            self.s2_f[i].clear.next = self.reset.val();
-            self.s1_f[i].d.next = self.in_f[i].val();
-            self.s2_f[i].d.next = self.s1_f[i].q.val();
-        }
         for i in 0..2 {
             self.sum_x_w[i].clock.next = self.clock.val();
             self.sum_y_w[i].clock.next = self.clock.val();
@@ -381,16 +378,14 @@ impl Logic for Ncdzp {
             self.buf_nc[i].d.next = self.buf_nc[i].q.val();
         }
         for k in 0..3 {
-            self.s1_ix[k].clock.next = self.clock.val();
-            self.s1_iy[k].clock.next = self.clock.val();
             self.s2_ix[k].clock.next = self.clock.val();
             self.s2_iy[k].clock.next = self.clock.val();
             self.out_ix[k].clock.next = self.clock.val();
             self.out_iy[k].clock.next = self.clock.val();
             self.out_ix[k].d.next = self.out_ix[k].q.val();
             self.out_iy[k].d.next = self.out_iy[k].q.val();
-            self.neg_ix[k].next = self.zero_grad.val() - self.ix[k].val();
-            self.neg_iy[k].next = self.zero_grad.val() - self.iy[k].val();
+            self.neg_ix[k].next = self.zero_grad.val() - self.ix_next[k].val();
+            self.neg_iy[k].next = self.zero_grad.val() - self.iy_next[k].val();
         }
         // The arriving slot's flags (F_*): the later clocks need only these.
         self.in_xy.tag.next = self.tag_in.val();
@@ -406,29 +401,35 @@ impl Logic for Ncdzp {
             & (self.in_xy.x.val() == self.c4.val())
             & (self.in_xy.y.val() == self.c4.val())
             & !self.in_xy.eol.val();
+        // (Read after they are written: one `always @(*)` without a loop.)
+        for i in 0..8 {
+            self.s2_f[i].clock.next = self.clock.val();
+            self.s2_f[i].clear.next = self.reset.val();
+            self.s2_f[i].d.next = self.in_f[i].val();
+        }
         // |Ix|, |Iy| in 8 bits (-255 ..= 255), written out: `bit_cast` takes no loop index.
-        self.abs_ix[0].next = bit_cast::<8, 9>(self.ix[0].val());
-        if self.ix[0].val().get_bit(8) {
+        self.abs_ix[0].next = bit_cast::<8, 9>(self.ix_next[0].val());
+        if self.ix_next[0].val().get_bit(8) {
             self.abs_ix[0].next = bit_cast::<8, 9>(self.neg_ix[0].val());
         }
-        self.abs_iy[0].next = bit_cast::<8, 9>(self.iy[0].val());
-        if self.iy[0].val().get_bit(8) {
+        self.abs_iy[0].next = bit_cast::<8, 9>(self.iy_next[0].val());
+        if self.iy_next[0].val().get_bit(8) {
             self.abs_iy[0].next = bit_cast::<8, 9>(self.neg_iy[0].val());
         }
-        self.abs_ix[1].next = bit_cast::<8, 9>(self.ix[1].val());
-        if self.ix[1].val().get_bit(8) {
+        self.abs_ix[1].next = bit_cast::<8, 9>(self.ix_next[1].val());
+        if self.ix_next[1].val().get_bit(8) {
             self.abs_ix[1].next = bit_cast::<8, 9>(self.neg_ix[1].val());
         }
-        self.abs_iy[1].next = bit_cast::<8, 9>(self.iy[1].val());
-        if self.iy[1].val().get_bit(8) {
+        self.abs_iy[1].next = bit_cast::<8, 9>(self.iy_next[1].val());
+        if self.iy_next[1].val().get_bit(8) {
             self.abs_iy[1].next = bit_cast::<8, 9>(self.neg_iy[1].val());
         }
-        self.abs_ix[2].next = bit_cast::<8, 9>(self.ix[2].val());
-        if self.ix[2].val().get_bit(8) {
+        self.abs_ix[2].next = bit_cast::<8, 9>(self.ix_next[2].val());
+        if self.ix_next[2].val().get_bit(8) {
             self.abs_ix[2].next = bit_cast::<8, 9>(self.neg_ix[2].val());
         }
-        self.abs_iy[2].next = bit_cast::<8, 9>(self.iy[2].val());
-        if self.iy[2].val().get_bit(8) {
+        self.abs_iy[2].next = bit_cast::<8, 9>(self.iy_next[2].val());
+        if self.iy_next[2].val().get_bit(8) {
             self.abs_iy[2].next = bit_cast::<8, 9>(self.neg_iy[2].val());
         }
         self.sum_x.next = bit_cast::<10, 8>(self.abs_ix[0].val())
@@ -437,14 +438,10 @@ impl Logic for Ncdzp {
         self.sum_y.next = bit_cast::<10, 8>(self.abs_iy[0].val())
             + bit_cast::<10, 8>(self.abs_iy[1].val())
             + bit_cast::<10, 8>(self.abs_iy[2].val());
-        // Clock 1 registers the column with its sums (of q for the centre (x-2, y-2)).
+        // The sums of the column arriving next (of q for the centre (x-2, y-2)).
         self.s1_sx.d.next = self.sum_x.val();
         self.s1_sy.d.next = self.sum_y.val();
-        for k in 0..3 {
-            self.s1_ix[k].d.next = self.ix[k].val();
-            self.s1_iy[k].d.next = self.iy[k].val();
-        }
-        // Clock 2: a', c' over the last three columns of the row, and q.
+        // Clock 1: a', c' over the last three columns of the row, and q.
         self.a1.next = bit_cast::<12, 10>(self.sum_x_w[1].q.val())
             + bit_cast::<12, 10>(self.sum_x_w[0].q.val())
             + bit_cast::<12, 10>(self.s1_sx.q.val());
@@ -453,7 +450,7 @@ impl Logic for Ncdzp {
             + bit_cast::<12, 10>(self.s1_sy.q.val());
         self.mul_q.a.next = bit_cast::<13, 12>(self.a1.val());
         self.mul_q.b.next = bit_cast::<13, 12>(self.c1.val());
-        if self.s1_f[1].q.val() {
+        if self.in_f[1].val() {
             self.sum_x_w[1].d.next = self.sum_x_w[0].q.val();
             self.sum_y_w[1].d.next = self.sum_y_w[0].q.val();
             self.sum_x_w[0].d.next = self.s1_sx.q.val();
@@ -461,10 +458,10 @@ impl Logic for Ncdzp {
         }
         self.q2.d.next = self.mul_q.p.val();
         for k in 0..3 {
-            self.s2_ix[k].d.next = self.s1_ix[k].q.val();
-            self.s2_iy[k].d.next = self.s1_iy[k].q.val();
+            self.s2_ix[k].d.next = self.ix[k].val();
+            self.s2_iy[k].d.next = self.iy[k].val();
         }
-        // Clock 3: NC, zero propagation, the held columns, statistics.
+        // Clock 2: NC, zero propagation, the held columns, statistics.
         self.mul_t.a.next = bit_cast::<24, 23>(self.m_prev.q.val());
         self.s2_join.valid.next = self.s2_f[0].q.val();
         self.s2_join.x.next = self.c0.val();

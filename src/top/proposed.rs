@@ -288,6 +288,8 @@ impl Logic for HarrisProposed {
         for k in 0..3 {
             self.ncdzp.ix[k].next = self.gradient.ix[k].val();
             self.ncdzp.iy[k].next = self.gradient.iy[k].val();
+            self.ncdzp.ix_next[k].next = self.gradient.ix_next[k].val();
+            self.ncdzp.iy_next[k].next = self.gradient.iy_next[k].val();
         }
         self.ncdzp.tag_in.next = self.gradient.tag_out.val();
         self.ncdzp.prune_num.next = self.frame_num.q.val();
