@@ -12,7 +12,7 @@ use harris_hdl::model::{self, Image};
 use harris_hdl::sim::{self, Driver, Rng, frame_inputs, frame_results};
 use harris_hdl::stages::arith::sign_extend;
 use harris_hdl::stages::ncdzp::Ncdzp;
-use harris_hdl::stages::tag::{Tag, tag, tag_ends, untag};
+use harris_hdl::stages::tag::{Tag, ends, tag, tag_ends, untag};
 use harris_hdl::top::{HarrisConventional, HarrisProposed, StreamIn};
 use rust_hdl::prelude::*;
 
@@ -95,7 +95,8 @@ fn check_ncdzp(frames: &[&Image], mode: Mode, reset_before: usize, gaps: f64, se
                     let zero = !in_rows || f.zeroed.at(x - 1, y - 2);
                     let nc = !(x >= 4 && y >= 4) || f.nc.at(x - 2, y - 2);
                     let col = if zero { [(0, 0); 3] } else { cols };
-                    expected.push_back((x, y, col, nc));
+                    let row_end = (x + 1 == w, x + 1 == w && y + 1 == h);
+                    expected.push_back((x, y, row_end, col, nc));
                 }
                 let (eol, eof) = (x + 1 == w, x + 1 == w && y + 1 == h);
                 tick(&mut uut, tag_ends(true, x, y, eol, eof), cols, false);
@@ -133,15 +134,22 @@ fn check_ncdzp(frames: &[&Image], mode: Mode, reset_before: usize, gaps: f64, se
     assert!(checked >= columns);
 }
 
-type Expected = std::collections::VecDeque<(usize, usize, [(i32, i32); 3], bool)>;
+/// Per column: its trigger, its end-of-row and end-of-frame bits, the
+/// column passed on and its centre's NC flag.
+type Expected = std::collections::VecDeque<(usize, usize, (bool, bool), [(i32, i32); 3], bool)>;
 
 fn check_out(uut: &Ncdzp, expected: &mut Expected, checked: &mut usize) {
     let (valid, x, y) = untag(uut.tag_out.val());
     if !valid {
         return;
     }
-    let (ex, ey, col, nc) = expected.pop_front().expect("a column nobody sent");
+    let (ex, ey, want_ends, col, nc) = expected.pop_front().expect("a column nobody sent");
     assert_eq!((x, y), (ex, ey), "columns leave in order");
+    assert_eq!(
+        ends(uut.tag_out.val()),
+        want_ends,
+        "end-of-row and end-of-frame bits of ({x}, {y})"
+    );
     for k in 0..3 {
         assert_eq!(
             sign_extend(uut.ix_out[k].val().to_u64(), 9) as i32,

@@ -121,7 +121,7 @@ pub struct Ncdzp {
     neg_iy: [Signal<Local, Grad>; 3],
     sum_x: Signal<Local, Bits<10>>,
     sum_y: Signal<Local, Bits<10>>,
-    /// The arriving slot's tag, and its flags (`F_*`) for the later clocks.
+    /// The arriving slot's tag, and its eight flags (see `FLAGS`) for the later clocks.
     in_xy: TagFields,
     in_f: [Signal<Local, bool>; FLAGS],
     /// The arriving column's sums (from `ix_next` a clock before).
@@ -387,7 +387,7 @@ impl Logic for Ncdzp {
             self.neg_ix[k].next = self.zero_grad.val() - self.ix_next[k].val();
             self.neg_iy[k].next = self.zero_grad.val() - self.iy_next[k].val();
         }
-        // The arriving slot's flags (F_*): the later clocks need only these.
+        // The arriving slot's flags (see `FLAGS`): the later clocks need only these.
         self.in_xy.tag.next = self.tag_in.val();
         self.in_f[0].next = self.tag_in.val().get_bit(0);
         self.in_f[1].next = self.tag_in.val().get_bit(0) & (self.in_xy.x.val() >= self.c2.val());
