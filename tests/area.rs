@@ -1,7 +1,7 @@
 //! `harris-hdl area`: yosys synthesis of every architecture for Cyclone V.
 
 use harris_hdl::area::parse_stat;
-use std::process::Command;
+mod common;
 
 #[test]
 fn alm_estimate_follows_the_packing_rule() {
@@ -80,15 +80,5 @@ fn the_register_build_puts_the_row_buffers_into_flip_flops() {
 
 /// `harris-hdl area ARGS...`: its standard output, the run successful.
 fn area_stdout(args: &[&str]) -> String {
-    let out = Command::new(env!("CARGO_BIN_EXE_harris-hdl"))
-        .arg("area")
-        .args(args)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8(out.stdout).unwrap()
+    common::harris_stdout(&[&["area"], args].concat())
 }

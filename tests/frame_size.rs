@@ -166,18 +166,7 @@ fn a_full_vga_frame_between_small_ones_in_a_core_built_for_1080p() {
 
 /// `harris-hdl detect ARGS... --json`: its lines without the engine's name.
 fn detect_json(args: &[&str]) -> Vec<String> {
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_harris-hdl"))
-        .arg("detect")
-        .args(args)
-        .arg("--json")
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let text = String::from_utf8(out.stdout).unwrap();
+    let text = common::harris_stdout(&[&["detect"], args, &["--json"]].concat());
     text.lines()
         .map(|l| {
             let mut v: serde_json::Value = serde_json::from_str(l).unwrap();

@@ -336,20 +336,10 @@ fn detect_gives_the_same_json_on_every_engine_and_interface() {
     let img = common::fixtures_dir().join("camera-160x120.png");
     let img = img.to_str().unwrap();
     let run = |args: &[&str]| {
-        let out = std::process::Command::new(env!("CARGO_BIN_EXE_harris-hdl"))
-            .args([
-                "detect", img, img, "--arch", "proposed", "--json", "--gaps", "0.1",
-            ])
-            .args(args)
-            .output()
-            .unwrap();
-        assert!(
-            out.status.success(),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
-        );
-        String::from_utf8(out.stdout)
-            .unwrap()
+        let fixed = [
+            "detect", img, img, "--arch", "proposed", "--json", "--gaps", "0.1",
+        ];
+        common::harris_stdout(&[&fixed[..], args].concat())
             .replace("\"engine\":\"rtl\"", "")
             .replace("\"engine\":\"verilator\"", "")
             .replace("\"engine\":\"model\"", "")

@@ -45,7 +45,8 @@ pub struct EvalArgs {
     /// Also the gate-level power of the register build (row buffers and NMS
     /// score rows in flip-flops, as in the paper's design): a second Table
     /// IV, like for like with the paper's. Slow: its netlists have some
-    /// 60,000 flip-flops (about 20 minutes to build each, once).
+    /// 60,000 flip-flops (built once each, then cached; the conventional
+    /// one at 640x480 took 37 minutes on a 2-core machine).
     #[arg(long)]
     pub register_build: bool,
     /// Clock of the power estimate.

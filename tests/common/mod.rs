@@ -76,3 +76,18 @@ pub fn random_image(w: usize, h: usize, seed: u64, kind: u8) -> Image {
     }
     Image::new(w, h, pixels).unwrap()
 }
+
+/// `harris-hdl ARGS...`: its standard output; the run must succeed.
+pub fn harris_stdout(args: &[&str]) -> String {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_harris-hdl"))
+        .args(args)
+        .output()
+        .expect("run harris-hdl");
+    assert!(
+        out.status.success(),
+        "harris-hdl {}: {}",
+        args.join(" "),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8(out.stdout).expect("utf-8")
+}
