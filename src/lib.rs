@@ -16,7 +16,7 @@
 //! 5. [`engine`]: one interface to the model, the native simulation and
 //!    Verilator.
 //! 6. The flows: [`eval`] and [`report`] (Tables I, II, IV), [`power`],
-//!    [`area`], [`bench`](mod@bench); [`io`] and [`fixtures`] for images.
+//!    [`area`], [`timing`], [`bench`](mod@bench); [`io`] and [`fixtures`] for images.
 //!
 //! The command line (`src/main.rs`, `src/cli/`) parses options into a
 //! [`design::Design`] and calls the flows.
@@ -39,6 +39,7 @@ pub mod sim;
 pub mod stages;
 #[warn(missing_docs)]
 pub mod stream;
+pub mod timing;
 #[warn(missing_docs)]
 pub mod top;
 pub mod verilator;

@@ -31,6 +31,8 @@ enum Command {
     Eval(cli::eval::EvalArgs),
     /// Estimate dynamic power from switching activity (Table IV).
     Power(cli::power::PowerArgs),
+    /// Post-route Fmax on the open ECP5 flow (yosys, nextpnr), per seed.
+    Timing(cli::timing::TimingArgs),
 }
 
 /// clap's message folded into one line.
@@ -70,6 +72,7 @@ fn main() -> ExitCode {
         Command::Bench(args) => cli::bench::run(args),
         Command::Eval(args) => cli::eval::run(args),
         Command::Power(args) => cli::power::run(args),
+        Command::Timing(args) => cli::timing::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

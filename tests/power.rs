@@ -152,6 +152,12 @@ fn small_square() -> Image {
     Image::from_fn(16, 12, |x, y| square.at(x + 8, y + 4))
 }
 
+/// 40 x 30 of the camera fixture, with corners and pruned columns.
+fn camera_crop() -> Image {
+    let camera = common::fixture("camera-160x120.png");
+    Image::from_fn(40, 30, |x, y| camera.at(x + 50, y + 40))
+}
+
 #[test]
 fn native_toggles_equal_verilators() {
     // The native probe and Verilator's toggle coverage count the same
@@ -255,11 +261,12 @@ fn fanout_weighting_of_a_known_netlist() {
 fn gate_level_netlist_of_each_top() {
     // The netlist must find the model's corners (gate::estimate refuses a
     // figure otherwise), and an all-zero image leaves the arithmetic
-    // stages' nets still while a busy one moves them.
-    let busy = small_square();
-    let zero = Image::from_fn(16, 12, |_, _| 0);
-    for arch in [Arch::Conventional, Arch::Proposed] {
-        let d = Design::with_size(arch, 16, 12).unwrap();
+    // stages' nets still while a busy one moves them. (The camera crop's
+    // exact-mode netlist is also the gated test's: one build for both.)
+    let busy = camera_crop();
+    let zero = Image::from_fn(busy.width, busy.height, |_, _| 0);
+    for arch in [Arch::Conventional, Arch::ProposedExact] {
+        let d = Design::with_size(arch, busy.width, busy.height).unwrap();
         let b = gate::estimate(&busy, &d, 1_000_000, 65.0).unwrap();
         let z = gate::estimate(&zero, &d, 1_000_000, 65.0).unwrap();
         assert_eq!(b.clocks, z.clocks);
@@ -332,8 +339,7 @@ fn gated_netlist_holds_where_exact_mode_zeroes() {
     // The same corners (gate::estimate checks them against the model), and
     // in the gated netlist the held stages' registers are clocked on fewer
     // clocks and their data and multipliers move less than exact mode's.
-    let camera = common::fixture("camera-160x120.png");
-    let img = Image::from_fn(40, 30, |x, y| camera.at(x + 50, y + 40));
+    let img = camera_crop();
     let run = |arch| {
         let d = Design::with_size(arch, img.width, img.height).unwrap();
         gate::estimate(&img, &d, 1_000_000, 65.0).unwrap()

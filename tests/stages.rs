@@ -120,6 +120,7 @@ fn product_matches_model_including_full_range_gradients() {
     uut.connect_all();
     let mut rng = Rng::new(3);
     let extremes = [-255i32, 255, 0, -1, 1];
+    let mut sent = Vec::new();
     for n in 0..300 {
         let pick = |rng: &mut Rng| {
             if n % 3 == 0 {
@@ -133,7 +134,12 @@ fn product_matches_model_including_full_range_gradients() {
             uut.ix[k].next = twos(g[k].0 as i64, 9).into();
             uut.iy[k].next = twos(g[k].1 as i64, 9).into();
         }
+        sent.push(g);
         tick!(uut);
+        if sent.len() < product::LATENCY {
+            continue;
+        }
+        let g = sent[sent.len() - product::LATENCY];
         for k in 0..3 {
             let (xx, yy, xy) = model::product(g[k].0, g[k].1);
             assert_eq!(uut.xx[k].val().to_u64(), xx as u64);
@@ -241,8 +247,8 @@ fn response_matches_model_threshold_and_centre_mask() {
         let k = sent.len();
         if k >= response::LATENCY {
             let (a, b, c, x, y) = sent[k - response::LATENCY];
-            // T is compared in the stage's second clock.
-            let t = thresholds[k - response::LATENCY + 1];
+            // T is taken in the stage's third clock, a clock before its compare.
+            let t = thresholds[k - response::LATENCY + 2];
             let want = if x >= 4 && y >= 4 {
                 model::threshold(model::response(a, b, c), t)
             } else {

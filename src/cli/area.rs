@@ -2,20 +2,12 @@
 
 use super::DesignArgs;
 use anyhow::Result;
-use harris_hdl::design::{Arch, Interface};
 
 /// Options of `area`.
 #[derive(clap::Args)]
 pub struct AreaArgs {
-    /// Architecture.
-    #[arg(long, value_enum, default_value_t = Arch::Conventional, conflicts_with = "all")]
-    pub arch: Arch,
-    /// All four architectures.
-    #[arg(long)]
-    pub all: bool,
-    /// The ports: the core's own, or the Avalon or AXI wrapped top.
-    #[arg(long, value_enum, default_value_t = Interface::Raw)]
-    pub interface: Interface,
+    #[command(flatten)]
+    pub tops: super::TopsArgs,
     /// The largest frame the core takes, WIDTHxHEIGHT (the depth of the
     /// row buffers; 640x480 is the paper's).
     #[arg(long, value_name = "WxH", default_value = "640x480", value_parser = super::parse_size)]
@@ -30,15 +22,8 @@ pub struct AreaArgs {
 /// Synthesises and prints the area table.
 pub fn run(args: &AreaArgs) -> Result<()> {
     let designs = args
-        .design
-        .designs(
-            &super::archs(args.arch, args.all),
-            args.max_size.0,
-            args.max_size.1,
-        )?
-        .into_iter()
-        .map(|d| d.with_interface(args.interface))
-        .collect::<Vec<_>>();
+        .tops
+        .designs(&args.design, args.max_size.0, args.max_size.1)?;
     let bar = super::bar(designs.len() as u64, "yosys {bar:20} {pos}/{len} {msg}");
     let mut results = Vec::new();
     for d in &designs {
@@ -55,7 +40,7 @@ pub fn run(args: &AreaArgs) -> Result<()> {
         "yosys synth_intel_alm -family cyclonev, frames up to {} x {}, {} interface:",
         args.max_size.0,
         args.max_size.1,
-        args.interface.name()
+        args.tops.interface.name()
     );
     println!("| architecture | ALMs (estimate) | LUT cells | FFs | M10K | DSP blocks |");
     println!("|---|---|---|---|---|---|");

@@ -2,7 +2,6 @@
 
 use super::DesignArgs;
 use anyhow::Result;
-use harris_hdl::design::{Arch, Interface};
 use harris_hdl::engine::Engine;
 use harris_hdl::io;
 use indicatif::ProgressBar;
@@ -14,15 +13,8 @@ pub struct BenchArgs {
     /// Engine to measure.
     #[arg(long, value_enum, default_value_t = Engine::Model)]
     pub engine: Engine,
-    /// Architecture.
-    #[arg(long, value_enum, default_value_t = Arch::Conventional, conflicts_with = "all")]
-    pub arch: Arch,
-    /// All four architectures.
-    #[arg(long)]
-    pub all: bool,
-    /// The ports the hardware engines drive (raw, avalon or axis).
-    #[arg(long, value_enum, default_value_t = Interface::Raw)]
-    pub interface: Interface,
+    #[command(flatten)]
+    pub tops: super::TopsArgs,
     /// Frame size, WIDTHxHEIGHT.
     #[arg(long, default_value = "640x480", value_parser = super::parse_size)]
     pub size: (usize, usize),
@@ -66,12 +58,7 @@ pub fn run(args: &BenchArgs) -> Result<()> {
         .map_or(harris_hdl::bench::default_frames(args.engine), |f| {
             f as usize
         });
-    for design in args
-        .design
-        .designs(&super::archs(args.arch, args.all), w, h)?
-        .into_iter()
-        .map(|d| d.with_interface(args.interface))
-    {
+    for design in args.tops.designs(&args.design, w, h)? {
         let clocks = (w * h * frames) as u64;
         let bar = if args.engine == Engine::Rtl {
             super::bar(clocks, "rtl {bar:40} {pos}/{len} clocks, {per_sec}")

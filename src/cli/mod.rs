@@ -7,8 +7,9 @@ pub mod detect;
 pub mod eval;
 pub mod export;
 pub mod power;
+pub mod timing;
 
-use harris_hdl::design::{Arch, Design, Fraction, RowBuffers};
+use harris_hdl::design::{Arch, Design, Fraction, Interface, RowBuffers};
 use indicatif::{ProgressBar, ProgressStyle};
 
 /// Parses `WIDTHxHEIGHT` and checks it against the hardware's limits.
@@ -60,6 +61,36 @@ impl DesignArgs {
             .iter()
             .map(|&a| self.design(a, width, height))
             .collect()
+    }
+}
+
+/// The tops a flow runs on: `--arch A` or `--all`, and `--interface`.
+#[derive(clap::Args, Clone, Copy)]
+pub struct TopsArgs {
+    /// Architecture.
+    #[arg(long, value_enum, default_value_t = Arch::Conventional, conflicts_with = "all")]
+    pub arch: Arch,
+    /// All four architectures.
+    #[arg(long)]
+    pub all: bool,
+    /// The ports: the core's own, or the Avalon or AXI wrapped top.
+    #[arg(long, value_enum, default_value_t = Interface::Raw)]
+    pub interface: Interface,
+}
+
+impl TopsArgs {
+    /// The designs of these tops for `width x height` frames.
+    pub fn designs(
+        &self,
+        design: &DesignArgs,
+        width: usize,
+        height: usize,
+    ) -> anyhow::Result<Vec<Design>> {
+        Ok(design
+            .designs(&archs(self.arch, self.all), width, height)?
+            .into_iter()
+            .map(|d| d.with_interface(self.interface))
+            .collect())
     }
 }
 

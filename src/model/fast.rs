@@ -9,8 +9,9 @@
 //!   column of every window that uses it.
 //! - Scores are kept for three rows only; non-maximal suppression runs one
 //!   row behind.
-//! - Widths: gradients `i32` lanes (9 bits used), products `i32`, sums `i32`
-//!   (21 bits), the response `i64`.
+//! - Widths: gradients `i16` lanes (9 bits used), products `i32`, sums `i32`
+//!   (21 bits), `a`, `b`, `c` `i32`, the response `i64`; each pass is a
+//!   branch-free loop over a row, so that the compiler vectorises it.
 //!
 //! `tests/fast_model.rs` proves it equal to [`super`] and
 //! [`super::proposed`] on random images and sizes.
@@ -22,13 +23,16 @@ use crate::design::{Fraction, FrameSettings, Mode, Pruning};
 /// Reusable buffers, so that a stream of frames allocates once.
 #[derive(Default)]
 pub struct Workspace {
-    ix: [Vec<i32>; 3],
-    iy: [Vec<i32>; 3],
+    ix: [Vec<i16>; 3],
+    iy: [Vec<i16>; 3],
     vxx: Vec<i32>,
     vyy: Vec<i32>,
     vxy: Vec<i32>,
     sx: Vec<i32>,
     sy: Vec<i32>,
+    a: Vec<i32>,
+    b: Vec<i32>,
+    c: Vec<i32>,
     s: [Vec<u32>; 3],
     /// NC flags of the row's centres, 0 or 1 (1 outside the centre domain).
     nc: Vec<u8>,
@@ -42,13 +46,13 @@ pub struct Prune {
     pub m_prev: u32,
 }
 
-fn resize(v: &mut Vec<i32>, n: usize) {
+fn resize<T: Copy + Default>(v: &mut Vec<T>, n: usize) {
     v.clear();
-    v.resize(n, 0);
+    v.resize(n, T::default());
 }
 
 /// Gradients of row `y` (`1 <= y <= H-2`), 0 in columns 0 and W-1.
-fn gradient_row(img: &Image, y: usize, ix: &mut [i32], iy: &mut [i32]) {
+fn gradient_row(img: &Image, y: usize, ix: &mut [i16], iy: &mut [i16]) {
     let w = img.width;
     let up = &img.pixels[(y - 1) * w..y * w];
     let mid = &img.pixels[y * w..(y + 1) * w];
@@ -57,9 +61,46 @@ fn gradient_row(img: &Image, y: usize, ix: &mut [i32], iy: &mut [i32]) {
     iy[0] = 0;
     ix[w - 1] = 0;
     iy[w - 1] = 0;
-    for x in 1..w - 1 {
-        ix[x] = i32::from(mid[x + 1]) - i32::from(mid[x - 1]);
-        iy[x] = i32::from(down[x]) - i32::from(up[x]);
+    for ((o, l), r) in ix[1..w - 1].iter_mut().zip(mid).zip(&mid[2..]) {
+        *o = i16::from(*r) - i16::from(*l);
+    }
+    for ((o, u), d) in iy[1..w - 1].iter_mut().zip(&up[1..]).zip(&down[1..]) {
+        *o = i16::from(*d) - i16::from(*u);
+    }
+}
+
+/// The vertical `[1,2,1]` sums of `Ix^2`, `Iy^2`, `Ix*Iy` of one column.
+#[inline(always)]
+fn vertical_column(x: [i32; 3], y: [i32; 3]) -> (i32, i32, i32) {
+    (
+        x[0] * x[0] + 2 * x[1] * x[1] + x[2] * x[2],
+        y[0] * y[0] + 2 * y[1] * y[1] + y[2] * y[2],
+        x[0] * y[0] + 2 * x[1] * y[1] + x[2] * y[2],
+    )
+}
+
+/// `out[i] = (v[i] + 2 v[i+1] + v[i+2]) >> 4`: the horizontal `[1,2,1]`.
+#[inline(always)]
+fn horizontal(v: &[i32], out: &mut [i32]) {
+    for (o, w) in out.iter_mut().zip(v.windows(3)) {
+        *o = (w[0] + 2 * w[1] + w[2]) >> 4;
+    }
+}
+
+/// `S` of `a`, `b`, `c` (`R = a*c - b*b - ((a+c)^2 >> 4)`, `S = R` where
+/// `R > t`, else 0), in unsigned 64-bit products of 32-bit factors (the
+/// products a vector unit has): `a`, `c` and `|b|` are below 2^16, and
+/// `R > t >= 0` iff `a*c > b*b + ((a+c)^2 >> 4) + t`.
+#[inline(always)]
+fn score(a: i32, b: i32, c: i32, t: u32) -> u32 {
+    let (a, b, c) = (a as u32, b.unsigned_abs(), c as u32);
+    let ac = u64::from(a) * u64::from(c);
+    let sum = u64::from(a + c);
+    let rest = u64::from(b) * u64::from(b) + ((sum * sum) >> 4);
+    if ac > rest + u64::from(t) {
+        (ac - rest) as u32
+    } else {
+        0
     }
 }
 
@@ -80,6 +121,9 @@ pub fn detect_frame(img: &Image, t: u32, prune: Option<Prune>, ws: &mut Workspac
         &mut ws.vxy,
         &mut ws.sx,
         &mut ws.sy,
+        &mut ws.a,
+        &mut ws.b,
+        &mut ws.c,
     ] {
         resize(v, w);
     }
@@ -109,20 +153,17 @@ pub fn detect_frame(img: &Image, t: u32, prune: Option<Prune>, ws: &mut Workspac
         let (vxx, vyy, vxy) = (&mut ws.vxx[..w], &mut ws.vyy[..w], &mut ws.vxy[..w]);
         // Vertical [1,2,1] of the three products of column x.
         let vertical = |x: usize| {
-            let (x0, x1, x2) = (ix0[x], ix1[x], ix2[x]);
-            let (y0, y1, y2) = (iy0[x], iy1[x], iy2[x]);
-            (
-                x0 * x0 + 2 * x1 * x1 + x2 * x2,
-                y0 * y0 + 2 * y1 * y1 + y2 * y2,
-                x0 * y0 + 2 * x1 * y1 + x2 * y2,
+            vertical_column(
+                [ix0[x], ix1[x], ix2[x]].map(i32::from),
+                [iy0[x], iy1[x], iy2[x]].map(i32::from),
             )
         };
         if let (Some(p), Some(pt)) = (prune, prune_t) {
             // NCDZP: column sums of |Ix|, |Iy|, box sums, q, NC per centre
             // (local slices and zipped iterators, so that the loops vectorise).
-            let col = |a: &[i32], b: &[i32], c: &[i32], out: &mut [i32]| {
+            let col = |a: &[i16], b: &[i16], c: &[i16], out: &mut [i32]| {
                 for (((o, a), b), c) in out.iter_mut().zip(a).zip(b).zip(c) {
-                    *o = a.abs() + b.abs() + c.abs();
+                    *o = i32::from(a.abs() + b.abs() + c.abs());
                 }
             };
             col(ix0, ix1, ix2, &mut ws.sx[..w]);
@@ -164,37 +205,38 @@ pub fn detect_frame(img: &Image, t: u32, prune: Option<Prune>, ws: &mut Workspac
                 x = end;
             }
         } else {
-            for x in 1..w - 1 {
-                (vxx[x], vyy[x], vxy[x]) = vertical(x);
+            let cols = vxx[1..w - 1]
+                .iter_mut()
+                .zip(&mut vyy[1..w - 1])
+                .zip(&mut vxy[1..w - 1])
+                .zip(ix0[1..].iter().zip(&ix1[1..]).zip(&ix2[1..]))
+                .zip(iy0[1..].iter().zip(&iy1[1..]).zip(&iy2[1..]));
+            for ((((xx, yy), xy), ((&x0, &x1), &x2)), ((&y0, &y1), &y2)) in cols {
+                (*xx, *yy, *xy) =
+                    vertical_column([x0, x1, x2].map(i32::from), [y0, y1, y2].map(i32::from));
             }
         }
-        // Horizontal [1,2,1], >> 4, response, threshold; RPG: an NC centre
-        // scores 0 without computing R, as its zeroed a, b, c would give.
+        // Horizontal [1,2,1], >> 4, of the centres 2 ..= w-3, then the
+        // response and threshold; RPG: an NC centre scores 0 without
+        // computing R, as its zeroed a, b, c would give.
         let srow = cy % 3;
         let s = &mut ws.s[srow];
-        let score = |x: usize| {
-            let a = i64::from((vxx[x - 1] + 2 * vxx[x] + vxx[x + 1]) >> 4);
-            let c = i64::from((vyy[x - 1] + 2 * vyy[x] + vyy[x + 1]) >> 4);
-            let b = i64::from((vxy[x - 1] + 2 * vxy[x] + vxy[x + 1]) >> 4);
-            let r = (a * c - b * b) - (((a + c) * (a + c)) >> 4);
-            if r > i64::from(t) { r as u32 } else { 0 }
-        };
+        let (ra, rb, rc) = (
+            &mut ws.a[2..w - 2],
+            &mut ws.b[2..w - 2],
+            &mut ws.c[2..w - 2],
+        );
+        horizontal(&vxx[1..w - 1], ra);
+        horizontal(&vyy[1..w - 1], rc);
+        horizontal(&vxy[1..w - 1], rb);
+        let row = s[2..w - 2].iter_mut().zip(ra.iter().zip(&*rb).zip(&*rc));
         if prune.is_some() {
-            let mut x = 2;
-            while x < w - 2 {
-                let end = (x + CHUNK).min(w - 2);
-                if ws.nc[x..end].iter().all(|&n| n == 1) {
-                    s[x..end].fill(0);
-                } else {
-                    for x in x..end {
-                        s[x] = if ws.nc[x] == 1 { 0 } else { score(x) };
-                    }
-                }
-                x = end;
+            for ((s, ((&a, &b), &c)), &nc) in row.zip(&ws.nc[2..w - 2]) {
+                *s = if nc == 1 { 0 } else { score(a, b, c, t) };
             }
         } else {
-            for x in 2..w - 2 {
-                s[x] = score(x);
+            for (s, ((&a, &b), &c)) in row {
+                *s = score(a, b, c, t);
             }
         }
         // Non-maximal suppression of row cy-1 (scores of rows cy-2 ..= cy).

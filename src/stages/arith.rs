@@ -52,6 +52,93 @@ impl<const A: usize, const B: usize, const P: usize, const SHIFT: usize> Logic
     }
 }
 
+/// The largest two's complement factor of a DSP block's input register on
+/// the ECP5 flow (MULT18X18D).
+pub const DSP_FACTOR_BITS: usize = 18;
+
+/// Signed multiplier with registered factors: `p = (a_r * b_r) >> SHIFT`,
+/// where `a_r`, `b_r` take `a`, `b` at each rising edge with `en` high and
+/// hold otherwise (latency 1 from `a`, `b` to `p`; `p` combinational from
+/// the registers). Bits as in [`Mul`].
+///
+/// The registers are the DSP block's own input registers: Quartus packs
+/// them into the Cyclone V DSP by itself, and with `HARRIS_HDL_ECP5`
+/// defined (the ECP5 flow of `harris-hdl timing`) the Verilog instantiates
+/// a MULT18X18D with `REG_INPUTA_CLK`, `REG_INPUTB_CLK` = `"CLK0"`, since
+/// yosys leaves a plain `a * b` combinational there and a route from fabric
+/// registers into the block and out of it is too slow (about 140 MHz).
+#[derive(LogicBlock, Default)]
+pub struct MulReg<const A: usize, const B: usize, const P: usize, const SHIFT: usize> {
+    /// The clock.
+    pub clock: Signal<In, Clock>,
+    /// Load the factors in this clock (a clock enable).
+    pub en: Signal<In, bool>,
+    /// First factor, two's complement.
+    pub a: Signal<In, Bits<A>>,
+    /// Second factor, two's complement.
+    pub b: Signal<In, Bits<B>>,
+    /// Product bits `SHIFT .. SHIFT+P` of the registered factors.
+    pub p: Signal<Out, Bits<P>>,
+    a_r: Signal<Local, Bits<A>>,
+    b_r: Signal<Local, Bits<B>>,
+}
+
+impl<const A: usize, const B: usize, const P: usize, const SHIFT: usize> Logic
+    for MulReg<A, B, P, SHIFT>
+{
+    fn update(&mut self) {
+        if self.clock.pos_edge() && self.en.val() {
+            self.a_r.next = self.a.val();
+            self.b_r.next = self.b.val();
+        }
+        let a = sign_extend(self.a_r.val().to_u64(), A);
+        let b = sign_extend(self.b_r.val().to_u64(), B);
+        self.p.next = (((a * b) >> SHIFT) as u64 & mask(P)).into();
+    }
+    fn connect(&mut self) {
+        assert!(
+            A <= DSP_FACTOR_BITS && B <= DSP_FACTOR_BITS && SHIFT + P <= A + B,
+            "registered multiplier widths"
+        );
+        self.p.connect();
+        self.a_r.connect();
+        self.b_r.connect();
+    }
+    fn hdl(&self) -> Verilog {
+        let n = DSP_FACTOR_BITS;
+        let ext = |v: &str, w: usize, i: usize| format!("{v}[{}]", i.min(w - 1));
+        let mut pins = Vec::new();
+        for i in 0..n {
+            pins.push(format!(".A{i}({})", ext("a", A, i)));
+            pins.push(format!(".B{i}({})", ext("b", B, i)));
+            pins.push(format!(".C{i}(1'b0)"));
+        }
+        for i in 0..2 * n {
+            pins.push(format!(".P{i}(dsp_p[{i}])"));
+        }
+        for k in 1..4 {
+            pins.push(format!(".CLK{k}(1'b0), .CE{k}(1'b0), .RST{k}(1'b0)"));
+        }
+        Verilog::Custom(format!(
+            "`ifdef HARRIS_HDL_ECP5\n\
+             wire [{top}:0] dsp_p;\n\
+             MULT18X18D #(.REG_INPUTA_CLK(\"CLK0\"), .REG_INPUTB_CLK(\"CLK0\"), .GSR(\"DISABLED\"))\n\
+             dsp (.SIGNEDA(1'b1), .SIGNEDB(1'b1), .SOURCEA(1'b0), .SOURCEB(1'b0),\n\
+             .CLK0(clock), .CE0(en), .RST0(1'b0), {pins});\n\
+             always @(*) p = dsp_p[{SHIFT} +: {P}];\n\
+             `else\n\
+             initial begin a_r = 0; b_r = 0; end\n\
+             always @(posedge clock) if (en) begin a_r <= a; b_r <= b; end\n\
+             wire signed [{full}:0] product = $signed(a_r) * $signed(b_r);\n\
+             always @(*) p = product[{SHIFT} +: {P}];\n\
+             `endif",
+            top = 2 * n - 1,
+            full = A + B - 1,
+            pins = pins.join(", ")
+        ))
+    }
+}
+
 /// The Gaussian 3x3 sum `sum w_i * z_i` with weights `[1,2,1],[2,4,2],[1,2,1]`
 /// (window `[row * 3 + col]`) of `IN`-bit values, extended to `N` bits (sign
 /// extension when `SIGNED`, else zeros) and summed modulo `2^N`; `out` is

@@ -11,7 +11,8 @@
 //!   window of registers.
 //! - Output: `corner_valid` with `corner_x = x-3`, `corner_y = y-3` (12 bits
 //!   each) and `corner_score` (32 bits), registered.
-//! - Latency 3: row-buffer read, window shift, decision register.
+//! - Latency 4: row-buffer read, window shift, the compares (two halves
+//!   registered), decision register.
 //! - Border rule: decisions at `3 <= x-3 <= W-4`, `3 <= y-3 <= H-4`, that is
 //!   for triggers with `x >= 6` and `y >= 6`; their windows hold scores of
 //!   the centre domain only, written in this frame.
@@ -24,7 +25,7 @@ use super::{Part, Parts};
 use rust_hdl::prelude::*;
 
 /// Clocks from a score to the decision it completes.
-pub const LATENCY: usize = 3;
+pub const LATENCY: usize = 4;
 
 /// The sub-blocks that are not plain data path (see [`Part`]).
 pub const PARTS: Parts = &[
@@ -33,6 +34,7 @@ pub const PARTS: Parts = &[
     ("in_xy", Part::Control),
     ("tap0_xy", Part::Control),
     ("tap1_xy", Part::Control),
+    ("tap2_xy", Part::Control),
 ];
 
 /// Non-maximal suppression over a 3x3 window of scores.
@@ -60,8 +62,11 @@ pub struct Nms {
     score_d: DFF<Score>,
     /// `[row * 3 + col]`, rows `y-2 ..= y`, oldest column first.
     win: [DFF<Score>; 9],
-    is_max: Signal<Local, bool>,
-    decide: Signal<Local, bool>,
+    /// The centre against its earlier and its later neighbours.
+    max_early: DFF<bool>,
+    max_late: DFF<bool>,
+    decide: ClearDff<bool>,
+    centre: DFF<Score>,
     valid_r: ClearDff<bool>,
     x_r: DFF<Coord>,
     y_r: DFF<Coord>,
@@ -71,6 +76,7 @@ pub struct Nms {
     in_xy: TagFields,
     tap0_xy: TagFields,
     tap1_xy: TagFields,
+    tap2_xy: TagFields,
     three: Constant<Coord>,
     six: Constant<Coord>,
     zero: Constant<Score>,
@@ -93,8 +99,10 @@ impl Nms {
             rows: std::array::from_fn(|_| LineRam::new(max_width)),
             score_d: Default::default(),
             win: std::array::from_fn(|_| Default::default()),
-            is_max: Default::default(),
+            max_early: Default::default(),
+            max_late: Default::default(),
             decide: Default::default(),
+            centre: Default::default(),
             valid_r: Default::default(),
             x_r: Default::default(),
             y_r: Default::default(),
@@ -103,6 +111,7 @@ impl Nms {
             in_xy: Default::default(),
             tap0_xy: Default::default(),
             tap1_xy: Default::default(),
+            tap2_xy: Default::default(),
             three: Constant::new(3.into()),
             six: Constant::new(6.into()),
             zero: Constant::new(0.into()),
@@ -113,13 +122,16 @@ impl Nms {
 impl Logic for Nms {
     #[hdl_gen]
     fn update(&mut self) {
-        dff_setup!(self, clock, score_d, valid_r, x_r, y_r, score_r);
+        dff_setup!(
+            self, clock, score_d, valid_r, x_r, y_r, score_r, max_early, max_late, decide, centre
+        );
         self.tags.clock.next = self.clock.val();
         self.tags.reset.next = self.reset.val();
         self.tags.tag_in.next = self.tag_in.val();
         self.in_xy.tag.next = self.tag_in.val();
         self.tap0_xy.tag.next = self.tags.taps[0].val();
         self.tap1_xy.tag.next = self.tags.taps[1].val();
+        self.tap2_xy.tag.next = self.tags.taps[2].val();
         self.score_d.d.next = self.score.val();
         // Clock 1: read the scores of the two rows above.
         for k in 0..2 {
@@ -144,28 +156,31 @@ impl Logic for Nms {
             self.win[5].d.next = self.rows[0].read_data.val();
             self.win[8].d.next = self.score_d.q.val();
         }
-        // Clock 3: the decision.
-        self.is_max.next = (self.win[4].q.val() > self.zero.val())
+        // Clock 3: the compares, in two halves.
+        self.max_early.d.next = (self.win[4].q.val() > self.zero.val())
             & (self.win[4].q.val() >= self.win[0].q.val())
             & (self.win[4].q.val() >= self.win[1].q.val())
             & (self.win[4].q.val() >= self.win[2].q.val())
-            & (self.win[4].q.val() >= self.win[3].q.val())
-            & (self.win[4].q.val() > self.win[5].q.val())
+            & (self.win[4].q.val() >= self.win[3].q.val());
+        self.max_late.d.next = (self.win[4].q.val() > self.win[5].q.val())
             & (self.win[4].q.val() > self.win[6].q.val())
             & (self.win[4].q.val() > self.win[7].q.val())
             & (self.win[4].q.val() > self.win[8].q.val());
-        self.decide.next = self.tags.taps[1].val().get_bit(0)
+        self.decide.d.next = self.tags.taps[1].val().get_bit(0)
             & (self.tap1_xy.x.val() >= self.six.val())
             & (self.tap1_xy.y.val() >= self.six.val());
-        self.valid_r.d.next = self.decide.val() & self.is_max.val();
+        self.decide.clear.next = self.reset.val();
+        self.centre.d.next = self.win[4].q.val();
+        // Clock 4: the decision.
+        self.valid_r.d.next = self.decide.q.val() & self.max_early.q.val() & self.max_late.q.val();
         self.valid_r.clear.next = self.reset.val();
-        self.x_r.d.next = self.tap1_xy.x.val() - self.three.val();
-        self.y_r.d.next = self.tap1_xy.y.val() - self.three.val();
-        self.score_r.d.next = self.win[4].q.val();
+        self.x_r.d.next = self.tap2_xy.x.val() - self.three.val();
+        self.y_r.d.next = self.tap2_xy.y.val() - self.three.val();
+        self.score_r.d.next = self.centre.q.val();
         self.corner_valid.next = self.valid_r.q.val();
         self.corner_x.next = self.x_r.q.val();
         self.corner_y.next = self.y_r.q.val();
         self.corner_score.next = self.score_r.q.val();
-        self.tag_out.next = self.tags.taps[2].val();
+        self.tag_out.next = self.tags.taps[3].val();
     }
 }

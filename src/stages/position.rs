@@ -57,6 +57,7 @@ pub struct PositionCounter {
     w_m1: Signal<Local, Size>,
     h_m1: Signal<Local, Size>,
     eol: Signal<Local, bool>,
+    last_row: Signal<Local, bool>,
     zero: Constant<Coord>,
     one: Constant<Coord>,
     one_size: Constant<Size>,
@@ -85,6 +86,7 @@ impl Default for PositionCounter {
             w_m1: Default::default(),
             h_m1: Default::default(),
             eol: Default::default(),
+            last_row: Default::default(),
             zero: Constant::new(0.into()),
             one: Constant::new(1.into()),
             one_size: Constant::new(1.into()),
@@ -112,13 +114,21 @@ impl Logic for PositionCounter {
             self.lx.next = bit_cast::<12, 13>(self.w_m1.val());
             self.ly.next = bit_cast::<12, 13>(self.h_m1.val());
         }
-        self.eol.next = self.x.val() == self.lx.val();
+        // End of row: never at (0, 0) (W >= 7), and elsewhere `x` and the
+        // frame's `W-1` are the registers' (no `sof`, no size port): the
+        // compare takes registers only.
+        self.eol.next = !self.sof.val()
+            & !((self.next_x.q.val() == self.zero.val())
+                & (self.next_y.q.val() == self.zero.val()))
+            & (self.next_x.q.val() == self.last_x.q.val());
+        // (With `eol`, `y` and `H-1` are the registers' too.)
+        self.last_row.next = self.next_y.q.val() == self.last_y.q.val();
         if self.valid.val() {
             self.last_x.d.next = self.lx.val();
             self.last_y.d.next = self.ly.val();
             if self.eol.val() {
                 self.next_x.d.next = self.zero.val();
-                if self.y.val() == self.ly.val() {
+                if self.last_row.val() {
                     self.next_y.d.next = self.zero.val();
                 } else {
                     self.next_y.d.next = self.y.val() + self.one.val();
@@ -136,8 +146,7 @@ impl Logic for PositionCounter {
         self.tag_join.x.next = self.x.val();
         self.tag_join.y.next = self.y.val();
         self.tag_join.eol.next = self.valid.val() & self.eol.val();
-        self.tag_join.eof.next =
-            self.valid.val() & self.eol.val() & (self.y.val() == self.ly.val());
+        self.tag_join.eof.next = self.valid.val() & self.eol.val() & self.last_row.val();
         self.tag.next = self.tag_join.tag.val();
         self.start.next = self.valid.val()
             & (self.x.val() == self.zero.val())

@@ -4,12 +4,13 @@
 //!   gradient pairs of one column.
 //! - Input: `ix[k]`, `iy[k]`, 9-bit two's complement.
 //! - Output: `xx[k]`, `yy[k]` 16-bit unsigned (0 ..= 65 025), `xy[k]` 17-bit
-//!   two's complement (-65 025 ..= 65 025). Nine [`Mul`] blocks (DSPs).
-//! - Latency 1 (output registers). `hold` (the gated architecture) keeps
-//!   them as they are instead: a clock enable, low on every other top.
+//!   two's complement (-65 025 ..= 65 025). Nine [`MulReg`] blocks (DSPs).
+//! - Latency 2: the factors (the DSP blocks' input registers), then the
+//!   output registers. `hold` (the gated architecture) keeps both as they
+//!   are instead, a clock apart: clock enables, low on every other top.
 //! - Border rule: none (a product of whatever gradients come in).
 
-use super::arith::Mul;
+use super::arith::MulReg;
 use super::gradient::Grad;
 use super::tag::{Tag, TagPipe};
 use super::{Part, Parts};
@@ -22,7 +23,7 @@ pub type Square = Bits<SQ_BITS>;
 pub type Cross = Bits<CROSS_BITS>;
 
 /// Clocks from gradients to products.
-pub const LATENCY: usize = 1;
+pub const LATENCY: usize = 2;
 
 /// The sub-blocks that are not plain data path (see [`Part`]).
 pub const PARTS: Parts = &[
@@ -55,9 +56,12 @@ pub struct Product {
     pub xy: [Signal<Out, Cross>; 3],
     /// The tag of the output slot.
     pub tag_out: Signal<Out, Tag>,
-    mul_xx: [Mul<GRAD_BITS, GRAD_BITS, SQ_BITS, 0>; 3],
-    mul_yy: [Mul<GRAD_BITS, GRAD_BITS, SQ_BITS, 0>; 3],
-    mul_xy: [Mul<GRAD_BITS, GRAD_BITS, CROSS_BITS, 0>; 3],
+    mul_xx: [MulReg<GRAD_BITS, GRAD_BITS, SQ_BITS, 0>; 3],
+    mul_yy: [MulReg<GRAD_BITS, GRAD_BITS, SQ_BITS, 0>; 3],
+    mul_xy: [MulReg<GRAD_BITS, GRAD_BITS, CROSS_BITS, 0>; 3],
+    /// `hold` a clock later, for the output registers.
+    hold_r: DFF<bool>,
+    en: Signal<Local, bool>,
     xx_r: [DFF<Square>; 3],
     yy_r: [DFF<Square>; 3],
     xy_r: [DFF<Cross>; 3],
@@ -70,7 +74,16 @@ impl Logic for Product {
         self.tags.clock.next = self.clock.val();
         self.tags.reset.next = self.reset.val();
         self.tags.tag_in.next = self.tag_in.val();
+        self.en.next = !self.hold.val();
+        self.hold_r.clock.next = self.clock.val();
+        self.hold_r.d.next = self.hold.val();
         for k in 0..3 {
+            self.mul_xx[k].clock.next = self.clock.val();
+            self.mul_yy[k].clock.next = self.clock.val();
+            self.mul_xy[k].clock.next = self.clock.val();
+            self.mul_xx[k].en.next = self.en.val();
+            self.mul_yy[k].en.next = self.en.val();
+            self.mul_xy[k].en.next = self.en.val();
             self.mul_xx[k].a.next = self.ix[k].val();
             self.mul_xx[k].b.next = self.ix[k].val();
             self.mul_yy[k].a.next = self.iy[k].val();
@@ -83,7 +96,7 @@ impl Logic for Product {
             self.xx_r[k].d.next = self.xx_r[k].q.val();
             self.yy_r[k].d.next = self.yy_r[k].q.val();
             self.xy_r[k].d.next = self.xy_r[k].q.val();
-            if !self.hold.val() {
+            if !self.hold_r.q.val() {
                 self.xx_r[k].d.next = self.mul_xx[k].p.val();
                 self.yy_r[k].d.next = self.mul_yy[k].p.val();
                 self.xy_r[k].d.next = self.mul_xy[k].p.val();
@@ -92,6 +105,6 @@ impl Logic for Product {
             self.yy[k].next = self.yy_r[k].q.val();
             self.xy[k].next = self.xy_r[k].q.val();
         }
-        self.tag_out.next = self.tags.taps[0].val();
+        self.tag_out.next = self.tags.taps[1].val();
     }
 }

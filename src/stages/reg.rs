@@ -64,7 +64,8 @@ impl<T: Synth> Logic for ClearDff<T> {
 /// value arrives, keep their own.
 ///
 /// - Inputs: `tag` (bit 0 valid, bit 26 end of frame), `d`; output `q`,
-///   combinational; latency 0.
+///   combinational (latency 0), and `q_r`, the `q` of the clock before,
+///   registered: the setting of a slot a clock after it was in `tag`.
 #[derive(LogicBlock)]
 pub struct FrameLatch<const N: usize> {
     /// The clock.
@@ -77,6 +78,8 @@ pub struct FrameLatch<const N: usize> {
     pub d: Signal<In, Bits<N>>,
     /// The setting of the slot in `tag`.
     pub q: Signal<Out, Bits<N>>,
+    /// `q` of the clock before.
+    pub q_r: Signal<Out, Bits<N>>,
     held: DFF<Bits<N>>,
     in_frame: ClearDff<bool>,
 }
@@ -89,6 +92,7 @@ impl<const N: usize> Default for FrameLatch<N> {
             tag: Default::default(),
             d: Default::default(),
             q: Default::default(),
+            q_r: Default::default(),
             held: Default::default(),
             in_frame: Default::default(),
         }
@@ -110,5 +114,6 @@ impl<const N: usize> Logic for FrameLatch<N> {
             self.in_frame.d.next = !self.tag.val().get_bit(26);
         }
         self.held.d.next = self.q.val();
+        self.q_r.next = self.held.q.val();
     }
 }

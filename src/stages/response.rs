@@ -11,18 +11,18 @@
 //!   `(a+c)^2 >> 4` 30 bits unsigned, `R` 34 bits two's complement (see
 //!   [`crate::params`]). A positive `R` is below 2^32.
 //! - Output: `score` = `S`, 32-bit unsigned.
-//! - Latency 2: the three products (DSPs), then `R`, compare and mask.
+//! - Latency 4: the factors (the DSP blocks' input registers, with `a+c`),
+//!   the three products, `R` (as its sign and low 32 bits, [`Residual`]),
+//!   then the compare with `T` and the mask: one carry chain per clock.
 //! - `hold` (the gated architecture; low on every other top): the input
-//!   slot's centre is NC, so the product registers keep their value (a
-//!   clock enable) and, a clock later, its score is 0, as `R` of
-//!   `a = b = c = 0` would give.
-//!   `R` and its compare live in [`Threshold`], a block that simulates with
-//!   native integers (rust-hdl's `Bits` wider than 32 go through BigUint).
+//!   slot's centre is NC, so the factor, product and `R` registers keep
+//!   their value (clock enables, a clock apart) and its score is 0, as `R`
+//!   of `a = b = c = 0` would give.
 //! - Border rule: the trigger `(x, y)` of the slot belongs to the centre
 //!   `(x-2, y-2)`, which is in the centre domain iff `x >= 4` and `y >= 4`
 //!   (the upper bounds hold for every pixel of the frame).
 
-use super::arith::Mul;
+use super::arith::MulReg;
 use super::reg::FrameLatch;
 use super::smoothing::{Ac, B};
 use super::tag::{Coord, Tag, TagFields, TagPipe};
@@ -36,7 +36,7 @@ use rust_hdl::prelude::*;
 pub type Score = Bits<SCORE_BITS>;
 
 /// Clocks from smoothed values to score.
-pub const LATENCY: usize = 2;
+pub const LATENCY: usize = 4;
 
 /// The sub-blocks that are not plain data path (see [`Part`]).
 pub const PARTS: Parts = &[
@@ -44,45 +44,52 @@ pub const PARTS: Parts = &[
     ("mul_bb", Part::Multiplier),
     ("mul_kk", Part::Multiplier),
     ("tags", Part::Control),
-    ("tap0_xy", Part::Control),
+    ("cmp_xy", Part::Control),
+    ("domain_r", Part::Control),
     ("frame_t", Part::Control),
 ];
 
-/// `score = R` where `R = ac - bb - kk > T`, else 0; combinational. Since
-/// `T >= 0`, `R > T` iff `ac > bb + kk + T` in 34 bits without overflow,
-/// and then `0 < R < 2^32`: no 34-bit signal is needed.
+/// `R = ac - bb - kk` in 34 bits, combinational, as its sign and its low
+/// 32 bits: `S` is 0 where `R < 0`, and a positive `R` is below 2^32
+/// (see [`crate::params`]), so no 34-bit register is needed. Native
+/// simulation in `i64` (rust-hdl's `Bits` wider than 32 go through BigUint).
 #[derive(LogicBlock, Default)]
-pub struct Threshold {
+pub struct Residual {
     /// `a*c`, unsigned.
     pub ac: Signal<In, Bits<PROD_BITS>>,
     /// `b*b`, unsigned.
     pub bb: Signal<In, Bits<PROD_BITS>>,
     /// `(a+c)^2 >> 4`, unsigned.
     pub kk: Signal<In, Bits<KTERM_BITS>>,
-    /// The threshold `T`.
-    pub threshold: Signal<In, Score>,
-    /// `S`: `R` where `R > T`, else 0.
-    pub score: Signal<Out, Score>,
+    /// `R < 0`.
+    pub neg: Signal<Out, bool>,
+    /// The low 32 bits of `R`.
+    pub low: Signal<Out, Score>,
 }
 
-impl Logic for Threshold {
+impl Logic for Residual {
     fn update(&mut self) {
         let r = self.ac.val().to_u64() as i64
             - self.bb.val().to_u64() as i64
             - self.kk.val().to_u64() as i64;
-        let t = self.threshold.val().to_u64() as i64;
-        self.score.next = (if r > t { r as u64 } else { 0 }).into();
+        self.neg.next = r < 0;
+        self.low.next = (r as u64 & ((1 << SCORE_BITS) - 1)).into();
     }
     fn connect(&mut self) {
-        self.score.connect();
+        self.neg.connect();
+        self.low.connect();
     }
     fn hdl(&self) -> Verilog {
         // No named intermediate: the block's signals are its ports alone,
         // in Verilog as in native simulation.
-        Verilog::Custom(format!(
-            "always @(*) score = ({{2'b00, ac}} > {{2'b00, bb}} + {{{pad}'d0, kk}} + {{2'b00, threshold}}) \
-             ? (ac - bb - {{2'b00, kk}}) : {SCORE_BITS}'d0;",
+        // The same 34-bit difference twice: synthesis merges the two.
+        let r = format!(
+            "({{2'b00, ac}} - {{2'b00, bb}} - {{{pad}'d0, kk}})",
             pad = R_BITS - KTERM_BITS
+        );
+        Verilog::Custom(format!(
+            "always @(*) neg = {r} >> {sign};\nalways @(*) low = {r};",
+            sign = R_BITS - 1
         ))
     }
 }
@@ -111,20 +118,27 @@ pub struct Response {
     /// The tag of the output slot.
     pub tag_out: Signal<Out, Tag>,
     // Unsigned factors enter the signed multipliers zero-extended by a bit.
-    mul_ac: Mul<{ AC_BITS + 1 }, { AC_BITS + 1 }, PROD_BITS, 0>,
-    mul_bb: Mul<B_BITS, B_BITS, PROD_BITS, 0>,
-    mul_kk: Mul<{ TRACE_BITS + 1 }, { TRACE_BITS + 1 }, KTERM_BITS, K_SHIFT>,
+    mul_ac: MulReg<{ AC_BITS + 1 }, { AC_BITS + 1 }, PROD_BITS, 0>,
+    mul_bb: MulReg<B_BITS, B_BITS, PROD_BITS, 0>,
+    mul_kk: MulReg<{ TRACE_BITS + 1 }, { TRACE_BITS + 1 }, KTERM_BITS, K_SHIFT>,
     trace: Signal<Local, Bits<TRACE_BITS>>,
     ac_r: DFF<Bits<PROD_BITS>>,
     bb_r: DFF<Bits<PROD_BITS>>,
     kk_r: DFF<Bits<KTERM_BITS>>,
-    threshold_r: Threshold,
+    residual: Residual,
+    /// The slot's centre is in the domain and not held (the mask, from
+    /// the tag), and `R < 0` (from the data).
+    domain_r: DFF<bool>,
+    neg_r: DFF<bool>,
+    low_r: DFF<Score>,
     /// `T` of the frame of the slot being compared.
     frame_t: FrameLatch<SCORE_BITS>,
     score_r: DFF<Score>,
-    hold_r: DFF<bool>,
+    /// `hold` one and two clocks later.
+    hold_r: [DFF<bool>; 2],
+    en: Signal<Local, bool>,
     tags: TagPipe<LATENCY>,
-    tap0_xy: TagFields,
+    cmp_xy: TagFields,
     four: Constant<Coord>,
     zero: Constant<Score>,
 }
@@ -148,13 +162,17 @@ impl Default for Response {
             ac_r: Default::default(),
             bb_r: Default::default(),
             kk_r: Default::default(),
-            threshold_r: Default::default(),
+            residual: Default::default(),
+            domain_r: Default::default(),
+            neg_r: Default::default(),
+            low_r: Default::default(),
             frame_t: Default::default(),
             score_r: Default::default(),
             hold: Default::default(),
             hold_r: Default::default(),
+            en: Default::default(),
             tags: Default::default(),
-            tap0_xy: Default::default(),
+            cmp_xy: Default::default(),
             four: Constant::new(4.into()),
             zero: Constant::new(0.into()),
         }
@@ -164,12 +182,21 @@ impl Default for Response {
 impl Logic for Response {
     #[hdl_gen]
     fn update(&mut self) {
-        dff_setup!(self, clock, ac_r, bb_r, kk_r, score_r, hold_r);
+        dff_setup!(
+            self, clock, ac_r, bb_r, kk_r, domain_r, neg_r, low_r, score_r
+        );
         self.tags.clock.next = self.clock.val();
         self.tags.reset.next = self.reset.val();
         self.tags.tag_in.next = self.tag_in.val();
-        self.tap0_xy.tag.next = self.tags.taps[0].val();
-        // Clock 1: a*c, b*b and (a+c)^2 >> 4.
+        self.cmp_xy.tag.next = self.tags.taps[1].val();
+        // Clock 1: the factors of a*c, b*b and (a+c)^2 >> 4, and a+c.
+        self.en.next = !self.hold.val();
+        self.mul_ac.clock.next = self.clock.val();
+        self.mul_bb.clock.next = self.clock.val();
+        self.mul_kk.clock.next = self.clock.val();
+        self.mul_ac.en.next = self.en.val();
+        self.mul_bb.en.next = self.en.val();
+        self.mul_kk.en.next = self.en.val();
         self.mul_ac.a.next = bit_cast::<17, 16>(self.a.val());
         self.mul_ac.b.next = bit_cast::<17, 16>(self.c.val());
         self.mul_bb.a.next = self.b.val();
@@ -177,30 +204,43 @@ impl Logic for Response {
         self.trace.next = bit_cast::<17, 16>(self.a.val()) + bit_cast::<17, 16>(self.c.val());
         self.mul_kk.a.next = bit_cast::<18, 17>(self.trace.val());
         self.mul_kk.b.next = bit_cast::<18, 17>(self.trace.val());
-        if !self.hold.val() {
+        for i in 0..2 {
+            self.hold_r[i].clock.next = self.clock.val();
+        }
+        self.hold_r[0].d.next = self.hold.val();
+        self.hold_r[1].d.next = self.hold_r[0].q.val();
+        // Clock 2: the products.
+        if !self.hold_r[0].q.val() {
             self.ac_r.d.next = self.mul_ac.p.val();
             self.bb_r.d.next = self.mul_bb.p.val();
             self.kk_r.d.next = self.mul_kk.p.val();
         }
-        self.hold_r.d.next = self.hold.val();
-        // Clock 2: R, threshold, centre mask.
-        self.threshold_r.ac.next = self.ac_r.q.val();
-        self.threshold_r.bb.next = self.bb_r.q.val();
-        self.threshold_r.kk.next = self.kk_r.q.val();
+        // Clock 3: R, and whether the slot may score (the centre mask).
+        self.residual.ac.next = self.ac_r.q.val();
+        self.residual.bb.next = self.bb_r.q.val();
+        self.residual.kk.next = self.kk_r.q.val();
+        self.domain_r.d.next = (self.cmp_xy.x.val() >= self.four.val())
+            & (self.cmp_xy.y.val() >= self.four.val())
+            & !self.hold_r[1].q.val();
+        if !self.hold_r[1].q.val() {
+            self.neg_r.d.next = self.residual.neg.val();
+            self.low_r.d.next = self.residual.low.val();
+        }
+        // Clock 4: threshold (`R > T` iff `R >= 0` and its low bits `> T`).
         self.frame_t.clock.next = self.clock.val();
         self.frame_t.reset.next = self.reset.val();
-        self.frame_t.tag.next = self.tags.taps[0].val();
+        // (Taken a clock early, so that the compare reads a register.)
+        self.frame_t.tag.next = self.tags.taps[1].val();
         self.frame_t.d.next = self.threshold.val();
-        self.threshold_r.threshold.next = self.frame_t.q.val();
         self.score_r.d.next = self.zero.val();
-        if (self.tap0_xy.x.val() >= self.four.val())
-            & (self.tap0_xy.y.val() >= self.four.val())
-            & !self.hold_r.q.val()
+        if self.domain_r.q.val()
+            & !self.neg_r.q.val()
+            & (self.low_r.q.val() > self.frame_t.q_r.val())
         {
-            self.score_r.d.next = self.threshold_r.score.val();
+            self.score_r.d.next = self.low_r.q.val();
         }
         self.score.next = self.score_r.q.val();
-        self.tag_out.next = self.tags.taps[1].val();
+        self.tag_out.next = self.tags.taps[3].val();
     }
 }
 

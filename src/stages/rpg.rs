@@ -74,7 +74,7 @@ impl Logic for Rpg {
         self.a.next = self.a_in.val();
         self.b.next = self.b_in.val();
         self.c.next = self.c_in.val();
-        if self.nc[2].q.val() {
+        if self.nc[3].q.val() {
             self.a.next = self.zero_ac.val();
             self.b.next = self.zero_b.val();
             self.c.next = self.zero_ac.val();
@@ -82,5 +82,5 @@ impl Logic for Rpg {
     }
 }
 
-// hdl_gen needs a literal index: the `2` above is `FLAG_DELAY - 1`.
-const _: () = assert!(FLAG_DELAY == 3);
+// hdl_gen needs a literal index: the `3` above is `FLAG_DELAY - 1`.
+const _: () = assert!(FLAG_DELAY == 4);

@@ -134,11 +134,11 @@ pub struct HarrisProposed {
     events: EventFifo,
     /// GATED: the stages hold pruned columns and centres.
     gated: Constant<bool>,
-    /// GATED: `skip_out` one clock later, with the column's products
-    /// (0 on the other proposed tops).
-    skip_d: DFF<bool>,
-    /// GATED: `nc_out` one, two and three clocks later (0 on the others).
-    nc_d: [DFF<bool>; 3],
+    /// GATED: `skip_out` one and two clocks later, the second with the
+    /// column's products (0 on the other proposed tops).
+    skip_d: [DFF<bool>; 2],
+    /// GATED: `nc_out` one to four clocks later (0 on the others).
+    nc_d: [DFF<bool>; 4],
     /// The largest frame the core takes (its row buffers' depth).
     _max_size: (usize, usize),
 }
@@ -230,12 +230,18 @@ impl HarrisProposed {
     }
 }
 
+// The gated holds' delays above are written for these latencies.
+const _: () = assert!(product::LATENCY == 2 && smoothing::LATENCY == 2);
+
 impl Logic for HarrisProposed {
     #[hdl_gen]
     fn update(&mut self) {
-        dff_setup!(self, clock, done, frame_t, frame_num, skip_d);
-        for i in 0..3 {
+        dff_setup!(self, clock, done, frame_t, frame_num);
+        for i in 0..4 {
             self.nc_d[i].clock.next = self.clock.val();
+        }
+        for i in 0..2 {
+            self.skip_d[i].clock.next = self.clock.val();
         }
         // Every input port is registered first (see stages::boundary).
         self.inputs.clock.next = self.clock.val();
@@ -300,14 +306,17 @@ impl Logic for HarrisProposed {
         }
         self.product.tag_in.next = self.ncdzp.tag_out.val();
         // GATED: what zero propagation feeds zeros is held instead.
-        self.skip_d.d.next = self.gated.val() & self.ncdzp.skip_out.val();
+        // (Delays of Product's latency, and of one and two clocks more.)
+        self.skip_d[0].d.next = self.gated.val() & self.ncdzp.skip_out.val();
+        self.skip_d[1].d.next = self.skip_d[0].q.val();
         self.nc_d[0].d.next = self.gated.val() & self.ncdzp.nc_out.val();
-        self.nc_d[1].d.next = self.nc_d[0].q.val();
-        self.nc_d[2].d.next = self.nc_d[1].q.val();
+        for i in 1..4 {
+            self.nc_d[i].d.next = self.nc_d[i - 1].q.val();
+        }
         self.product.hold.next = self.gated.val() & self.ncdzp.skip_out.val();
-        self.smoothing.hold_column.next = self.skip_d.q.val();
-        self.smoothing.hold_centre.next = self.nc_d[1].q.val();
-        self.response.hold.next = self.nc_d[2].q.val();
+        self.smoothing.hold_column.next = self.skip_d[1].q.val();
+        self.smoothing.hold_centre.next = self.nc_d[2].q.val();
+        self.response.hold.next = self.nc_d[3].q.val();
         // Gaussian Smoothing.
         for k in 0..3 {
             self.smoothing.xx[k].next = self.product.xx[k].val();

@@ -81,6 +81,22 @@ pub fn check<B: Block>(
 #[allow(clippy::too_many_arguments)]
 pub fn check_after<B: Block>(
     warmup: usize,
+    uut: B,
+    inputs: &[&str],
+    outputs: &[&str],
+    clock: Option<fn(&mut B, bool)>,
+    vectors: &[Vec<u64>],
+    set: impl Fn(&mut B, &[u64]),
+    get: impl Fn(&B) -> Vec<u64>,
+) -> Vec<Vec<u64>> {
+    check_with(&[], warmup, uut, inputs, outputs, clock, vectors, set, get)
+}
+
+/// [`check_after`] with more arguments for Icarus (defines, model files).
+#[allow(clippy::too_many_arguments)]
+pub fn check_with<B: Block>(
+    iverilog: &[&str],
+    warmup: usize,
     mut uut: B,
     inputs: &[&str],
     outputs: &[&str],
@@ -177,7 +193,9 @@ pub fn check_after<B: Block>(
         );
         String::from_utf8(out.stdout).unwrap()
     };
-    run(Command::new("iverilog").args(["-o", "tb.vvp", "tb.v", "top.v"]));
+    run(Command::new("iverilog")
+        .args(["-o", "tb.vvp", "tb.v", "top.v"])
+        .args(iverilog));
     let text = run(Command::new("vvp").args(["-n", "tb.vvp"]));
     let lines: Vec<&str> = text
         .lines()

@@ -9,6 +9,6 @@ mod clear_dff;
 mod gauss3x3;
 mod line_ram;
 mod mul;
+mod residual;
 mod tag_fields;
 mod tag_join;
-mod threshold;

@@ -1,8 +1,9 @@
-//! `stages::arith::Mul`: `p = (a * b) >> SHIFT`, two's complement.
+//! `stages::arith::Mul` and `MulReg`: `p = (a * b) >> SHIFT`, two's complement.
 
-use super::harness::{check, vectors};
+use super::harness::{check, check_with, vectors};
 use harris_hdl::params::*;
-use harris_hdl::stages::arith::Mul;
+use harris_hdl::stages::arith::{Mul, MulReg};
+use rust_hdl::prelude::*;
 
 fn mul<const A: usize, const B: usize, const P: usize, const S: usize>(seed: u64) {
     check(
@@ -20,15 +21,59 @@ fn mul<const A: usize, const B: usize, const P: usize, const S: usize>(seed: u64
 }
 
 #[test]
-fn every_multiplier_of_the_stages() {
-    // Product of gradients.
-    mul::<GRAD_BITS, GRAD_BITS, SQ_BITS, 0>(1);
-    mul::<GRAD_BITS, GRAD_BITS, CROSS_BITS, 0>(2);
-    // Corner response.
-    mul::<{ AC_BITS + 1 }, { AC_BITS + 1 }, PROD_BITS, 0>(3);
-    mul::<B_BITS, B_BITS, PROD_BITS, 0>(4);
-    mul::<{ TRACE_BITS + 1 }, { TRACE_BITS + 1 }, KTERM_BITS, K_SHIFT>(5);
-    // NCDZP: q and t.
+fn every_combinational_multiplier_of_the_stages() {
+    // NCDZP: q and t (the stages' other multipliers are registered: below).
     mul::<{ ABSSUM_BITS + 1 }, { ABSSUM_BITS + 1 }, Q_BITS, 0>(6);
     mul::<{ Q_BITS + 1 }, { FRAC_NUM_BITS + 1 }, Q_BITS, FRAC_SHIFT>(7);
+}
+
+/// Drives a [`MulReg`]: factors and clock enable, sampled at the edge.
+fn reg_check<const A: usize, const B: usize, const P: usize, const S: usize>(
+    seed: u64,
+    iverilog: &[&str],
+) {
+    let mut v = vectors(&[A, B], 400, seed);
+    // The clock enable: low on every third vector, so that the registers hold.
+    for (i, x) in v.iter_mut().enumerate() {
+        x.push(u64::from(i % 3 != 2));
+    }
+    check_with(
+        iverilog,
+        0,
+        MulReg::<A, B, P, S>::default(),
+        &["a", "b", "en"],
+        &["p"],
+        Some(|u, high| u.clock.next = Clock { clk: high }),
+        &v,
+        |u, v| {
+            u.a.next = v[0].into();
+            u.b.next = v[1].into();
+            u.en.next = v[2] == 1;
+        },
+        |u| vec![u.p.val().to_u64()],
+    );
+}
+
+/// The registered multipliers of the stages, each checked with `iverilog`'s extra arguments.
+fn every_registered_multiplier(iverilog: &[&str]) {
+    // Product of gradients.
+    reg_check::<GRAD_BITS, GRAD_BITS, SQ_BITS, 0>(11, iverilog);
+    reg_check::<GRAD_BITS, GRAD_BITS, CROSS_BITS, 0>(12, iverilog);
+    // Corner response.
+    reg_check::<{ AC_BITS + 1 }, { AC_BITS + 1 }, PROD_BITS, 0>(13, iverilog);
+    reg_check::<B_BITS, B_BITS, PROD_BITS, 0>(14, iverilog);
+    reg_check::<{ TRACE_BITS + 1 }, { TRACE_BITS + 1 }, KTERM_BITS, K_SHIFT>(15, iverilog);
+}
+
+#[test]
+fn every_registered_multiplier_of_the_stages() {
+    every_registered_multiplier(&[]);
+}
+
+#[test]
+fn every_registered_multiplier_as_the_ecp5_dsp_primitive() {
+    // The ECP5 flow's branch of the Verilog: a MULT18X18D with its input
+    // registers, against the primitive's behavioural model.
+    let model = concat!(env!("CARGO_MANIFEST_DIR"), "/synth/cells/mult18x18d_sim.v");
+    every_registered_multiplier(&["-DHARRIS_HDL_ECP5", model]);
 }
