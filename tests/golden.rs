@@ -23,20 +23,10 @@ fn oxford() -> PathBuf {
     root().join("../shared/data/oxford-affine")
 }
 
-/// Runs the command line in the crate's folder and returns its stdout.
+/// Runs the command line (in the crate's folder, where `cargo test` runs
+/// the tests) and returns its stdout.
 fn run(args: &[String]) -> String {
-    let out = Command::new(env!("CARGO_BIN_EXE_harris-hdl"))
-        .current_dir(root())
-        .args(args)
-        .output()
-        .expect("run harris-hdl");
-    assert!(
-        out.status.success(),
-        "harris-hdl {}: {}",
-        args.join(" "),
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8(out.stdout).expect("utf-8")
+    common::harris_stdout(&args.iter().map(String::as_str).collect::<Vec<_>>())
 }
 
 /// Compares `text` with the stored output `name`, or stores it when blessing.

@@ -72,27 +72,13 @@ pub fn check<B: Block>(
     set: impl Fn(&mut B, &[u64]),
     get: impl Fn(&B) -> Vec<u64>,
 ) -> Vec<Vec<u64>> {
-    check_after(0, uut, inputs, outputs, clock, vectors, set, get)
+    check_with(&[], 0, uut, inputs, outputs, clock, vectors, set, get)
 }
 
-/// [`check`], comparing the outputs from vector `warmup` on only: the
-/// earlier vectors fill a memory, whose unwritten words Verilog reads as X
-/// (and native simulation as 0).
-#[allow(clippy::too_many_arguments)]
-pub fn check_after<B: Block>(
-    warmup: usize,
-    uut: B,
-    inputs: &[&str],
-    outputs: &[&str],
-    clock: Option<fn(&mut B, bool)>,
-    vectors: &[Vec<u64>],
-    set: impl Fn(&mut B, &[u64]),
-    get: impl Fn(&B) -> Vec<u64>,
-) -> Vec<Vec<u64>> {
-    check_with(&[], warmup, uut, inputs, outputs, clock, vectors, set, get)
-}
-
-/// [`check_after`] with more arguments for Icarus (defines, model files).
+/// [`check`] with more arguments for Icarus (defines, model files),
+/// comparing the outputs from vector `warmup` on only: the earlier vectors
+/// may fill a memory, whose unwritten words Verilog reads as X (and native
+/// simulation as 0).
 #[allow(clippy::too_many_arguments)]
 pub fn check_with<B: Block>(
     iverilog: &[&str],

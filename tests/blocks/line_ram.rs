@@ -2,7 +2,7 @@
 //! registered read (old data when the same word is written), against its
 //! Verilog.
 
-use super::harness::{check_after, vectors};
+use super::harness::{check_with, vectors};
 use harris_hdl::params::ADDR_BITS;
 use harris_hdl::stages::ram::LineRam;
 use rust_hdl::prelude::*;
@@ -24,7 +24,8 @@ fn reads_the_word_written_before_at_every_address_of_an_odd_depth() {
             .map(|x| vec![x[0] % d, x[1] % d, x[2], x[3]]),
     );
     v.extend((0..d).map(|a| vec![a, a, 255 - a, 1]));
-    let out = check_after(
+    let out = check_with(
+        &[],
         warmup,
         LineRam::<Bits<8>>::new(DEPTH),
         &[
