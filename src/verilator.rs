@@ -71,10 +71,10 @@ pub fn build_flavour(design: &Design, flavour: Flavour) -> Result<PathBuf> {
         std::fs::write(dir.join("harness.cpp"), harness(design))?;
         let (cov_flag, cov_define): (&[&str], &str) = match flavour {
             Flavour::Plain => (&[], ""),
-            Flavour::Coverage => (&["--coverage-toggle"], " -DCOVERAGE"),
-            Flavour::CoverageTrace => (&["--coverage-toggle", "--trace"], " -DCOVERAGE -DTRACE"),
+            Flavour::Coverage => (&["--coverage-toggle"], "-DCOVERAGE"),
+            Flavour::CoverageTrace => (&["--coverage-toggle", "--trace"], "-DCOVERAGE -DTRACE"),
         };
-        let out = harness_build(dir, design, &format!("-O2{cov_define}"))
+        let out = harness_build(dir, design, "-O2", cov_define)
             .args(cov_flag)
             .arg(format!("{top}.v"))
             .arg("harness.cpp")
@@ -181,9 +181,12 @@ fn fingerprint(path: &Path) -> Result<(u64, u64)> {
 
 /// A `verilator` command that builds `obj/sim` in `dir` around
 /// `synth/harness.cpp` for the top level of `design`, with the flags every
-/// build here shares and `cflags` for the C++ compiler; the caller adds its
-/// own flags and sources.
-pub(crate) fn harness_build(dir: &Path, design: &Design, cflags: &str) -> Command {
+/// build here shares, `fast` the C++ optimisation of the model's evaluation
+/// code and `cflags` further compiler flags; the caller adds its own flags
+/// and sources. The constructors and coverage declarations ("slow" code,
+/// run once) are compiled without optimisation: with toggle coverage they
+/// are most of the C++, and at -O2 most of the build time.
+pub(crate) fn harness_build(dir: &Path, design: &Design, fast: &str, cflags: &str) -> Command {
     let top = design.module_name();
     let define = match design.interface() {
         Interface::Raw => "",
@@ -211,6 +214,8 @@ pub(crate) fn harness_build(dir: &Path, design: &Design, cflags: &str) -> Comman
             "-o",
             "sim",
         ])
+        .arg("-MAKEFLAGS")
+        .arg(format!("OPT_FAST={fast} OPT_SLOW=-O0 OPT_GLOBAL={fast}"))
         .arg("-CFLAGS")
         .arg(format!(
             "{cflags} -DTOP_HEADER='\"V{top}.h\"' -DTOP_CLASS=V{top}{define}"

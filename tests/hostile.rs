@@ -216,9 +216,19 @@ fn every_writing_option_needs_force_and_force_replaces() {
             &overlay,
         ),
         (
-            ["power", &img, "--level", "rtl", "--vcd", &s(&vcd)]
-                .map(String::from)
-                .to_vec(),
+            // At 16 x 12: the VCD test's simulator (tests/power.rs), one build.
+            [
+                "power",
+                &img,
+                "--size",
+                "16x12",
+                "--level",
+                "rtl",
+                "--vcd",
+                &s(&vcd),
+            ]
+            .map(String::from)
+            .to_vec(),
             &vcd,
         ),
     ];

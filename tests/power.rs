@@ -261,11 +261,14 @@ fn fanout_weighting_of_a_known_netlist() {
 fn gate_level_netlist_of_each_top() {
     // The netlist must find the model's corners (gate::estimate refuses a
     // figure otherwise), and an all-zero image leaves the arithmetic
-    // stages' nets still while a busy one moves them. (The camera crop's
-    // exact-mode netlist is also the gated test's: one build for both.)
-    let busy = camera_crop();
-    let zero = Image::from_fn(busy.width, busy.height, |_, _| 0);
-    for arch in [Arch::Conventional, Arch::ProposedExact] {
+    // stages' nets still while a busy one moves them. (Each netlist is
+    // another test's too: the conventional one the VCD test's, the
+    // exact-mode one the gated test's.)
+    for (arch, busy) in [
+        (Arch::Conventional, small_square()),
+        (Arch::ProposedExact, camera_crop()),
+    ] {
+        let zero = Image::from_fn(busy.width, busy.height, |_, _| 0);
         let d = Design::with_size(arch, busy.width, busy.height).unwrap();
         let b = gate::estimate(&busy, &d, 1_000_000, 65.0).unwrap();
         let z = gate::estimate(&zero, &d, 1_000_000, 65.0).unwrap();

@@ -202,10 +202,11 @@ fn latency_is_fixed_with_and_without_gaps() {
         }
         assert!(corners > 10);
     }
-    // The input registers (1), the five stages with their row buffers (15,
-    // of which four are for 150 MHz: the DSP blocks' input registers in
-    // Product and Response, R, and NMS's compares) and the event FIFO (2).
-    assert_eq!(LATENCY, 18);
+    // The input registers (1), the five stages with their row buffers (17,
+    // of which six are for 150 MHz: the DSP blocks' input registers in
+    // Product and Response, R, NMS's compares and the row buffers' output
+    // registers) and the event FIFO (2).
+    assert_eq!(LATENCY, 20);
 }
 
 #[test]

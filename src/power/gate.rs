@@ -195,7 +195,7 @@ pub fn build(design: &Design) -> Result<(PathBuf, PathBuf)> {
         vlt += "coverage_off -file \"*ram_sim.v\"\n";
         std::fs::write(dir.join("cells.vlt"), vlt)?;
         // -O1 keeps the C++ of the flat netlist quick to compile.
-        let out = crate::verilator::harness_build(dir, design, "-O1 -DCOVERAGE")
+        let out = crate::verilator::harness_build(dir, design, "-O1", "-DCOVERAGE")
             .args(["-Wno-UNOPTFLAT", "-Wno-MULTIDRIVEN", "--coverage-toggle"])
             .args(["cells.vlt", "net.v"])
             .args(CELL_MODELS.map(|m| cells.join(m)))

@@ -125,6 +125,9 @@ pub struct EventFifo {
     one_count: Constant<Count>,
     zero_count: Constant<Count>,
     limit: Constant<Count>,
+    /// `limit + 1`: `space` is decided from the stored count and the
+    /// clock's push and pop, not from the next count (a shorter path).
+    limit_p1: Constant<Count>,
 }
 
 impl EventFifo {
@@ -174,6 +177,7 @@ impl EventFifo {
             one_count: Constant::new(1.into()),
             zero_count: Constant::new(0.into()),
             limit: Constant::new(((DEPTH - latency - MARGIN) as u64).into()),
+            limit_p1: Constant::new(((DEPTH - latency - MARGIN + 1) as u64).into()),
         }
     }
 }
@@ -228,7 +232,17 @@ impl Logic for EventFifo {
             self.count_next.next = self.count.q.val() - self.one_count.val();
         }
         self.count.d.next = self.count_next.val();
-        self.space_r.d.next = self.reset.val() | (self.count_next.val() <= self.limit.val());
+        // `count_next <= limit`, compared on `count` itself.
+        self.space_r.d.next = self.count.q.val() <= self.limit.val();
+        if self.push.val() & !self.pop.val() {
+            self.space_r.d.next = self.count.q.val() < self.limit.val();
+        }
+        if !self.push.val() & self.pop.val() {
+            self.space_r.d.next = self.count.q.val() <= self.limit_p1.val();
+        }
+        if self.reset.val() {
+            self.space_r.d.next = true;
+        }
         self.event_valid.next = self.o_valid.q.val();
         self.event_eof.next = self.o_eof.q.val();
         self.event_x.next = self.o_x.q.val();

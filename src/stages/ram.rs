@@ -3,9 +3,14 @@
 //!
 //! - Ports: `read_address`, `write_address` (12 bits unsigned), `write_data`
 //!   and `read_data` (`D`), `write_enable`; one clock for both ports.
-//! - Behaviour: `read_data` is the word at `read_address` one clock after
-//!   (registered read; a word written in the same clock reads its old value);
-//!   `write_data` is stored at `write_address` when `write_enable` is high.
+//! - Behaviour: `read_data` is the word at `read_address` two clocks after
+//!   (registered read, then an output register; a word written in the clock
+//!   of its read reads its old value); `write_data` is stored at
+//!   `write_address` when `write_enable` is high.
+//! - Output register: a block RAM's read data come late in its clock (on
+//!   ECP5 a DP16KD's data out is most of a 150 MHz clock), so nothing but a
+//!   register reads them. Quartus packs it into the M10K's own output
+//!   register.
 //! - Depth: the build's maximum frame width, not a power of two, so that a
 //!   1920-pixel row of 8-bit pixels takes two M10K blocks on Cyclone V and
 //!   not four. Addresses at or beyond the depth are never used by a frame
@@ -13,21 +18,25 @@
 //! - Built empty: the Verilog has no `initial` block, the shape that yosys
 //!   and Quartus infer as block RAM. Native simulation reads an unwritten
 //!   word as 0; no decision of the pipeline depends on one.
-//! - Latency 1.
+//! - Latency [`LATENCY`].
 //! - Implementation: the memory declaration carries [`STYLE_MARK`], which
 //!   the export replaces with `(* ramstyle = "logic", mem2reg *)` (Quartus
 //!   and yosys build the memory from registers) for a build with
 //!   its row buffers in registers (`--row-buffers registers`, as the paper's
 //!   design had them) and removes otherwise: the behaviour is the same.
-//! - Power: the words are not counted, only the ports (the native probe
-//!   cannot see them, and Verilator's toggle coverage is switched off for
-//!   the array, which it would count for shallow builds).
+//! - Power: the words and the read register are not counted, only the
+//!   ports (the native probe cannot see them, and Verilator's toggle
+//!   coverage is switched off for them; it would count the array of
+//!   shallow builds).
 
 use crate::params::ADDR_BITS;
 use rust_hdl::prelude::*;
 
 /// Where the export puts a row buffer's implementation attribute.
 pub const STYLE_MARK: &str = "/*harris-hdl:ramstyle*/";
+
+/// Clocks from `read_address` to `read_data`.
+pub const LATENCY: usize = 2;
 
 /// A row-buffer address.
 pub type Address = Bits<ADDR_BITS>;
@@ -39,7 +48,7 @@ pub struct LineRam<D: Synth> {
     pub clock: Signal<In, Clock>,
     /// The word to read.
     pub read_address: Signal<In, Address>,
-    /// The word read, one clock after its address.
+    /// The word read, [`LATENCY`] clocks after its address.
     pub read_data: Signal<Out, D>,
     /// The word to write.
     pub write_address: Signal<In, Address>,
@@ -48,6 +57,8 @@ pub struct LineRam<D: Synth> {
     /// Write in this clock.
     pub write_enable: Signal<In, bool>,
     _mem: Vec<D>,
+    /// The RAM's read register (native simulation).
+    _read_q: D,
 }
 
 impl<D: Synth> LineRam<D> {
@@ -65,6 +76,7 @@ impl<D: Synth> LineRam<D> {
             write_data: Default::default(),
             write_enable: Default::default(),
             _mem: vec![D::default(); depth],
+            _read_q: D::default(),
         }
     }
 
@@ -78,7 +90,8 @@ impl<D: Synth> Logic for LineRam<D> {
     fn update(&mut self) {
         if self.clock.pos_edge() {
             let read = self.read_address.val().index();
-            self.read_data.next = self._mem.get(read).copied().unwrap_or_default();
+            self.read_data.next = self._read_q;
+            self._read_q = self._mem.get(read).copied().unwrap_or_default();
             let write = self.write_address.val().index();
             if self.write_enable.val() && write < self._mem.len() {
                 self._mem[write] = self.write_data.val();
@@ -95,10 +108,12 @@ impl<D: Synth> Logic for LineRam<D> {
             "\
 /*verilator coverage_off*/
 {STYLE_MARK}reg [{msb}:0] mem [0:{last}];
+reg [{msb}:0] read_q;
 /*verilator coverage_on*/
 
 always @(posedge clock) begin
-   read_data <= mem[read_address];
+   read_q <= mem[read_address];
+   read_data <= read_q;
 end
 
 always @(posedge clock) begin

@@ -4,19 +4,20 @@
 //! - Storage: four row buffers ([`LineRam`], 8 bits, as deep as the build's
 //!   maximum width: one M10K each up to 1024 pixels, two up to 2048). Row buffer
 //!   `k` holds row `y-1-k`; a pixel read from buffer `k` is written to buffer
-//!   `k+1` at the same address one clock later, the incoming pixel to buffer 0.
+//!   `k+1` at the same address when it comes out of the RAM's output
+//!   register, the incoming pixel to buffer 0 one clock after it enters.
 //! - Output: `window[r * 3 + c]`, rows `r = 0..5` are image rows `y-4 ..= y`,
 //!   columns `c = 0..3` are image columns `x-2 ..= x`, of the trigger
 //!   `(x, y)` in `tag_out`. The window shifts by one column per valid pixel
 //!   and holds otherwise.
-//! - Latency 2: clock 1 reads the row buffers (registered read), clock 2
-//!   shifts the column into the window registers.
+//! - Latency 3: clocks 1 and 2 read the row buffers (registered read and
+//!   output register), clock 3 shifts the column into the window registers.
 //! - Border rule: none here. Near the left edge the window still holds
 //!   columns of the previous row, in the first four rows older rows or
 //!   unwritten words; every result computed from those lies outside the
 //!   centre domain and is masked downstream, so no decision reads them.
 
-use super::ram::LineRam;
+use super::ram::{self, LineRam};
 use super::tag::{Tag, TagFields, TagPipe};
 use super::{Part, Parts};
 use crate::params::PIXEL_BITS;
@@ -26,7 +27,7 @@ use rust_hdl::prelude::*;
 pub type Pixel = Bits<PIXEL_BITS>;
 
 /// Clocks from a pixel on the input to its window on the output.
-pub const LATENCY: usize = 2;
+pub const LATENCY: usize = 1 + ram::LATENCY;
 
 /// The sub-blocks that are not plain data path (see [`Part`]).
 pub const PARTS: Parts = &[
@@ -34,6 +35,7 @@ pub const PARTS: Parts = &[
     ("tags", Part::Control),
     ("in_xy", Part::Control),
     ("tap0_xy", Part::Control),
+    ("tap1_xy", Part::Control),
 ];
 
 /// Row buffers and the 5x3 pixel window.
@@ -52,12 +54,15 @@ pub struct RowWindow {
     /// Tag of the trigger pixel of `window`.
     pub tag_out: Signal<Out, Tag>,
     rows: [LineRam<Pixel>; 4],
-    pixel_d: DFF<Pixel>,
+    /// The pixel one and two clocks later (beside its column's read).
+    pixel_d: [DFF<Pixel>; 2],
     win: [DFF<Pixel>; 15],
     tags: TagPipe<LATENCY>,
-    /// Columns of the entering and the written slot.
+    /// Columns of the entering slot and of the slots written to row
+    /// buffer 0 and to the others.
     in_xy: TagFields,
     tap0_xy: TagFields,
+    tap1_xy: TagFields,
 }
 
 impl RowWindow {
@@ -77,6 +82,7 @@ impl RowWindow {
             tags: Default::default(),
             in_xy: Default::default(),
             tap0_xy: Default::default(),
+            tap1_xy: Default::default(),
         }
     }
 }
@@ -84,30 +90,37 @@ impl RowWindow {
 impl Logic for RowWindow {
     #[hdl_gen]
     fn update(&mut self) {
-        dff_setup!(self, clock, pixel_d);
         self.tags.clock.next = self.clock.val();
         self.tags.reset.next = self.reset.val();
         self.tags.tag_in.next = self.tag_in.val();
         self.in_xy.tag.next = self.tag_in.val();
         self.tap0_xy.tag.next = self.tags.taps[0].val();
-        self.pixel_d.d.next = self.pixel.val();
-        // Clock 1: read column x of the rows above; write one clock later.
+        self.tap1_xy.tag.next = self.tags.taps[1].val();
+        for i in 0..2 {
+            self.pixel_d[i].clock.next = self.clock.val();
+        }
+        self.pixel_d[0].d.next = self.pixel.val();
+        self.pixel_d[1].d.next = self.pixel_d[0].q.val();
+        // Clocks 1 and 2: read column x of the rows above; the pixel goes
+        // to buffer 0 in clock 1, each buffer's word to the next in clock 2.
         for k in 0..4 {
             self.rows[k].clock.next = self.clock.val();
             self.rows[k].read_address.next = self.in_xy.x.val();
-            self.rows[k].write_address.next = self.tap0_xy.x.val();
-            self.rows[k].write_enable.next = self.tags.taps[0].val().get_bit(0);
+            self.rows[k].write_address.next = self.tap1_xy.x.val();
+            self.rows[k].write_enable.next = self.tags.taps[1].val().get_bit(0);
         }
-        self.rows[0].write_data.next = self.pixel_d.q.val();
+        self.rows[0].write_address.next = self.tap0_xy.x.val();
+        self.rows[0].write_enable.next = self.tags.taps[0].val().get_bit(0);
+        self.rows[0].write_data.next = self.pixel_d[0].q.val();
         for k in 1..4 {
             self.rows[k].write_data.next = self.rows[k - 1].read_data.val();
         }
-        // Clock 2: shift the column (rows y-4 ..= y) into the window.
+        // Clock 3: shift the column (rows y-4 ..= y) into the window.
         for i in 0..15 {
             self.win[i].clock.next = self.clock.val();
             self.win[i].d.next = self.win[i].q.val();
         }
-        if self.tags.taps[0].val().get_bit(0) {
+        if self.tags.taps[1].val().get_bit(0) {
             for r in 0..5 {
                 self.win[r * 3].d.next = self.win[r * 3 + 1].q.val();
                 self.win[r * 3 + 1].d.next = self.win[r * 3 + 2].q.val();
@@ -116,11 +129,11 @@ impl Logic for RowWindow {
             self.win[5].d.next = self.rows[2].read_data.val();
             self.win[8].d.next = self.rows[1].read_data.val();
             self.win[11].d.next = self.rows[0].read_data.val();
-            self.win[14].d.next = self.pixel_d.q.val();
+            self.win[14].d.next = self.pixel_d[1].q.val();
         }
         for i in 0..15 {
             self.window[i].next = self.win[i].q.val();
         }
-        self.tag_out.next = self.tags.taps[1].val();
+        self.tag_out.next = self.tags.taps[2].val();
     }
 }

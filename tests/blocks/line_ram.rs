@@ -1,6 +1,6 @@
 //! `stages::ram::LineRam`: a row buffer of a depth that is no power of two,
-//! registered read (old data when the same word is written), against its
-//! Verilog.
+//! registered read (old data when the same word is written) and an output
+//! register, against its Verilog.
 
 use super::harness::{check_with, vectors};
 use harris_hdl::params::ADDR_BITS;
@@ -45,11 +45,12 @@ fn reads_the_word_written_before_at_every_address_of_an_odd_depth() {
         },
         |u| vec![u.read_data.val().to_u64()],
     );
-    // A memory of its own beside: every read is the word before the clock.
+    // A memory of its own beside: every read is the word before the clock
+    // of its address, out one clock later (the output register).
     let mut mem = [0u64; DEPTH];
     for (i, x) in v.iter().enumerate() {
-        if i >= warmup {
-            assert_eq!(out[i][0], mem[x[0] as usize], "vector {i}");
+        if i >= warmup && i + 1 < v.len() {
+            assert_eq!(out[i + 1][0], mem[x[0] as usize], "vector {i}");
         }
         if x[3] != 0 {
             mem[x[1] as usize] = x[2];
