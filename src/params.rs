@@ -34,6 +34,10 @@ pub const GRAD_BITS: usize = PIXEL_BITS + 1;
 pub const SQ_BITS: usize = 16;
 /// Bits of `Ix*Iy` (signed; `|Ix*Iy| <= 65 025 < 2^16`).
 pub const CROSS_BITS: usize = 17;
+/// Bits of a column's `[1, 2, 1]` sum of squares (unsigned; `4 * 65 025 < 2^18`).
+pub const COL_SQ_BITS: usize = SQ_BITS + 2;
+/// Bits of a column's `[1, 2, 1]` sum of `Ix*Iy` (signed).
+pub const COL_CROSS_BITS: usize = CROSS_BITS + 2;
 /// Bits of the Gaussian-weighted sum of squares (unsigned; `16 * 65 025 < 2^20`).
 pub const SUM_SQ_BITS: usize = SQ_BITS + 4;
 /// Bits of the Gaussian-weighted sum of `Ix*Iy` (signed).

@@ -139,34 +139,32 @@ impl<const A: usize, const B: usize, const P: usize, const SHIFT: usize> Logic
     }
 }
 
-/// The Gaussian 3x3 sum `sum w_i * z_i` with weights `[1,2,1],[2,4,2],[1,2,1]`
-/// (window `[row * 3 + col]`) of `IN`-bit values, extended to `N` bits (sign
-/// extension when `SIGNED`, else zeros) and summed modulo `2^N`; `out` is
-/// bits `SHIFT .. SHIFT+OUT` of the sum. Combinational, with no named
-/// intermediate: native simulation in `u64`, and no BigUint shifts.
+/// The Gaussian weights `[1, 2, 1]` of three `IN`-bit values, extended to
+/// `N` bits (sign extension when `SIGNED`, else zeros) and summed modulo
+/// `2^N`; `out` is bits `SHIFT .. SHIFT+OUT` of the sum. One of the two
+/// passes of the separable 3x3 weights `[1,2,1] x [1,2,1]`. Combinational,
+/// with no named intermediate: native simulation in `u64`, and no BigUint
+/// shifts.
 #[derive(LogicBlock, Default)]
-pub struct Gauss3x3<
+pub struct Gauss3<
     const IN: usize,
     const N: usize,
     const OUT: usize,
     const SHIFT: usize,
     const SIGNED: bool,
 > {
-    /// The 3x3 window, `[row * 3 + col]`.
-    pub w: [Signal<In, Bits<IN>>; 9],
+    /// The three values, weights 1, 2, 1.
+    pub w: [Signal<In, Bits<IN>>; 3],
     /// Bits `SHIFT .. SHIFT+OUT` of the weighted sum.
     pub out: Signal<Out, Bits<OUT>>,
 }
 
-/// The weights' shifts of [`Gauss3x3`].
-const GAUSS_W: [u32; 9] = [0, 1, 0, 1, 2, 1, 0, 1, 0];
-
 impl<const IN: usize, const N: usize, const OUT: usize, const SHIFT: usize, const SIGNED: bool>
-    Logic for Gauss3x3<IN, N, OUT, SHIFT, SIGNED>
+    Logic for Gauss3<IN, N, OUT, SHIFT, SIGNED>
 {
     fn update(&mut self) {
         let mut sum = 0u64;
-        for (w, s) in self.w.iter().zip(GAUSS_W) {
+        for (w, s) in self.w.iter().zip([0, 1, 0]) {
             let v = w.val().to_u64();
             let v = if SIGNED { sign_extend(v, IN) as u64 } else { v };
             sum = sum.wrapping_add(v << s);
@@ -188,17 +186,11 @@ impl<const IN: usize, const N: usize, const OUT: usize, const SHIFT: usize, cons
                 format!("{{{pad}'d0, w${i}}}")
             }
         };
-        let terms: Vec<String> = GAUSS_W
-            .iter()
-            .enumerate()
-            .map(|(i, &s)| match s {
-                0 => ext(i),
-                s => format!("({} << {s})", ext(i)),
-            })
-            .collect();
         Verilog::Custom(format!(
-            "always @(*) out = ({}) >> {SHIFT};",
-            terms.join(" + ")
+            "always @(*) out = ({} + ({} << 1) + {}) >> {SHIFT};",
+            ext(0),
+            ext(1),
+            ext(2)
         ))
     }
 }

@@ -12,7 +12,7 @@
 //! - Output: `corner_valid` with `corner_x = x-3`, `corner_y = y-3` (12 bits
 //!   each) and `corner_score` (32 bits), registered.
 //! - Latency 5: row-buffer read (two clocks: the RAM's read and output
-//!   registers), window shift, the compares (two halves registered),
+//!   registers), window shift, the compares (each registered on its own),
 //!   decision register.
 //! - Border rule: decisions at `3 <= x-3 <= W-4`, `3 <= y-3 <= H-4`, that is
 //!   for triggers with `x >= 6` and `y >= 6`; their windows hold scores of
@@ -65,9 +65,9 @@ pub struct Nms {
     score_d: [DFF<Score>; 2],
     /// `[row * 3 + col]`, rows `y-2 ..= y`, oldest column first.
     win: [DFF<Score>; 9],
-    /// The centre against its earlier and its later neighbours.
-    max_early: DFF<bool>,
-    max_late: DFF<bool>,
+    /// The centre against `0` and its eight neighbours, in window order
+    /// (`>=` the earlier, `>` the later ones; `[4]` is `S > 0`).
+    cmp: [DFF<bool>; 9],
     decide: ClearDff<bool>,
     centre: DFF<Score>,
     valid_r: ClearDff<bool>,
@@ -103,8 +103,7 @@ impl Nms {
             rows: std::array::from_fn(|_| LineRam::new(max_width)),
             score_d: Default::default(),
             win: std::array::from_fn(|_| Default::default()),
-            max_early: Default::default(),
-            max_late: Default::default(),
+            cmp: Default::default(),
             decide: Default::default(),
             centre: Default::default(),
             valid_r: Default::default(),
@@ -127,9 +126,7 @@ impl Nms {
 impl Logic for Nms {
     #[hdl_gen]
     fn update(&mut self) {
-        dff_setup!(
-            self, clock, valid_r, x_r, y_r, score_r, max_early, max_late, decide, centre
-        );
+        dff_setup!(self, clock, valid_r, x_r, y_r, score_r, decide, centre);
         self.tags.clock.next = self.clock.val();
         self.tags.reset.next = self.reset.val();
         self.tags.tag_in.next = self.tag_in.val();
@@ -169,23 +166,35 @@ impl Logic for Nms {
             self.win[5].d.next = self.rows[0].read_data.val();
             self.win[8].d.next = self.score_d[1].q.val();
         }
-        // Clock 4: the compares, in two halves.
-        self.max_early.d.next = (self.win[4].q.val() > self.zero.val())
-            & (self.win[4].q.val() >= self.win[0].q.val())
-            & (self.win[4].q.val() >= self.win[1].q.val())
-            & (self.win[4].q.val() >= self.win[2].q.val())
-            & (self.win[4].q.val() >= self.win[3].q.val());
-        self.max_late.d.next = (self.win[4].q.val() > self.win[5].q.val())
-            & (self.win[4].q.val() > self.win[6].q.val())
-            & (self.win[4].q.val() > self.win[7].q.val())
-            & (self.win[4].q.val() > self.win[8].q.val());
+        // Clock 4: the compares, each in a register of its own.
+        for i in 0..9 {
+            self.cmp[i].clock.next = self.clock.val();
+        }
+        self.cmp[0].d.next = self.win[4].q.val() >= self.win[0].q.val();
+        self.cmp[1].d.next = self.win[4].q.val() >= self.win[1].q.val();
+        self.cmp[2].d.next = self.win[4].q.val() >= self.win[2].q.val();
+        self.cmp[3].d.next = self.win[4].q.val() >= self.win[3].q.val();
+        self.cmp[4].d.next = self.win[4].q.val() > self.zero.val();
+        self.cmp[5].d.next = self.win[4].q.val() > self.win[5].q.val();
+        self.cmp[6].d.next = self.win[4].q.val() > self.win[6].q.val();
+        self.cmp[7].d.next = self.win[4].q.val() > self.win[7].q.val();
+        self.cmp[8].d.next = self.win[4].q.val() > self.win[8].q.val();
         self.decide.d.next = self.tags.taps[2].val().get_bit(0)
             & (self.tap2_xy.x.val() >= self.six.val())
             & (self.tap2_xy.y.val() >= self.six.val());
         self.decide.clear.next = self.reset.val();
         self.centre.d.next = self.win[4].q.val();
         // Clock 5: the decision.
-        self.valid_r.d.next = self.decide.q.val() & self.max_early.q.val() & self.max_late.q.val();
+        self.valid_r.d.next = self.decide.q.val()
+            & self.cmp[0].q.val()
+            & self.cmp[1].q.val()
+            & self.cmp[2].q.val()
+            & self.cmp[3].q.val()
+            & self.cmp[4].q.val()
+            & self.cmp[5].q.val()
+            & self.cmp[6].q.val()
+            & self.cmp[7].q.val()
+            & self.cmp[8].q.val();
         self.valid_r.clear.next = self.reset.val();
         self.x_r.d.next = self.tap3_xy.x.val() - self.three.val();
         self.y_r.d.next = self.tap3_xy.y.val() - self.three.val();

@@ -6,26 +6,34 @@
 //! - Input: one column of products per valid slot, `xx[k]`, `yy[k]` (16-bit
 //!   unsigned), `xy[k]` (17-bit two's complement), rows `y-3+k` of column
 //!   `x-1` of the trigger `(x, y)`.
-//! - Storage: three sets of 3x3 registers, as in the paper; they shift by one
+//! - Separable: the weights are `[1,2,1]` down each column times `[1,2,1]`
+//!   across, so each column entering is summed once (`[1,2,1]` of its three
+//!   rows) and the window keeps three column sums per product, not the
+//!   paper's three sets of 3x3 products: nine registers instead of 27, and
+//!   two short adds in a clock instead of one of nine terms. The sums are
+//!   the same integers.
+//! - Storage: the column sums of the last three columns (18 bits unsigned
+//!   for `xx`, `yy`, 19 bits two's complement for `xy`); they shift by one
 //!   column per valid slot and hold otherwise.
 //! - Output: `a`, `c` 16-bit unsigned (0 ..= 65 025), `b` 17-bit two's
 //!   complement (-65 025 ..= 65 025), at the centre `(x-2, y-2)`. The sums are
 //!   20 bits unsigned (`16 * 65 025 < 2^20`) and 21 bits two's complement.
-//! - Latency 2: the window registers, then the sum registers.
+//! - Latency 2: the column-sum registers, then the sum registers.
 //! - Holds (the gated architecture; low on every other top): `hold_column`,
-//!   the input column is skipped, so the window does not shift;
+//!   the input column is skipped, so the column sums do not shift;
 //!   `hold_centre`, the sums are not wanted, so their registers keep their
 //!   value. Both are clock enables.
 //! - Border rule: defined at the centres `2 <= x <= W-3`, `2 <= y <= H-3`,
 //!   whose windows hold gradients of the gradient domain only; elsewhere the
 //!   outputs are masked downstream.
 
-use super::arith::Gauss3x3;
+use super::arith::Gauss3;
 use super::product::{Cross, Square};
 use super::tag::{Tag, TagPipe};
 use super::{Part, Parts};
 use crate::params::{
-    AC_BITS, B_BITS, CROSS_BITS, GAUSS_SHIFT, SQ_BITS, SUM_CROSS_BITS, SUM_SQ_BITS,
+    AC_BITS, B_BITS, COL_CROSS_BITS, COL_SQ_BITS, CROSS_BITS, GAUSS_SHIFT, SQ_BITS, SUM_CROSS_BITS,
+    SUM_SQ_BITS,
 };
 use rust_hdl::prelude::*;
 
@@ -67,14 +75,18 @@ pub struct Smoothing {
     pub c: Signal<Out, Ac>,
     /// The tag of the output slot.
     pub tag_out: Signal<Out, Tag>,
-    /// The three 3x3 windows, `[row * 3 + col]`, oldest column first.
-    xx_w: [DFF<Square>; 9],
-    yy_w: [DFF<Square>; 9],
-    xy_w: [DFF<Cross>; 9],
-    /// The weighted sums, `>> 4` (unsigned for a and c, signed for b).
-    gauss_xx: Gauss3x3<SQ_BITS, SUM_SQ_BITS, AC_BITS, GAUSS_SHIFT, false>,
-    gauss_yy: Gauss3x3<SQ_BITS, SUM_SQ_BITS, AC_BITS, GAUSS_SHIFT, false>,
-    gauss_xy: Gauss3x3<CROSS_BITS, SUM_CROSS_BITS, B_BITS, GAUSS_SHIFT, true>,
+    /// The entering column's `[1,2,1]` sums.
+    col_xx: Gauss3<SQ_BITS, COL_SQ_BITS, COL_SQ_BITS, 0, false>,
+    col_yy: Gauss3<SQ_BITS, COL_SQ_BITS, COL_SQ_BITS, 0, false>,
+    col_xy: Gauss3<CROSS_BITS, COL_CROSS_BITS, COL_CROSS_BITS, 0, true>,
+    /// The column sums of the window, oldest column first.
+    xx_w: [DFF<Bits<COL_SQ_BITS>>; 3],
+    yy_w: [DFF<Bits<COL_SQ_BITS>>; 3],
+    xy_w: [DFF<Bits<COL_CROSS_BITS>>; 3],
+    /// The `[1,2,1]` sums across, `>> 4` (unsigned for a and c, signed for b).
+    gauss_xx: Gauss3<COL_SQ_BITS, SUM_SQ_BITS, AC_BITS, GAUSS_SHIFT, false>,
+    gauss_yy: Gauss3<COL_SQ_BITS, SUM_SQ_BITS, AC_BITS, GAUSS_SHIFT, false>,
+    gauss_xy: Gauss3<COL_CROSS_BITS, SUM_CROSS_BITS, B_BITS, GAUSS_SHIFT, true>,
     a_r: DFF<Ac>,
     b_r: DFF<B>,
     c_r: DFF<Ac>,
@@ -88,7 +100,12 @@ impl Logic for Smoothing {
         self.tags.clock.next = self.clock.val();
         self.tags.reset.next = self.reset.val();
         self.tags.tag_in.next = self.tag_in.val();
-        for i in 0..9 {
+        for k in 0..3 {
+            self.col_xx.w[k].next = self.xx[k].val();
+            self.col_yy.w[k].next = self.yy[k].val();
+            self.col_xy.w[k].next = self.xy[k].val();
+        }
+        for i in 0..3 {
             self.xx_w[i].clock.next = self.clock.val();
             self.yy_w[i].clock.next = self.clock.val();
             self.xy_w[i].clock.next = self.clock.val();
@@ -97,19 +114,17 @@ impl Logic for Smoothing {
             self.xy_w[i].d.next = self.xy_w[i].q.val();
         }
         if self.tag_in.val().get_bit(0) & !self.hold_column.val() {
-            for r in 0..3 {
-                self.xx_w[r * 3].d.next = self.xx_w[r * 3 + 1].q.val();
-                self.xx_w[r * 3 + 1].d.next = self.xx_w[r * 3 + 2].q.val();
-                self.xx_w[r * 3 + 2].d.next = self.xx[r].val();
-                self.yy_w[r * 3].d.next = self.yy_w[r * 3 + 1].q.val();
-                self.yy_w[r * 3 + 1].d.next = self.yy_w[r * 3 + 2].q.val();
-                self.yy_w[r * 3 + 2].d.next = self.yy[r].val();
-                self.xy_w[r * 3].d.next = self.xy_w[r * 3 + 1].q.val();
-                self.xy_w[r * 3 + 1].d.next = self.xy_w[r * 3 + 2].q.val();
-                self.xy_w[r * 3 + 2].d.next = self.xy[r].val();
-            }
+            self.xx_w[0].d.next = self.xx_w[1].q.val();
+            self.xx_w[1].d.next = self.xx_w[2].q.val();
+            self.xx_w[2].d.next = self.col_xx.out.val();
+            self.yy_w[0].d.next = self.yy_w[1].q.val();
+            self.yy_w[1].d.next = self.yy_w[2].q.val();
+            self.yy_w[2].d.next = self.col_yy.out.val();
+            self.xy_w[0].d.next = self.xy_w[1].q.val();
+            self.xy_w[1].d.next = self.xy_w[2].q.val();
+            self.xy_w[2].d.next = self.col_xy.out.val();
         }
-        for i in 0..9 {
+        for i in 0..3 {
             self.gauss_xx.w[i].next = self.xx_w[i].q.val();
             self.gauss_yy.w[i].next = self.yy_w[i].q.val();
             self.gauss_xy.w[i].next = self.xy_w[i].q.val();

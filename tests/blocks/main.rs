@@ -6,7 +6,7 @@
 mod harness;
 
 mod clear_dff;
-mod gauss3x3;
+mod gauss3;
 mod line_ram;
 mod mul;
 mod residual;
