@@ -106,13 +106,13 @@ impl Logic for RowWindow {
         for k in 0..4 {
             self.rows[k].clock.next = self.clock.val();
             self.rows[k].read_address.next = self.in_xy.x.val();
-            self.rows[k].write_address.next = self.tap1_xy.x.val();
-            self.rows[k].write_enable.next = self.tags.taps[1].val().get_bit(0);
         }
         self.rows[0].write_address.next = self.tap0_xy.x.val();
         self.rows[0].write_enable.next = self.tags.taps[0].val().get_bit(0);
         self.rows[0].write_data.next = self.pixel_d[0].q.val();
         for k in 1..4 {
+            self.rows[k].write_address.next = self.tap1_xy.x.val();
+            self.rows[k].write_enable.next = self.tags.taps[1].val().get_bit(0);
             self.rows[k].write_data.next = self.rows[k - 1].read_data.val();
         }
         // Clock 3: shift the column (rows y-4 ..= y) into the window.
