@@ -12,7 +12,7 @@ use harris_hdl::model::{self, Image};
 use harris_hdl::sim::{self, Driver, Rng, frame_inputs, frame_results};
 use harris_hdl::stages::arith::sign_extend;
 use harris_hdl::stages::ncdzp::Ncdzp;
-use harris_hdl::stages::tag::{Tag, ends, tag, tag_ends, untag};
+use harris_hdl::stages::tag::{ends, tag, tag_ends, untag};
 use harris_hdl::top::{HarrisConventional, HarrisProposed, StreamIn};
 use rust_hdl::prelude::*;
 
@@ -49,17 +49,19 @@ fn check_ncdzp(frames: &[&Image], mode: Mode, reset_before: usize, gaps: f64, se
     let mut m_prev = 0;
     let mut expected = std::collections::VecDeque::new();
     let mut checked = 0;
-    // Each slot is driven one clock after it is made: `ix_next` and
-    // `iy_next` show the next slot's column, as Gradient Computation's
-    // register inputs do.
-    let mut pending: (Tag, [(i32, i32); 3], bool) = (tag(false, 0, 0), [(0, 0); 3], false);
+    // As in the top level: a slot's tag is driven one clock after it is
+    // made, its column on `ix` two clocks after, and `ix_ahead`, `iy_ahead`
+    // show the column just made.
+    let none = (tag(false, 0, 0), [(0, 0); 3], false);
+    let mut pending = [none, none];
     let mut tick = |uut: &mut Ncdzp, t, cols: [(i32, i32); 3], reset: bool| {
-        let (t_now, now, reset_now) = std::mem::replace(&mut pending, (t, cols, reset));
+        let [(_, on_ix, _), (t_now, _, reset_now)] = pending;
+        pending = [pending[1], (t, cols, reset)];
         for k in 0..3 {
-            uut.ix[k].next = twos(now[k].0 as i64, 9).into();
-            uut.iy[k].next = twos(now[k].1 as i64, 9).into();
-            uut.ix_next[k].next = twos(cols[k].0 as i64, 9).into();
-            uut.iy_next[k].next = twos(cols[k].1 as i64, 9).into();
+            uut.ix[k].next = twos(on_ix[k].0 as i64, 9).into();
+            uut.iy[k].next = twos(on_ix[k].1 as i64, 9).into();
+            uut.ix_ahead[k].next = twos(cols[k].0 as i64, 9).into();
+            uut.iy_ahead[k].next = twos(cols[k].1 as i64, 9).into();
         }
         uut.tag_in.next = t_now;
         uut.prune_num.next = u64::from(Fraction::default().num()).into();
@@ -103,8 +105,8 @@ fn check_ncdzp(frames: &[&Image], mode: Mode, reset_before: usize, gaps: f64, se
                 check_out(&uut, &mut expected, &mut checked);
             }
         }
-        // Three register stages plus the row-end flush.
-        for _ in 0..5 {
+        // Two clocks to `ix`, three register stages and the row-end flush.
+        for _ in 0..6 {
             tick(&mut uut, tag(false, 0, 0), [(0, 0); 3], false);
             check_out(&uut, &mut expected, &mut checked);
         }

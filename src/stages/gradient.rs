@@ -6,8 +6,9 @@
 //! - Output: three pairs `ix[k]`, `iy[k]` (9-bit two's complement,
 //!   -255 ..= 255) at column `x-1` of rows `y-3+k`, `k = 0..3`: the three
 //!   middle rows of the window, as in the paper.
-//! - Latency 1 (output registers); `ix_next`, `iy_next` are the registers'
-//!   inputs, the gradients of the next clock (for NCDZP, latency 0).
+//! - Latency 1 (output registers). The differences alone, without the
+//!   registers, are [`Differences`] (NCDZP's lookahead takes them of the
+//!   window's register inputs).
 //! - Border rule: defined for `1 <= x <= W-2`, `1 <= y <= H-2`; elsewhere
 //!   the outputs are whatever the window holds and are never used.
 
@@ -26,6 +27,38 @@ pub const LATENCY: usize = 1;
 /// The sub-blocks that are not plain data path (see [`Part`]).
 pub const PARTS: Parts = &[("tags", Part::Control)];
 
+/// The differences of a window's middle column, combinational: Gradient
+/// Computation's register inputs, and NCDZP's lookahead.
+#[derive(LogicBlock, Default)]
+pub struct Differences {
+    /// The 5x3 window, `[row * 3 + col]`.
+    pub window: [Signal<In, Pixel>; 15],
+    /// `Ix` of the window's middle column, window rows 1, 2, 3.
+    pub ix: [Signal<Out, Grad>; 3],
+    /// `Iy` of the window's middle column, window rows 1, 2, 3.
+    pub iy: [Signal<Out, Grad>; 3],
+}
+
+impl Logic for Differences {
+    #[hdl_gen]
+    fn update(&mut self) {
+        // Two's complement differences of zero-extended pixels (`bit_cast`
+        // cannot take a loop index in hdl_gen, hence written out).
+        self.ix[0].next = bit_cast::<GRAD_BITS, PIXEL_BITS>(self.window[5].val())
+            - bit_cast::<GRAD_BITS, PIXEL_BITS>(self.window[3].val());
+        self.iy[0].next = bit_cast::<GRAD_BITS, PIXEL_BITS>(self.window[7].val())
+            - bit_cast::<GRAD_BITS, PIXEL_BITS>(self.window[1].val());
+        self.ix[1].next = bit_cast::<GRAD_BITS, PIXEL_BITS>(self.window[8].val())
+            - bit_cast::<GRAD_BITS, PIXEL_BITS>(self.window[6].val());
+        self.iy[1].next = bit_cast::<GRAD_BITS, PIXEL_BITS>(self.window[10].val())
+            - bit_cast::<GRAD_BITS, PIXEL_BITS>(self.window[4].val());
+        self.ix[2].next = bit_cast::<GRAD_BITS, PIXEL_BITS>(self.window[11].val())
+            - bit_cast::<GRAD_BITS, PIXEL_BITS>(self.window[9].val());
+        self.iy[2].next = bit_cast::<GRAD_BITS, PIXEL_BITS>(self.window[13].val())
+            - bit_cast::<GRAD_BITS, PIXEL_BITS>(self.window[7].val());
+    }
+}
+
 /// Gradient Computation: `Ix`, `Iy` of three rows of the window per clock.
 #[derive(LogicBlock, Default)]
 pub struct Gradient {
@@ -43,11 +76,7 @@ pub struct Gradient {
     pub iy: [Signal<Out, Grad>; 3],
     /// The tag of the output slot.
     pub tag_out: Signal<Out, Tag>,
-    /// The `Ix` that `ix` holds from the next clock on (its register's
-    /// input): NCDZP's sums start from it, one clock ahead of the column.
-    pub ix_next: [Signal<Out, Grad>; 3],
-    /// The `Iy` that `iy` holds from the next clock on.
-    pub iy_next: [Signal<Out, Grad>; 3],
+    diff: Differences,
     ix_r: [DFF<Grad>; 3],
     iy_r: [DFF<Grad>; 3],
     tags: TagPipe<LATENCY>,
@@ -59,29 +88,16 @@ impl Logic for Gradient {
         self.tags.clock.next = self.clock.val();
         self.tags.reset.next = self.reset.val();
         self.tags.tag_in.next = self.tag_in.val();
+        for i in 0..15 {
+            self.diff.window[i].next = self.window[i].val();
+        }
         for k in 0..3 {
             self.ix_r[k].clock.next = self.clock.val();
             self.iy_r[k].clock.next = self.clock.val();
+            self.ix_r[k].d.next = self.diff.ix[k].val();
+            self.iy_r[k].d.next = self.diff.iy[k].val();
             self.ix[k].next = self.ix_r[k].q.val();
             self.iy[k].next = self.iy_r[k].q.val();
-        }
-        // Two's complement differences of zero-extended pixels (`bit_cast`
-        // cannot take a loop index in hdl_gen, hence written out).
-        self.ix_r[0].d.next = bit_cast::<GRAD_BITS, PIXEL_BITS>(self.window[5].val())
-            - bit_cast::<GRAD_BITS, PIXEL_BITS>(self.window[3].val());
-        self.iy_r[0].d.next = bit_cast::<GRAD_BITS, PIXEL_BITS>(self.window[7].val())
-            - bit_cast::<GRAD_BITS, PIXEL_BITS>(self.window[1].val());
-        self.ix_r[1].d.next = bit_cast::<GRAD_BITS, PIXEL_BITS>(self.window[8].val())
-            - bit_cast::<GRAD_BITS, PIXEL_BITS>(self.window[6].val());
-        self.iy_r[1].d.next = bit_cast::<GRAD_BITS, PIXEL_BITS>(self.window[10].val())
-            - bit_cast::<GRAD_BITS, PIXEL_BITS>(self.window[4].val());
-        self.ix_r[2].d.next = bit_cast::<GRAD_BITS, PIXEL_BITS>(self.window[11].val())
-            - bit_cast::<GRAD_BITS, PIXEL_BITS>(self.window[9].val());
-        self.iy_r[2].d.next = bit_cast::<GRAD_BITS, PIXEL_BITS>(self.window[13].val())
-            - bit_cast::<GRAD_BITS, PIXEL_BITS>(self.window[7].val());
-        for k in 0..3 {
-            self.ix_next[k].next = self.ix_r[k].d.val();
-            self.iy_next[k].next = self.iy_r[k].d.val();
         }
         self.tag_out.next = self.tags.taps[0].val();
     }

@@ -24,9 +24,10 @@
 //!   the clock enables of the later stages.
 //! - Low power: the output registers load zeros once per run of zeroed
 //!   columns, the frame maximum loads only when it grows and the pruned
-//!   count only on NC centres, `t` only in the first four rows of a frame;
-//!   a register that does not load holds, and Quartus gates the LAB clock
-//!   of a held register. The slots in flight carry eight flags, not their
+//!   count only on NC centres (its high 20 bits only when the low four
+//!   carry), `t` only in the first four rows of a frame, the output row
+//!   only at a row's end; a register that does not load holds, and Quartus
+//!   gates the LAB clock of a held register. The slots in flight carry eight flags, not their
 //!   27-bit tags: the tag of a column passed on is made from the last one
 //!   passed on (the next column of its row; after a row's last column,
 //!   column 2 of the next row; after a frame's last, column 2 of row 0),
@@ -39,14 +40,19 @@
 //!   the frame statistics `stat_*`, set at each frame's last centre. A
 //!   slot without a column has its tag's valid bit low; its other bits are
 //!   the last column's.
-//! - Lookahead: the NC path takes its column sums from `ix_next`, `iy_next`
-//!   (Gradient Computation's register inputs: the column that arrives on
-//!   `ix`, `iy` in the next clock), so its sums are registered in the clock
-//!   the column arrives and the column waits one register less.
-//! - Latency: two register stages (`a'`, `c'`, `q`; decision and output)
-//!   after the arrival that completes a column's decision, that of `x+1`
-//!   (paper) or `x+2` (exact), or the flush after the row's last pixel:
-//!   [`latency`] clocks at one pixel per clock.
+//! - Lookahead: the stage runs a clock ahead of the column on `ix`. Its
+//!   slots are Gradient Computation's input slots (`tag_in`, the column on
+//!   `ix` in the next clock), and the NC path takes its column sums from
+//!   `ix_ahead`, `iy_ahead`, the gradients of the row-buffer window
+//!   shifted by its entering column (the column that Gradient
+//!   Computation's register inputs show in the next clock, if that clock's
+//!   slot is valid; the sums of any other clock are never read). So `q` of the centre whose right
+//!   column is the slot's is registered when that column reaches `ix`, and
+//!   the gradient column itself waits in no register of its own before the
+//!   held columns: Gradient Computation's output register is its first.
+//! - Latency: the held columns (one in paper mode, two in exact mode) and
+//!   the output register: [`latency`] clocks from a column on `ix` to its
+//!   departure at one pixel per clock.
 
 use super::arith::Mul;
 use super::gradient::Grad;
@@ -59,7 +65,7 @@ use rust_hdl::prelude::*;
 
 /// Clocks from a column's arrival to its departure at one pixel per clock.
 pub const fn latency(mode: Mode) -> usize {
-    2 + if let Mode::Exact = mode { 2 } else { 1 }
+    1 + if let Mode::Exact = mode { 2 } else { 1 }
 }
 
 /// Flags of a slot, carried to the decision in place of its tag: valid,
@@ -84,16 +90,20 @@ pub struct Ncdzp {
     pub clock: Signal<In, Clock>,
     /// Synchronous reset, active high.
     pub reset: Signal<In, bool>,
-    /// The arriving gradient column: `Ix` of three rows.
+    /// The gradient column on Gradient Computation's output registers:
+    /// `Ix` of three rows (the column of the slot before `tag_in`'s).
     pub ix: [Signal<In, Grad>; 3],
-    /// The arriving gradient column: `Iy` of three rows.
-    pub iy: [Signal<In, Grad>; 3],
-    /// The column that arrives on `ix` in the next clock (Gradient
-    /// Computation's register inputs): the NC path starts a clock ahead.
-    pub ix_next: [Signal<In, Grad>; 3],
     /// The `Iy` of that column.
-    pub iy_next: [Signal<In, Grad>; 3],
-    /// The tag (valid, x, y) of the input slot.
+    pub iy: [Signal<In, Grad>; 3],
+    /// The column on Gradient Computation's register inputs in the next
+    /// clock, when that clock's slot is valid (the gradients of the
+    /// row-buffer window shifted by its entering column): the NC path's
+    /// sums start from it, two clocks ahead of `ix`.
+    pub ix_ahead: [Signal<In, Grad>; 3],
+    /// The `Iy` of that column.
+    pub iy_ahead: [Signal<In, Grad>; 3],
+    /// The tag (valid, x, y) of the input slot: of the column on Gradient
+    /// Computation's register inputs, on `ix` in the next clock.
     pub tag_in: Signal<In, Tag>,
     /// The pruning numerator `num` (`t = (M_prev * num) >> 12`), taken for
     /// each frame with its first slot at the decision.
@@ -124,12 +134,11 @@ pub struct Ncdzp {
     /// The arriving slot's tag, and its eight flags (see `FLAGS`) for the later clocks.
     in_xy: TagFields,
     in_f: [Signal<Local, bool>; FLAGS],
-    /// The arriving column's sums (from `ix_next` a clock before).
+    /// The input slot's column sums (from `ix_ahead` a clock before).
     s1_sx: DFF<Bits<10>>,
     s1_sy: DFF<Bits<10>>,
-    /// Clock 1: the column, its flags and its centre's q.
-    s2_ix: [DFF<Grad>; 3],
-    s2_iy: [DFF<Grad>; 3],
+    /// Clock 1: the flags of the slot whose column is on `ix`, and its
+    /// centre's q.
     s2_f: [ClearDff<bool>; FLAGS],
     /// The valid and end-of-frame bits of the slot at clock 2, as a tag.
     s2_join: TagJoin,
@@ -188,8 +197,13 @@ pub struct Ncdzp {
     m_cur: ClearDff<Q>,
     m_prev: ClearDff<Q>,
     m_next: Signal<Local, Q>,
-    count: ClearDff<Bits<COUNT_BITS>>,
-    count_next: Signal<Local, Bits<COUNT_BITS>>,
+    /// The pruned count, its low four bits and the rest: the rest loads
+    /// only when the low bits carry (its own clock enable).
+    count_lo: ClearDff<Bits<4>>,
+    count_hi: ClearDff<Bits<{ COUNT_BITS - 4 }>>,
+    lo_next: Signal<Local, Bits<4>>,
+    hi_next: Signal<Local, Bits<{ COUNT_BITS - 4 }>>,
+    lo_carry: Signal<Local, bool>,
     stat_pruned_r: ClearDff<Bits<COUNT_BITS>>,
     stat_max_r: ClearDff<Q>,
     stat_t_r: ClearDff<PruneT>,
@@ -206,8 +220,11 @@ pub struct Ncdzp {
     c_emit: Constant<Coord>,
     c0: Constant<Coord>,
     zero_grad: Constant<Grad>,
-    one_count: Constant<Bits<COUNT_BITS>>,
-    zero_count: Constant<Bits<COUNT_BITS>>,
+    one4: Constant<Bits<4>>,
+    zero4: Constant<Bits<4>>,
+    ones4: Constant<Bits<4>>,
+    one_hi: Constant<Bits<{ COUNT_BITS - 4 }>>,
+    zero_hi: Constant<Bits<{ COUNT_BITS - 4 }>>,
     one2: Constant<Bits<2>>,
     zero2: Constant<Bits<2>>,
 }
@@ -222,8 +239,8 @@ impl Ncdzp {
             reset: Default::default(),
             ix: Default::default(),
             iy: Default::default(),
-            ix_next: Default::default(),
-            iy_next: Default::default(),
+            ix_ahead: Default::default(),
+            iy_ahead: Default::default(),
             tag_in: Default::default(),
             prune_num: Default::default(),
             ix_out: Default::default(),
@@ -244,8 +261,6 @@ impl Ncdzp {
             in_f: Default::default(),
             s1_sx: Default::default(),
             s1_sy: Default::default(),
-            s2_ix: Default::default(),
-            s2_iy: Default::default(),
             s2_f: Default::default(),
             s2_join: Default::default(),
             q2: Default::default(),
@@ -291,8 +306,11 @@ impl Ncdzp {
             m_cur: Default::default(),
             m_prev: Default::default(),
             m_next: Default::default(),
-            count: Default::default(),
-            count_next: Default::default(),
+            count_lo: Default::default(),
+            count_hi: Default::default(),
+            lo_next: Default::default(),
+            hi_next: Default::default(),
+            lo_carry: Default::default(),
             stat_pruned_r: Default::default(),
             stat_max_r: Default::default(),
             stat_t_r: Default::default(),
@@ -306,8 +324,11 @@ impl Ncdzp {
             c_emit: Constant::new(if exact { 4 } else { 3 }.into()),
             c0: Constant::new(0.into()),
             zero_grad: Constant::new(0.into()),
-            one_count: Constant::new(1.into()),
-            zero_count: Constant::new(0.into()),
+            one4: Constant::new(1.into()),
+            zero4: Constant::new(0.into()),
+            ones4: Constant::new(15.into()),
+            one_hi: Constant::new(1.into()),
+            zero_hi: Constant::new(0.into()),
             one2: Constant::new(1.into()),
             zero2: Constant::new(0.into()),
         }
@@ -338,7 +359,8 @@ impl Logic for Ncdzp {
             row_eof,
             m_cur,
             m_prev,
-            count,
+            count_lo,
+            count_hi,
             stat_pruned_r,
             stat_max_r,
             stat_t_r
@@ -350,7 +372,8 @@ impl Logic for Ncdzp {
         self.started.clear.next = self.reset.val();
         self.m_cur.clear.next = self.reset.val();
         self.m_prev.clear.next = self.reset.val();
-        self.count.clear.next = self.reset.val();
+        self.count_lo.clear.next = self.reset.val();
+        self.count_hi.clear.next = self.reset.val();
         self.stat_pruned_r.clear.next = self.reset.val();
         self.stat_max_r.clear.next = self.reset.val();
         self.stat_t_r.clear.next = self.reset.val();
@@ -378,14 +401,12 @@ impl Logic for Ncdzp {
             self.buf_nc[i].d.next = self.buf_nc[i].q.val();
         }
         for k in 0..3 {
-            self.s2_ix[k].clock.next = self.clock.val();
-            self.s2_iy[k].clock.next = self.clock.val();
             self.out_ix[k].clock.next = self.clock.val();
             self.out_iy[k].clock.next = self.clock.val();
             self.out_ix[k].d.next = self.out_ix[k].q.val();
             self.out_iy[k].d.next = self.out_iy[k].q.val();
-            self.neg_ix[k].next = self.zero_grad.val() - self.ix_next[k].val();
-            self.neg_iy[k].next = self.zero_grad.val() - self.iy_next[k].val();
+            self.neg_ix[k].next = self.zero_grad.val() - self.ix_ahead[k].val();
+            self.neg_iy[k].next = self.zero_grad.val() - self.iy_ahead[k].val();
         }
         // The arriving slot's flags (see `FLAGS`): the later clocks need only these.
         self.in_xy.tag.next = self.tag_in.val();
@@ -408,28 +429,28 @@ impl Logic for Ncdzp {
             self.s2_f[i].d.next = self.in_f[i].val();
         }
         // |Ix|, |Iy| in 8 bits (-255 ..= 255), written out: `bit_cast` takes no loop index.
-        self.abs_ix[0].next = bit_cast::<8, 9>(self.ix_next[0].val());
-        if self.ix_next[0].val().get_bit(8) {
+        self.abs_ix[0].next = bit_cast::<8, 9>(self.ix_ahead[0].val());
+        if self.ix_ahead[0].val().get_bit(8) {
             self.abs_ix[0].next = bit_cast::<8, 9>(self.neg_ix[0].val());
         }
-        self.abs_iy[0].next = bit_cast::<8, 9>(self.iy_next[0].val());
-        if self.iy_next[0].val().get_bit(8) {
+        self.abs_iy[0].next = bit_cast::<8, 9>(self.iy_ahead[0].val());
+        if self.iy_ahead[0].val().get_bit(8) {
             self.abs_iy[0].next = bit_cast::<8, 9>(self.neg_iy[0].val());
         }
-        self.abs_ix[1].next = bit_cast::<8, 9>(self.ix_next[1].val());
-        if self.ix_next[1].val().get_bit(8) {
+        self.abs_ix[1].next = bit_cast::<8, 9>(self.ix_ahead[1].val());
+        if self.ix_ahead[1].val().get_bit(8) {
             self.abs_ix[1].next = bit_cast::<8, 9>(self.neg_ix[1].val());
         }
-        self.abs_iy[1].next = bit_cast::<8, 9>(self.iy_next[1].val());
-        if self.iy_next[1].val().get_bit(8) {
+        self.abs_iy[1].next = bit_cast::<8, 9>(self.iy_ahead[1].val());
+        if self.iy_ahead[1].val().get_bit(8) {
             self.abs_iy[1].next = bit_cast::<8, 9>(self.neg_iy[1].val());
         }
-        self.abs_ix[2].next = bit_cast::<8, 9>(self.ix_next[2].val());
-        if self.ix_next[2].val().get_bit(8) {
+        self.abs_ix[2].next = bit_cast::<8, 9>(self.ix_ahead[2].val());
+        if self.ix_ahead[2].val().get_bit(8) {
             self.abs_ix[2].next = bit_cast::<8, 9>(self.neg_ix[2].val());
         }
-        self.abs_iy[2].next = bit_cast::<8, 9>(self.iy_next[2].val());
-        if self.iy_next[2].val().get_bit(8) {
+        self.abs_iy[2].next = bit_cast::<8, 9>(self.iy_ahead[2].val());
+        if self.iy_ahead[2].val().get_bit(8) {
             self.abs_iy[2].next = bit_cast::<8, 9>(self.neg_iy[2].val());
         }
         self.sum_x.next = bit_cast::<10, 8>(self.abs_ix[0].val())
@@ -457,10 +478,6 @@ impl Logic for Ncdzp {
             self.sum_y_w[0].d.next = self.s1_sy.q.val();
         }
         self.q2.d.next = self.mul_q.p.val();
-        for k in 0..3 {
-            self.s2_ix[k].d.next = self.ix[k].val();
-            self.s2_iy[k].d.next = self.iy[k].val();
-        }
         // Clock 2: NC, zero propagation, the held columns, statistics.
         self.mul_t.a.next = bit_cast::<24, 23>(self.m_prev.q.val());
         self.s2_join.valid.next = self.s2_f[0].q.val();
@@ -554,7 +571,9 @@ impl Logic for Ncdzp {
             // A row's last column leaves at its flush's last step.
             self.started.d.next = true;
             self.ot_x.d.next = self.next_x.val();
-            self.ot_y.d.next = self.next_y.val();
+            if !self.started.q.val() | self.ot_eol.q.val() {
+                self.ot_y.d.next = self.next_y.val();
+            }
             self.ot_eol.d.next = self.flush.q.val() == self.one2.val();
             self.ot_eof.d.next = (self.flush.q.val() == self.one2.val()) & self.row_eof.q.val();
         }
@@ -568,12 +587,12 @@ impl Logic for Ncdzp {
             self.buf_iy2[1].d.next = self.buf_iy2[0].q.val();
             self.buf_v[1].d.next = self.buf_v[0].q.val();
             self.buf_nc[1].d.next = self.buf_nc[0].q.val();
-            self.buf_ix0[0].d.next = self.s2_ix[0].q.val();
-            self.buf_ix1[0].d.next = self.s2_ix[1].q.val();
-            self.buf_ix2[0].d.next = self.s2_ix[2].q.val();
-            self.buf_iy0[0].d.next = self.s2_iy[0].q.val();
-            self.buf_iy1[0].d.next = self.s2_iy[1].q.val();
-            self.buf_iy2[0].d.next = self.s2_iy[2].q.val();
+            self.buf_ix0[0].d.next = self.ix[0].val();
+            self.buf_ix1[0].d.next = self.ix[1].val();
+            self.buf_ix2[0].d.next = self.ix[2].val();
+            self.buf_iy0[0].d.next = self.iy[0].val();
+            self.buf_iy1[0].d.next = self.iy[1].val();
+            self.buf_iy2[0].d.next = self.iy[2].val();
             self.buf_v[0].d.next = self.arrival.val();
             self.buf_nc[0].d.next = self.nc_cur.val();
         }
@@ -590,16 +609,22 @@ impl Logic for Ncdzp {
         if self.q2.q.val() > self.m_cur.q.val() {
             self.m_next.next = self.q2.q.val();
         }
-        self.count_next.next = self.count.q.val();
+        self.lo_carry.next = self.count_lo.q.val() == self.ones4.val();
+        self.lo_next.next = self.count_lo.q.val();
+        self.hi_next.next = self.count_hi.q.val();
         if self.nc_cur.val() {
-            self.count_next.next = self.count.q.val() + self.one_count.val();
+            self.lo_next.next = self.count_lo.q.val() + self.one4.val();
+            if self.lo_carry.val() {
+                self.hi_next.next = self.count_hi.q.val() + self.one_hi.val();
+            }
         }
         if self.s2_f[7].q.val() {
             // The frame's first centre restarts both.
             self.m_next.next = self.q2.q.val();
-            self.count_next.next = self.zero_count.val();
+            self.hi_next.next = self.zero_hi.val();
+            self.lo_next.next = self.zero4.val();
             if self.nc_cur.val() {
-                self.count_next.next = self.one_count.val();
+                self.lo_next.next = self.one4.val();
             }
         }
         if self.arrival.val() & self.centre.val() {
@@ -608,12 +633,16 @@ impl Logic for Ncdzp {
                 self.m_cur.d.next = self.m_next.val();
             }
             if self.s2_f[7].q.val() | self.nc_cur.val() {
-                self.count.d.next = self.count_next.val();
+                self.count_lo.d.next = self.lo_next.val();
+            }
+            if self.s2_f[7].q.val() | (self.nc_cur.val() & self.lo_carry.val()) {
+                self.count_hi.d.next = self.hi_next.val();
             }
             if self.s2_f[6].q.val() {
                 self.m_prev.d.next = self.m_next.val();
                 self.stat_max_r.d.next = self.m_next.val();
-                self.stat_pruned_r.d.next = self.count_next.val();
+                self.stat_pruned_r.d.next = (bit_cast::<24, 20>(self.hi_next.val()) << 4)
+                    | bit_cast::<24, 4>(self.lo_next.val());
                 self.stat_t_r.d.next = bit_cast::<32, 23>(self.t.val());
             }
         }
@@ -637,5 +666,10 @@ impl Logic for Ncdzp {
 
 // hdl_gen needs literal widths and flag indices; they are these.
 const _: () = assert!(
-    ABSSUM_BITS == 12 && Q_BITS == 23 && PRUNE_T_BITS == 32 && FRAC_NUM_BITS == 12 && FLAGS == 8
+    ABSSUM_BITS == 12
+        && Q_BITS == 23
+        && PRUNE_T_BITS == 32
+        && FRAC_NUM_BITS == 12
+        && FLAGS == 8
+        && COUNT_BITS == 24
 );

@@ -53,6 +53,10 @@ pub struct RowWindow {
     pub window: [Signal<Out, Pixel>; 15],
     /// Tag of the trigger pixel of `window`.
     pub tag_out: Signal<Out, Tag>,
+    /// The column that shifts into the window (rows `y-4 ..= y`, as
+    /// column 2) when `tag_out` is valid in the next clock: NCDZP's
+    /// lookahead. Otherwise meaningless.
+    pub column_in: [Signal<Out, Pixel>; 5],
     rows: [LineRam<Pixel>; 4],
     /// The pixel one and two clocks later (beside its column's read).
     pixel_d: [DFF<Pixel>; 2],
@@ -75,6 +79,7 @@ impl RowWindow {
             pixel: Default::default(),
             tag_in: Default::default(),
             window: std::array::from_fn(|_| Default::default()),
+            column_in: Default::default(),
             tag_out: Default::default(),
             rows: std::array::from_fn(|_| LineRam::new(max_width)),
             pixel_d: Default::default(),
@@ -134,6 +139,11 @@ impl Logic for RowWindow {
         for i in 0..15 {
             self.window[i].next = self.win[i].q.val();
         }
+        self.column_in[0].next = self.rows[3].read_data.val();
+        self.column_in[1].next = self.rows[2].read_data.val();
+        self.column_in[2].next = self.rows[1].read_data.val();
+        self.column_in[3].next = self.rows[0].read_data.val();
+        self.column_in[4].next = self.pixel_d[1].q.val();
         self.tag_out.next = self.tags.taps[2].val();
     }
 }

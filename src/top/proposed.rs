@@ -27,10 +27,12 @@
 //! `event_frame_max` (23 bits, maximum `q`), `event_prune_threshold` (32
 //! bits, the `t` used).
 //!
-//! Latency: NCDZP passes a column on three clocks after the arrival of the
-//! column one (paper) or two (exact) pixels later, or in the flush after the
-//! row's last pixel; from there on the conventional latencies apply. Every
-//! decision still comes out without any pixel of the next row or frame.
+//! Latency: NCDZP adds two clocks (paper) or three (exact) between Gradient
+//! Computation and Product of Gradients: a column waits for the NC flags of
+//! the centres one (paper) or two (exact) pixels to its right, or for the
+//! flush after the row's last pixel; from there on the conventional
+//! latencies apply. Every decision still comes out without any pixel of the
+//! next row or frame.
 
 use super::{impl_stream_top, member};
 use crate::design::Mode;
@@ -38,7 +40,7 @@ use crate::params::check_frame_size;
 use crate::stages::{
     boundary::{InputRegs, Num},
     events::{self, EventFifo, FrameMax, Pruned},
-    gradient::{self, Gradient},
+    gradient::{self, Differences, Gradient},
     ncdzp::{self, Ncdzp},
     nms::{self, Nms},
     position::{self, PositionCounter},
@@ -60,6 +62,7 @@ pub const STAGES: super::Stages = &[
     member("position", "row buffers and window", position::PARTS),
     member("window", "row buffers and window", window::PARTS),
     member("gradient", "gradient", gradient::PARTS),
+    member("lookahead", "ncdzp", &[]),
     member("ncdzp", "ncdzp", ncdzp::PARTS),
     member("product", "product", product::PARTS),
     member("smoothing", "smoothing", smoothing::PARTS),
@@ -120,6 +123,8 @@ pub struct HarrisProposed {
     position: PositionCounter,
     window: RowWindow,
     gradient: Gradient,
+    /// PROPOSED: the gradients of the window's next state, for NCDZP.
+    lookahead: Differences,
     /// Public for probing (tests, activity counts).
     pub ncdzp: Ncdzp,
     /// Public for probing (tests, activity counts).
@@ -174,6 +179,7 @@ impl HarrisProposed {
             position: Default::default(),
             window: RowWindow::new(width),
             gradient: Default::default(),
+            lookahead: Default::default(),
             ncdzp: Ncdzp::new(mode),
             product: Default::default(),
             smoothing: Default::default(),
@@ -291,13 +297,21 @@ impl Logic for HarrisProposed {
         }
         self.gradient.tag_in.next = self.window.tag_out.val();
         // PROPOSED: NCDZP between Gradient Computation and Product of Gradients.
+        // Its sums look ahead: the gradients of the window shifted by the
+        // column entering it (which it is when the next slot is valid); its
+        // tag is Gradient Computation's input tag.
+        for r in 0..5 {
+            self.lookahead.window[r * 3].next = self.window.window[r * 3 + 1].val();
+            self.lookahead.window[r * 3 + 1].next = self.window.window[r * 3 + 2].val();
+            self.lookahead.window[r * 3 + 2].next = self.window.column_in[r].val();
+        }
         for k in 0..3 {
             self.ncdzp.ix[k].next = self.gradient.ix[k].val();
             self.ncdzp.iy[k].next = self.gradient.iy[k].val();
-            self.ncdzp.ix_next[k].next = self.gradient.ix_next[k].val();
-            self.ncdzp.iy_next[k].next = self.gradient.iy_next[k].val();
+            self.ncdzp.ix_ahead[k].next = self.lookahead.ix[k].val();
+            self.ncdzp.iy_ahead[k].next = self.lookahead.iy[k].val();
         }
-        self.ncdzp.tag_in.next = self.gradient.tag_out.val();
+        self.ncdzp.tag_in.next = self.window.tag_out.val();
         self.ncdzp.prune_num.next = self.frame_num.q.val();
         // Product of Gradients, fed by NCDZP.
         for k in 0..3 {
