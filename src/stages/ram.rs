@@ -10,7 +10,11 @@
 //! - Output register: a block RAM's read data come late in its clock (on
 //!   ECP5 a DP16KD's data out is most of a 150 MHz clock), so nothing but a
 //!   register reads them. Quartus packs it into the M10K's own output
-//!   register.
+//!   register. yosys does not use the DP16KD's, so with `HARRIS_HDL_ECP5`
+//!   defined (the ECP5 flow of `harris-hdl timing`) the Verilog of a row
+//!   buffer of up to [`ECP5_DEPTH`] words instantiates DP16KD blocks with
+//!   it (`REGMODE_B = "OUTREG"`); `tests/blocks/line_ram.rs` runs that
+//!   branch against a model of the primitive (`synth/cells/dp16kd_sim.v`).
 //! - Depth: the build's maximum frame width, not a power of two, so that a
 //!   1920-pixel row of 8-bit pixels takes two M10K blocks on Cyclone V and
 //!   not four. Addresses at or beyond the depth are never used by a frame
@@ -40,6 +44,52 @@ pub const LATENCY: usize = 2;
 
 /// A row-buffer address.
 pub type Address = Bits<ADDR_BITS>;
+
+/// The deepest row buffer the ECP5 branch of the Verilog takes: one DP16KD
+/// in its 2048 x 9 mode per nine bits of a word.
+pub const ECP5_DEPTH: usize = 2048;
+
+/// The ECP5 flow's row buffer of `bits`-bit words: DP16KD blocks of 2048 x
+/// 9, written on port A, read on port B with the block's own output
+/// register (`REGMODE_B = "OUTREG"`, which yosys does not use when it
+/// infers the memory), so the block's slow data out reaches no logic.
+fn ecp5_blocks(bits: usize) -> String {
+    let mut v = format!("wire [{}:0] dob;\n", bits.div_ceil(9) * 9 - 1);
+    for k in 0..bits.div_ceil(9) {
+        let mut pins = Vec::new();
+        for j in 0..9 {
+            let bit = 9 * k + j;
+            let din = if bit < bits {
+                format!("write_data[{bit}]")
+            } else {
+                "1'b0".into()
+            };
+            pins.push(format!(".DIA{j}({din}), .DOB{j}(dob[{bit}])"));
+        }
+        for a in 0..14 {
+            let (wa, ra) = if a < 3 {
+                ("1'b0".to_string(), "1'b0".to_string())
+            } else {
+                (
+                    format!("write_address[{}]", a - 3),
+                    format!("read_address[{}]", a - 3),
+                )
+            };
+            pins.push(format!(".ADA{a}({wa}), .ADB{a}({ra})"));
+        }
+        v += &format!(
+            "DP16KD #(.DATA_WIDTH_A(9), .DATA_WIDTH_B(9), .REGMODE_A(\"NOREG\"), \
+             .REGMODE_B(\"OUTREG\"), .RESETMODE(\"SYNC\"), .CSDECODE_A(\"0b000\"), \
+             .CSDECODE_B(\"0b000\"), .WRITEMODE_A(\"NORMAL\"), .WRITEMODE_B(\"NORMAL\"), \
+             .GSR(\"DISABLED\"))\n\
+             bram{k} (.CLKA(clock), .CEA(1'b1), .OCEA(1'b1), .WEA(write_enable), .RSTA(1'b0), \
+             .CSA0(1'b0), .CSA1(1'b0), .CSA2(1'b0), .CLKB(clock), .CEB(1'b1), .OCEB(1'b1), \
+             .WEB(1'b0), .RSTB(1'b0), .CSB0(1'b0), .CSB1(1'b0), .CSB2(1'b0),\n{});\n",
+            pins.join(",\n")
+        );
+    }
+    v + &format!("always @(*) read_data = dob[{}:0];", bits - 1)
+}
 
 /// A block RAM of `depth` words of `D` (see the module doc).
 #[derive(LogicBlock)]
@@ -104,7 +154,7 @@ impl<D: Synth> Logic for LineRam<D> {
     }
 
     fn hdl(&self) -> Verilog {
-        Verilog::Custom(format!(
+        let generic = format!(
             "\
 /*verilator coverage_off*/
 {STYLE_MARK}reg [{msb}:0] mem [0:{last}];
@@ -123,6 +173,13 @@ always @(posedge clock) begin
 end",
             msb = D::BITS - 1,
             last = self.depth() - 1,
+        );
+        if self.depth() > ECP5_DEPTH {
+            return Verilog::Custom(generic);
+        }
+        Verilog::Custom(format!(
+            "`ifdef HARRIS_HDL_ECP5\n{}\n`else\n{generic}\n`endif",
+            ecp5_blocks(D::BITS)
         ))
     }
 
