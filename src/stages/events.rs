@@ -110,6 +110,9 @@ pub struct EventFifo {
     rd: ClearDff<Ptr>,
     count: ClearDff<Count>,
     count_next: Signal<Local, Count>,
+    /// A record is stored (`count != 0`, registered): the read enable is
+    /// one LUT of three registers and `ready`.
+    nonempty: ClearDff<bool>,
     push: Signal<Local, bool>,
     pop: Signal<Local, bool>,
     o_valid: ClearDff<bool>,
@@ -123,7 +126,6 @@ pub struct EventFifo {
     space_r: DFF<bool>,
     one_ptr: Constant<Ptr>,
     one_count: Constant<Count>,
-    zero_count: Constant<Count>,
     limit: Constant<Count>,
     /// `limit + 1`: `space` is decided from the stored count and the
     /// clock's push and pop, not from the next count (a shorter path).
@@ -162,6 +164,7 @@ impl EventFifo {
             rd: Default::default(),
             count: Default::default(),
             count_next: Default::default(),
+            nonempty: Default::default(),
             push: Default::default(),
             pop: Default::default(),
             o_valid: Default::default(),
@@ -175,7 +178,6 @@ impl EventFifo {
             space_r: Default::default(),
             one_ptr: Constant::new(1.into()),
             one_count: Constant::new(1.into()),
-            zero_count: Constant::new(0.into()),
             limit: Constant::new(((DEPTH - latency - MARGIN) as u64).into()),
             limit_p1: Constant::new(((DEPTH - latency - MARGIN + 1) as u64).into()),
         }
@@ -187,11 +189,12 @@ impl Logic for EventFifo {
     fn update(&mut self) {
         dff_setup!(
             self, clock, wr, rd, count, o_valid, o_eof, o_x, o_y, o_score, o_pruned, o_max, o_t,
-            space_r
+            space_r, nonempty
         );
         self.wr.clear.next = self.reset.val();
         self.rd.clear.next = self.reset.val();
         self.count.clear.next = self.reset.val();
+        self.nonempty.clear.next = self.reset.val();
         self.o_valid.clear.next = self.reset.val();
         // Write: one record per clock at most.
         self.push.next = self.corner_valid.val() | self.frame_done.val();
@@ -211,8 +214,7 @@ impl Logic for EventFifo {
         // Read: the oldest record into the output register, when that is
         // empty or the sink takes its record in this clock.
         self.mem.read_address.next = self.rd.q.val();
-        self.pop.next = (!self.o_valid.q.val() | self.ready.val())
-            & (self.count.q.val() != self.zero_count.val());
+        self.pop.next = (!self.o_valid.q.val() | self.ready.val()) & self.nonempty.q.val();
         self.o_valid.d.next = self.pop.val() | (self.o_valid.q.val() & !self.ready.val());
         if self.pop.val() {
             self.o_eof.d.next = self.mem.r_eof.val();
@@ -232,6 +234,10 @@ impl Logic for EventFifo {
             self.count_next.next = self.count.q.val() - self.one_count.val();
         }
         self.count.d.next = self.count_next.val();
+        // `count_next != 0`, from `count` itself.
+        self.nonempty.d.next = self.push.val()
+            | (self.count.q.val() > self.one_count.val())
+            | ((self.count.q.val() == self.one_count.val()) & !self.pop.val());
         // `count_next <= limit`, compared on `count` itself.
         self.space_r.d.next = self.count.q.val() <= self.limit.val();
         if self.push.val() & !self.pop.val() {
