@@ -127,8 +127,6 @@ pub struct Ncdzp {
     // |Ix|, |Iy| of the arriving column and their column sums.
     abs_ix: [Signal<Local, Bits<8>>; 3],
     abs_iy: [Signal<Local, Bits<8>>; 3],
-    neg_ix: [Signal<Local, Grad>; 3],
-    neg_iy: [Signal<Local, Grad>; 3],
     sum_x: Signal<Local, Bits<10>>,
     sum_y: Signal<Local, Bits<10>>,
     /// The arriving slot's tag, and its eight flags (see `FLAGS`) for the later clocks.
@@ -253,8 +251,6 @@ impl Ncdzp {
             stat_prune_threshold: Default::default(),
             abs_ix: Default::default(),
             abs_iy: Default::default(),
-            neg_ix: Default::default(),
-            neg_iy: Default::default(),
             sum_x: Default::default(),
             sum_y: Default::default(),
             in_xy: Default::default(),
@@ -405,8 +401,6 @@ impl Logic for Ncdzp {
             self.out_iy[k].clock.next = self.clock.val();
             self.out_ix[k].d.next = self.out_ix[k].q.val();
             self.out_iy[k].d.next = self.out_iy[k].q.val();
-            self.neg_ix[k].next = self.zero_grad.val() - self.ix_ahead[k].val();
-            self.neg_iy[k].next = self.zero_grad.val() - self.iy_ahead[k].val();
         }
         // The arriving slot's flags (see `FLAGS`): the later clocks need only these.
         self.in_xy.tag.next = self.tag_in.val();
@@ -428,37 +422,45 @@ impl Logic for Ncdzp {
             self.s2_f[i].clear.next = self.reset.val();
             self.s2_f[i].d.next = self.in_f[i].val();
         }
-        // |Ix|, |Iy| in 8 bits (-255 ..= 255), written out: `bit_cast` takes no loop index.
+        // |Ix|, |Iy| less their sign bit, in 8 bits: `d`, or `!d` where `d < 0`
+        // (-255 ..= 255), written out: `bit_cast` takes no loop index.
         self.abs_ix[0].next = bit_cast::<8, 9>(self.ix_ahead[0].val());
         if self.ix_ahead[0].val().get_bit(8) {
-            self.abs_ix[0].next = bit_cast::<8, 9>(self.neg_ix[0].val());
+            self.abs_ix[0].next = bit_cast::<8, 9>(!self.ix_ahead[0].val());
         }
         self.abs_iy[0].next = bit_cast::<8, 9>(self.iy_ahead[0].val());
         if self.iy_ahead[0].val().get_bit(8) {
-            self.abs_iy[0].next = bit_cast::<8, 9>(self.neg_iy[0].val());
+            self.abs_iy[0].next = bit_cast::<8, 9>(!self.iy_ahead[0].val());
         }
         self.abs_ix[1].next = bit_cast::<8, 9>(self.ix_ahead[1].val());
         if self.ix_ahead[1].val().get_bit(8) {
-            self.abs_ix[1].next = bit_cast::<8, 9>(self.neg_ix[1].val());
+            self.abs_ix[1].next = bit_cast::<8, 9>(!self.ix_ahead[1].val());
         }
         self.abs_iy[1].next = bit_cast::<8, 9>(self.iy_ahead[1].val());
         if self.iy_ahead[1].val().get_bit(8) {
-            self.abs_iy[1].next = bit_cast::<8, 9>(self.neg_iy[1].val());
+            self.abs_iy[1].next = bit_cast::<8, 9>(!self.iy_ahead[1].val());
         }
         self.abs_ix[2].next = bit_cast::<8, 9>(self.ix_ahead[2].val());
         if self.ix_ahead[2].val().get_bit(8) {
-            self.abs_ix[2].next = bit_cast::<8, 9>(self.neg_ix[2].val());
+            self.abs_ix[2].next = bit_cast::<8, 9>(!self.ix_ahead[2].val());
         }
         self.abs_iy[2].next = bit_cast::<8, 9>(self.iy_ahead[2].val());
         if self.iy_ahead[2].val().get_bit(8) {
-            self.abs_iy[2].next = bit_cast::<8, 9>(self.neg_iy[2].val());
+            self.abs_iy[2].next = bit_cast::<8, 9>(!self.iy_ahead[2].val());
         }
+        // |d| = (d ^ sign) + sign: the signs are added into the column sums.
         self.sum_x.next = bit_cast::<10, 8>(self.abs_ix[0].val())
             + bit_cast::<10, 8>(self.abs_ix[1].val())
-            + bit_cast::<10, 8>(self.abs_ix[2].val());
+            + bit_cast::<10, 8>(self.abs_ix[2].val())
+            + bit_cast::<10, 1>(self.ix_ahead[0].val().get_bits::<1>(8))
+            + bit_cast::<10, 1>(self.ix_ahead[1].val().get_bits::<1>(8))
+            + bit_cast::<10, 1>(self.ix_ahead[2].val().get_bits::<1>(8));
         self.sum_y.next = bit_cast::<10, 8>(self.abs_iy[0].val())
             + bit_cast::<10, 8>(self.abs_iy[1].val())
-            + bit_cast::<10, 8>(self.abs_iy[2].val());
+            + bit_cast::<10, 8>(self.abs_iy[2].val())
+            + bit_cast::<10, 1>(self.iy_ahead[0].val().get_bits::<1>(8))
+            + bit_cast::<10, 1>(self.iy_ahead[1].val().get_bits::<1>(8))
+            + bit_cast::<10, 1>(self.iy_ahead[2].val().get_bits::<1>(8));
         // The sums of the column arriving next (of q for the centre (x-2, y-2)).
         self.s1_sx.d.next = self.sum_x.val();
         self.s1_sy.d.next = self.sum_y.val();
