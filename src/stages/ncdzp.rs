@@ -27,8 +27,8 @@
 //!   count only on NC centres (its high 20 bits only when the low four
 //!   carry), `t` only in the first four rows of a frame, the output row
 //!   only at a row's end; a register that does not load holds, and Quartus
-//!   gates the LAB clock of a held register. The slots in flight carry eight flags, not their
-//!   27-bit tags: the tag of a column passed on is made from the last one
+//!   gates the LAB clock of a held register. The slots in flight carry
+//!   eight flags, not their 27-bit tags: the tag of a column passed on is made from the last one
 //!   passed on (the next column of its row; after a row's last column,
 //!   column 2 of the next row; after a frame's last, column 2 of row 0),
 //!   since every pixel at `x >= 2` starts a column and the columns leave in
@@ -46,10 +46,12 @@
 //!   `ix_ahead`, `iy_ahead`, the gradients of the row-buffer window
 //!   shifted by its entering column (the column that Gradient
 //!   Computation's register inputs show in the next clock, if that clock's
-//!   slot is valid; the sums of any other clock are never read). So `q` of the centre whose right
-//!   column is the slot's is registered when that column reaches `ix`, and
-//!   the gradient column itself waits in no register of its own before the
-//!   held columns: Gradient Computation's output register is its first.
+//!   slot is valid; the sums of any other clock are never read). So `q` of
+//!   the centre whose right column is the slot's is registered when that
+//!   column reaches `ix`, and the gradient column itself waits in no
+//!   register of its own before the held columns: Gradient Computation's
+//!   output register is its first. The absolute values are taken as
+//!   `d ^ sign`, and the signs added into the column sums.
 //! - Latency: the held columns (one in paper mode, two in exact mode) and
 //!   the output register: [`latency`] clocks from a column on `ix` to its
 //!   departure at one pixel per clock.
@@ -63,7 +65,7 @@ use crate::design::Mode;
 use crate::params::{ABSSUM_BITS, COUNT_BITS, FRAC_NUM_BITS, FRAC_SHIFT, PRUNE_T_BITS, Q_BITS};
 use rust_hdl::prelude::*;
 
-/// Clocks from a column's arrival to its departure at one pixel per clock.
+/// Clocks from a column on `ix` to its departure at one pixel per clock.
 pub const fn latency(mode: Mode) -> usize {
     1 + if let Mode::Exact = mode { 2 } else { 1 }
 }
@@ -124,7 +126,8 @@ pub struct Ncdzp {
     pub stat_frame_max: Signal<Out, Q>,
     /// The `t` that frame used.
     pub stat_prune_threshold: Signal<Out, PruneT>,
-    // |Ix|, |Iy| of the arriving column and their column sums.
+    // |Ix|, |Iy| less their signs (`d ^ sign`) of the `ix_ahead` column, and
+    // the column sums.
     abs_ix: [Signal<Local, Bits<8>>; 3],
     abs_iy: [Signal<Local, Bits<8>>; 3],
     sum_x: Signal<Local, Bits<10>>,
@@ -461,7 +464,7 @@ impl Logic for Ncdzp {
             + bit_cast::<10, 1>(self.iy_ahead[0].val().get_bits::<1>(8))
             + bit_cast::<10, 1>(self.iy_ahead[1].val().get_bits::<1>(8))
             + bit_cast::<10, 1>(self.iy_ahead[2].val().get_bits::<1>(8));
-        // The sums of the column arriving next (of q for the centre (x-2, y-2)).
+        // The sums of the next clock's slot (its q is of the centre (x-2, y-2)).
         self.s1_sx.d.next = self.sum_x.val();
         self.s1_sy.d.next = self.sum_y.val();
         // Clock 1: a', c' over the last three columns of the row, and q.

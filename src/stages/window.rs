@@ -9,7 +9,8 @@
 //! - Output: `window[r * 3 + c]`, rows `r = 0..5` are image rows `y-4 ..= y`,
 //!   columns `c = 0..3` are image columns `x-2 ..= x`, of the trigger
 //!   `(x, y)` in `tag_out`. The window shifts by one column per valid pixel
-//!   and holds otherwise.
+//!   and holds otherwise. `column_in` is the column that enters it in the
+//!   next clock (NCDZP's lookahead in the proposed tops).
 //! - Latency 3: clocks 1 and 2 read the row buffers (registered read and
 //!   output register), clock 3 shifts the column into the window registers.
 //! - Border rule: none here. Near the left edge the window still holds
