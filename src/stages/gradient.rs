@@ -8,7 +8,7 @@
 //!   middle rows of the window, as in the paper.
 //! - Latency 1 (output registers). The differences alone, without the
 //!   registers, are [`Differences`] (NCDZP's lookahead takes them of the
-//!   window's register inputs).
+//!   window shifted by its entering column).
 //! - Border rule: defined for `1 <= x <= W-2`, `1 <= y <= H-2`; elsewhere
 //!   the outputs are whatever the window holds and are never used.
 
