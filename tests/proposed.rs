@@ -105,7 +105,7 @@ fn check_ncdzp(frames: &[&Image], mode: Mode, reset_before: usize, gaps: f64, se
                 check_out(&uut, &mut expected, &mut checked);
             }
         }
-        // Two clocks to `ix`, three register stages and the row-end flush.
+        // Two clocks to `ix`, NCDZP's stages and the row-end flush.
         for _ in 0..6 {
             tick(&mut uut, tag(false, 0, 0), [(0, 0); 3], false);
             check_out(&uut, &mut expected, &mut checked);
