@@ -33,8 +33,10 @@
 //!   column 2 of the next row; after a frame's last, column 2 of row 0),
 //!   since every pixel at `x >= 2` starts a column and the columns leave in
 //!   order. A row's last column leaves at its flush's last step.
-//! - Widths (unsigned): `|Ix|` 8 bits, column sums 10, `a'`, `c'` 12, `q`
-//!   and `t` 23 (`num` 12, the `>> 12` is wiring), pruned count 24.
+//! - Widths (unsigned): `|Ix|` 8 bits, column sums 10, the sum of the two
+//!   before a slot's 11 (so `a'`, `c'` are one addition from registers),
+//!   `a'`, `c'` 12, `q` and `t` 23 (`num` 12, the `>> 12` is wiring), pruned
+//!   count 24.
 //! - Output: the column with its tag (its trigger, as from Gradient
 //!   Computation), `nc_out` (the NC flag of that slot's centre, for RPG) and
 //!   the frame statistics `stat_*`, set at each frame's last centre. A
@@ -130,6 +132,9 @@ pub struct Ncdzp {
     // the column sums.
     abs_ix: [Signal<Local, Bits<8>>; 3],
     abs_iy: [Signal<Local, Bits<8>>; 3],
+    /// Their signs, as numbers (not `get_bits`: rust-hdl shifts through BigUint).
+    sgn_ix: [Signal<Local, Bits<10>>; 3],
+    sgn_iy: [Signal<Local, Bits<10>>; 3],
     sum_x: Signal<Local, Bits<10>>,
     sum_y: Signal<Local, Bits<10>>,
     /// The arriving slot's tag, and its eight flags (see `FLAGS`) for the later clocks.
@@ -144,9 +149,12 @@ pub struct Ncdzp {
     /// The valid and end-of-frame bits of the slot at clock 2, as a tag.
     s2_join: TagJoin,
     q2: DFF<Q>,
-    /// Column sums of the previous two arrivals.
-    sum_x_w: [DFF<Bits<10>>; 2],
-    sum_y_w: [DFF<Bits<10>>; 2],
+    /// The column sums of the previous arrival, and those of the previous
+    /// two added (so `a'` and `c'` are each one addition from the registers).
+    sum_x_w: DFF<Bits<10>>,
+    sum_y_w: DFF<Bits<10>>,
+    pair_x: DFF<Bits<11>>,
+    pair_y: DFF<Bits<11>>,
     a1: Signal<Local, Bits<ABSSUM_BITS>>,
     c1: Signal<Local, Bits<ABSSUM_BITS>>,
     mul_q: Mul<{ ABSSUM_BITS + 1 }, { ABSSUM_BITS + 1 }, Q_BITS, 0>,
@@ -227,6 +235,8 @@ pub struct Ncdzp {
     one_hi: Constant<Bits<{ COUNT_BITS - 4 }>>,
     zero_hi: Constant<Bits<{ COUNT_BITS - 4 }>>,
     one2: Constant<Bits<2>>,
+    zero10: Constant<Bits<10>>,
+    one10: Constant<Bits<10>>,
     zero2: Constant<Bits<2>>,
 }
 
@@ -254,6 +264,8 @@ impl Ncdzp {
             stat_prune_threshold: Default::default(),
             abs_ix: Default::default(),
             abs_iy: Default::default(),
+            sgn_ix: Default::default(),
+            sgn_iy: Default::default(),
             sum_x: Default::default(),
             sum_y: Default::default(),
             in_xy: Default::default(),
@@ -265,6 +277,8 @@ impl Ncdzp {
             q2: Default::default(),
             sum_x_w: Default::default(),
             sum_y_w: Default::default(),
+            pair_x: Default::default(),
+            pair_y: Default::default(),
             a1: Default::default(),
             c1: Default::default(),
             mul_q: Default::default(),
@@ -329,6 +343,8 @@ impl Ncdzp {
             one_hi: Constant::new(1.into()),
             zero_hi: Constant::new(0.into()),
             one2: Constant::new(1.into()),
+            zero10: Constant::new(0.into()),
+            one10: Constant::new(1.into()),
             zero2: Constant::new(0.into()),
         }
     }
@@ -346,7 +362,8 @@ impl Logic for Ncdzp {
     #[hdl_gen]
     fn update(&mut self) {
         dff_setup!(
-            self, clock, s1_sx, s1_sy, q2, t_r, flush, out_v, ot_x, ot_y, ot_eol, ot_eof
+            self, clock, s1_sx, s1_sy, sum_x_w, sum_y_w, pair_x, pair_y, q2, t_r, flush, out_v,
+            ot_x, ot_y, ot_eol, ot_eof
         );
         dff_setup!(
             self,
@@ -377,10 +394,6 @@ impl Logic for Ncdzp {
         self.stat_max_r.clear.next = self.reset.val();
         self.stat_t_r.clear.next = self.reset.val();
         for i in 0..2 {
-            self.sum_x_w[i].clock.next = self.clock.val();
-            self.sum_y_w[i].clock.next = self.clock.val();
-            self.sum_x_w[i].d.next = self.sum_x_w[i].q.val();
-            self.sum_y_w[i].d.next = self.sum_y_w[i].q.val();
             self.buf_ix0[i].clock.next = self.clock.val();
             self.buf_ix1[i].clock.next = self.clock.val();
             self.buf_ix2[i].clock.next = self.clock.val();
@@ -428,59 +441,71 @@ impl Logic for Ncdzp {
         // |Ix|, |Iy| less their sign bit, in 8 bits: `d`, or `!d` where `d < 0`
         // (-255 ..= 255), written out: `bit_cast` takes no loop index.
         self.abs_ix[0].next = bit_cast::<8, 9>(self.ix_ahead[0].val());
+        self.sgn_ix[0].next = self.zero10.val();
         if self.ix_ahead[0].val().get_bit(8) {
             self.abs_ix[0].next = bit_cast::<8, 9>(!self.ix_ahead[0].val());
+            self.sgn_ix[0].next = self.one10.val();
         }
         self.abs_iy[0].next = bit_cast::<8, 9>(self.iy_ahead[0].val());
+        self.sgn_iy[0].next = self.zero10.val();
         if self.iy_ahead[0].val().get_bit(8) {
             self.abs_iy[0].next = bit_cast::<8, 9>(!self.iy_ahead[0].val());
+            self.sgn_iy[0].next = self.one10.val();
         }
         self.abs_ix[1].next = bit_cast::<8, 9>(self.ix_ahead[1].val());
+        self.sgn_ix[1].next = self.zero10.val();
         if self.ix_ahead[1].val().get_bit(8) {
             self.abs_ix[1].next = bit_cast::<8, 9>(!self.ix_ahead[1].val());
+            self.sgn_ix[1].next = self.one10.val();
         }
         self.abs_iy[1].next = bit_cast::<8, 9>(self.iy_ahead[1].val());
+        self.sgn_iy[1].next = self.zero10.val();
         if self.iy_ahead[1].val().get_bit(8) {
             self.abs_iy[1].next = bit_cast::<8, 9>(!self.iy_ahead[1].val());
+            self.sgn_iy[1].next = self.one10.val();
         }
         self.abs_ix[2].next = bit_cast::<8, 9>(self.ix_ahead[2].val());
+        self.sgn_ix[2].next = self.zero10.val();
         if self.ix_ahead[2].val().get_bit(8) {
             self.abs_ix[2].next = bit_cast::<8, 9>(!self.ix_ahead[2].val());
+            self.sgn_ix[2].next = self.one10.val();
         }
         self.abs_iy[2].next = bit_cast::<8, 9>(self.iy_ahead[2].val());
+        self.sgn_iy[2].next = self.zero10.val();
         if self.iy_ahead[2].val().get_bit(8) {
             self.abs_iy[2].next = bit_cast::<8, 9>(!self.iy_ahead[2].val());
+            self.sgn_iy[2].next = self.one10.val();
         }
         // |d| = (d ^ sign) + sign: the signs are added into the column sums.
         self.sum_x.next = bit_cast::<10, 8>(self.abs_ix[0].val())
             + bit_cast::<10, 8>(self.abs_ix[1].val())
             + bit_cast::<10, 8>(self.abs_ix[2].val())
-            + bit_cast::<10, 1>(self.ix_ahead[0].val().get_bits::<1>(8))
-            + bit_cast::<10, 1>(self.ix_ahead[1].val().get_bits::<1>(8))
-            + bit_cast::<10, 1>(self.ix_ahead[2].val().get_bits::<1>(8));
+            + self.sgn_ix[0].val()
+            + self.sgn_ix[1].val()
+            + self.sgn_ix[2].val();
         self.sum_y.next = bit_cast::<10, 8>(self.abs_iy[0].val())
             + bit_cast::<10, 8>(self.abs_iy[1].val())
             + bit_cast::<10, 8>(self.abs_iy[2].val())
-            + bit_cast::<10, 1>(self.iy_ahead[0].val().get_bits::<1>(8))
-            + bit_cast::<10, 1>(self.iy_ahead[1].val().get_bits::<1>(8))
-            + bit_cast::<10, 1>(self.iy_ahead[2].val().get_bits::<1>(8));
+            + self.sgn_iy[0].val()
+            + self.sgn_iy[1].val()
+            + self.sgn_iy[2].val();
         // The sums of the next clock's slot (its q is of the centre (x-2, y-2)).
         self.s1_sx.d.next = self.sum_x.val();
         self.s1_sy.d.next = self.sum_y.val();
         // Clock 1: a', c' over the last three columns of the row, and q.
-        self.a1.next = bit_cast::<12, 10>(self.sum_x_w[1].q.val())
-            + bit_cast::<12, 10>(self.sum_x_w[0].q.val())
-            + bit_cast::<12, 10>(self.s1_sx.q.val());
-        self.c1.next = bit_cast::<12, 10>(self.sum_y_w[1].q.val())
-            + bit_cast::<12, 10>(self.sum_y_w[0].q.val())
-            + bit_cast::<12, 10>(self.s1_sy.q.val());
+        self.a1.next =
+            bit_cast::<12, 11>(self.pair_x.q.val()) + bit_cast::<12, 10>(self.s1_sx.q.val());
+        self.c1.next =
+            bit_cast::<12, 11>(self.pair_y.q.val()) + bit_cast::<12, 10>(self.s1_sy.q.val());
         self.mul_q.a.next = bit_cast::<13, 12>(self.a1.val());
         self.mul_q.b.next = bit_cast::<13, 12>(self.c1.val());
         if self.in_f[1].val() {
-            self.sum_x_w[1].d.next = self.sum_x_w[0].q.val();
-            self.sum_y_w[1].d.next = self.sum_y_w[0].q.val();
-            self.sum_x_w[0].d.next = self.s1_sx.q.val();
-            self.sum_y_w[0].d.next = self.s1_sy.q.val();
+            self.pair_x.d.next =
+                bit_cast::<11, 10>(self.sum_x_w.q.val()) + bit_cast::<11, 10>(self.s1_sx.q.val());
+            self.pair_y.d.next =
+                bit_cast::<11, 10>(self.sum_y_w.q.val()) + bit_cast::<11, 10>(self.s1_sy.q.val());
+            self.sum_x_w.d.next = self.s1_sx.q.val();
+            self.sum_y_w.d.next = self.s1_sy.q.val();
         }
         self.q2.d.next = self.mul_q.p.val();
         // Clock 2: NC, zero propagation, the held columns, statistics.
