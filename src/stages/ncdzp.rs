@@ -519,11 +519,11 @@ impl Logic for Ncdzp {
         self.frame_num.reset.next = self.reset.val();
         self.frame_num.tag.next = self.s2_join.tag.val();
         self.frame_num.d.next = self.prune_num.val();
-        // The registered `num` (of the slot a clock before): `t` is loaded on
-        // every slot of the first four rows, so the last load has this frame's.
+        // t changes only when a frame ends; it is loaded on every slot of the
+        // first four rows of each frame, long before the first centre needs
+        // it, from the registered `num` (the slot's a clock before: the last
+        // load has this frame's).
         self.mul_t.b.next = bit_cast::<13, 12>(self.frame_num.q_r.val());
-        // t changes only when a frame ends; it is loaded in the first four
-        // rows of each frame, long before the first centre needs it.
         self.t_r.d.next = self.t_r.q.val();
         if self.s2_f[0].q.val() & self.s2_f[4].q.val() {
             self.t_r.d.next = self.mul_t.p.val();
