@@ -30,14 +30,23 @@ struct Counter {
     counting: bool,
 }
 
-fn value_bits(v: &VCDValue) -> u128 {
+/// The bits of a value, least significant at bit 0, and their number. A
+/// struct-valued signal's fields are laid out as its Verilog has them: the
+/// first field in the lowest bits.
+fn value_bits(v: &VCDValue) -> (u128, usize) {
     match v {
-        VCDValue::Single(b) => (*b == vcd::Value::V1) as u128,
+        VCDValue::Single(b) => ((*b == vcd::Value::V1) as u128, 1),
         // Most significant bit first.
-        VCDValue::Vector(bits) => bits
-            .iter()
-            .fold(0, |acc, b| (acc << 1) | (*b == vcd::Value::V1) as u128),
-        VCDValue::String(_) | VCDValue::Composite(_) => 0,
+        VCDValue::Vector(bits) => (
+            bits.iter()
+                .fold(0, |acc, b| (acc << 1) | (*b == vcd::Value::V1) as u128),
+            bits.len(),
+        ),
+        VCDValue::Composite(fields) => fields.iter().rev().fold((0, 0), |(acc, n), f| {
+            let (b, w) = value_bits(f);
+            ((acc << w) | b, n + w)
+        }),
+        VCDValue::String(_) => (0, 0),
     }
 }
 
@@ -52,7 +61,7 @@ impl Probe for Counter {
 
     fn visit_atom(&mut self, name: &str, signal: &dyn Atom) {
         let bits = signal.bits().min(128);
-        let value = value_bits(&signal.vcd());
+        let value = value_bits(&signal.vcd()).0;
         let counting = self.counting;
         let t = self.signals.entry(signal.id()).or_insert_with(|| Tracked {
             hier: self.scope.join("."),

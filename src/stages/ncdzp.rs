@@ -72,12 +72,6 @@ pub const fn latency(mode: Mode) -> usize {
     1 + if let Mode::Exact = mode { 2 } else { 1 }
 }
 
-/// Flags of a slot, carried to the decision in place of its tag: valid,
-/// `x >= 2` (it starts a column), `x >= 3` (paper) or `x >= 4` (exact: its
-/// arrival lets a held column leave), a centre, `y < 4`, end of row, end of
-/// frame, the frame's first centre `(4, 4)`.
-const FLAGS: usize = 8;
-
 /// The prune threshold `t` on the statistics port.
 pub type PruneT = Bits<PRUNE_T_BITS>;
 /// A value of `q`.
@@ -87,7 +81,103 @@ pub type Q = Bits<Q_BITS>;
 #[rustfmt::skip]
 pub const PARTS: Parts = &[("in_xy", Part::Control), ("s2_join", Part::Control), ("out_join", Part::Control), ("mul_q", Part::Multiplier), ("mul_t", Part::Multiplier), ("frame_num", Part::Control)];
 
+/// A gradient column in one register: `Ix` and `Iy` of its three rows, and
+/// (in the held columns and the output) the NC flag that goes with it.
+#[derive(Clone, Copy, Debug, PartialEq, Default, LogicStruct)]
+struct Column {
+    ix0: Grad,
+    ix1: Grad,
+    ix2: Grad,
+    iy0: Grad,
+    iy1: Grad,
+    iy2: Grad,
+    /// Held column: the NC flag of the centre it was decided with; output:
+    /// the NC flag of the output slot's centre.
+    nc: bool,
+}
+
+/// The flags of a slot, carried to the decision in place of its tag.
+#[derive(Clone, Copy, Debug, PartialEq, Default, LogicStruct)]
+struct Flags {
+    valid: bool,
+    /// `x >= 2`: it starts a column.
+    starts: bool,
+    /// `x >= 3` (paper) or `x >= 4` (exact): its arrival lets a held column leave.
+    emits: bool,
+    centre: bool,
+    /// `y < 4`.
+    top: bool,
+    eol: bool,
+    eof: bool,
+    /// The frame's first centre `(4, 4)`.
+    first: bool,
+}
+
+/// The column sums of one slot.
+#[derive(Clone, Copy, Debug, PartialEq, Default, LogicStruct)]
+struct Sums {
+    x: Bits<10>,
+    y: Bits<10>,
+}
+
+/// The column sums of the previous arrival (`wx`, `wy`) and those of the
+/// previous two added (`px`, `py`).
+#[derive(Clone, Copy, Debug, PartialEq, Default, LogicStruct)]
+struct Prev {
+    wx: Bits<10>,
+    wy: Bits<10>,
+    px: Bits<11>,
+    py: Bits<11>,
+}
+
+/// The tag fields of the last column passed on, and the row's end.
+#[derive(Clone, Copy, Debug, PartialEq, Default, LogicStruct)]
+struct OutTag {
+    x: Coord,
+    y: Coord,
+    eol: bool,
+    eof: bool,
+    /// The output slot's column is pruned (`skip_out`).
+    skip: bool,
+    /// The output column holds zeros that zero propagation put there.
+    zeros: bool,
+    /// The row being flushed is its frame's last.
+    row_eof: bool,
+}
+
+/// The registers `reset` clears: the output slot's valid bit, "a column has
+/// been passed on since `reset`", the flush steps still to make.
+#[derive(Clone, Copy, Debug, PartialEq, Default, LogicStruct)]
+struct Ctl {
+    out_v: bool,
+    started: bool,
+    flush: Bits<2>,
+}
+
+/// The frame statistics in progress: maximum `q` of this frame and the last,
+/// `t`, the pruned count in two parts (the high part loads only when the low
+/// four bits carry).
+#[derive(Clone, Copy, Debug, PartialEq, Default, LogicStruct)]
+struct Acc {
+    m_cur: Q,
+    m_prev: Q,
+    t: Q,
+    count_lo: Bits<4>,
+    count_hi: Bits<{ COUNT_BITS - 4 }>,
+}
+
+/// The statistics of the last finished frame (its maximum `q` is `m_prev`).
+#[derive(Clone, Copy, Debug, PartialEq, Default, LogicStruct)]
+struct Stat {
+    pruned: Bits<COUNT_BITS>,
+    t: PruneT,
+}
+
 /// Non-corner detection and zero propagation (see the module doc).
+///
+/// Registers of the same enable and clear are one struct-valued register
+/// each: rust-hdl evaluates every block and signal in every settle pass, so
+/// fewer registers simulate faster natively (the Verilog is the same logic).
 #[derive(LogicBlock)]
 pub struct Ncdzp {
     /// The clock.
@@ -135,33 +225,27 @@ pub struct Ncdzp {
     /// Their signs, as numbers (not `get_bits`: rust-hdl shifts through BigUint).
     sgn_ix: [Signal<Local, Bits<10>>; 3],
     sgn_iy: [Signal<Local, Bits<10>>; 3],
-    sum_x: Signal<Local, Bits<10>>,
-    sum_y: Signal<Local, Bits<10>>,
-    /// The arriving slot's tag, and its eight flags (see `FLAGS`) for the later clocks.
+    sums: Signal<Local, Sums>,
+    /// The arriving slot's tag, and its flags for the later clocks.
     in_xy: TagFields,
-    in_f: [Signal<Local, bool>; FLAGS],
+    in_f: Signal<Local, Flags>,
     /// The input slot's column sums (from `ix_ahead` a clock before).
-    s1_sx: DFF<Bits<10>>,
-    s1_sy: DFF<Bits<10>>,
+    s1: DFF<Sums>,
     /// Clock 1: the flags of the slot whose column is on `ix`, and its
     /// centre's q.
-    s2_f: [ClearDff<bool>; FLAGS],
+    s2_f: ClearDff<Flags>,
     /// The valid and end-of-frame bits of the slot at clock 2, as a tag.
     s2_join: TagJoin,
     q2: DFF<Q>,
     /// The column sums of the previous arrival, and those of the previous
     /// two added (so `a'` and `c'` are each one addition from the registers).
-    sum_x_w: DFF<Bits<10>>,
-    sum_y_w: DFF<Bits<10>>,
-    pair_x: DFF<Bits<11>>,
-    pair_y: DFF<Bits<11>>,
+    prev: DFF<Prev>,
     a1: Signal<Local, Bits<ABSSUM_BITS>>,
     c1: Signal<Local, Bits<ABSSUM_BITS>>,
     mul_q: Mul<{ ABSSUM_BITS + 1 }, { ABSSUM_BITS + 1 }, Q_BITS, 0>,
     /// `t = (M_prev * num) >> FRAC_SHIFT`: the shift is wiring of the product.
     mul_t: Mul<{ Q_BITS + 1 }, { FRAC_NUM_BITS + 1 }, Q_BITS, FRAC_SHIFT>,
     t: Signal<Local, Q>,
-    t_r: ClearDff<Q>,
     /// This clock moves the column buffer: an arrival at x >= 2 or a flush.
     step: Signal<Local, bool>,
     arrival: Signal<Local, bool>,
@@ -169,53 +253,27 @@ pub struct Ncdzp {
     nc_cur: Signal<Local, bool>,
     emit: Signal<Local, bool>,
     zero: Signal<Local, bool>,
-    /// The held columns, newest first.
-    buf_ix0: [DFF<Grad>; 2],
-    buf_ix1: [DFF<Grad>; 2],
-    buf_ix2: [DFF<Grad>; 2],
-    buf_iy0: [DFF<Grad>; 2],
-    buf_iy1: [DFF<Grad>; 2],
-    buf_iy2: [DFF<Grad>; 2],
+    /// The held columns, newest first, with their NC flags.
+    buf: [DFF<Column>; 2],
     /// The held column is a pixel's (not a flush step's).
     buf_v: [ClearDff<bool>; 2],
-    buf_nc: [DFF<bool>; 2],
-    /// Flush steps still to make at the end of a row.
-    flush: ClearDff<Bits<2>>,
-    out_ix: [DFF<Grad>; 3],
-    out_iy: [DFF<Grad>; 3],
-    /// The output slot holds a column; the tag of the last column passed
-    /// on (the next one's is its successor in the stream, see the module doc).
-    out_v: ClearDff<bool>,
-    ot_x: DFF<Coord>,
-    ot_y: DFF<Coord>,
-    ot_eol: DFF<bool>,
-    ot_eof: DFF<bool>,
-    /// A column has been passed on since `reset`.
-    started: ClearDff<bool>,
-    /// The row being flushed is its frame's last.
-    row_eof: DFF<bool>,
+    /// The output column and its slot's NC flag.
+    out: DFF<Column>,
+    /// The tag of the last column passed on (the next one's is its
+    /// successor in the stream, see the module doc), and flags.
+    ot: DFF<OutTag>,
+    ctl: ClearDff<Ctl>,
     next_x: Signal<Local, Coord>,
     next_y: Signal<Local, Coord>,
     /// A pixel's column leaves in this clock.
     pass: Signal<Local, bool>,
     out_join: TagJoin,
-    out_nc: DFF<bool>,
-    out_skip: DFF<bool>,
-    /// The output column holds zeros that zero propagation put there.
-    out_zeros: DFF<bool>,
-    m_cur: ClearDff<Q>,
-    m_prev: ClearDff<Q>,
+    acc: ClearDff<Acc>,
     m_next: Signal<Local, Q>,
-    /// The pruned count, its low four bits and the rest: the rest loads
-    /// only when the low bits carry (its own clock enable).
-    count_lo: ClearDff<Bits<4>>,
-    count_hi: ClearDff<Bits<{ COUNT_BITS - 4 }>>,
     lo_next: Signal<Local, Bits<4>>,
     hi_next: Signal<Local, Bits<{ COUNT_BITS - 4 }>>,
     lo_carry: Signal<Local, bool>,
-    stat_pruned_r: ClearDff<Bits<COUNT_BITS>>,
-    stat_max_r: ClearDff<Q>,
-    stat_t_r: ClearDff<PruneT>,
+    stat: ClearDff<Stat>,
     /// Exact mode (read by the top level for its latency).
     pub(crate) exact: Constant<bool>,
     /// Pruned columns are held, not zeroed.
@@ -228,7 +286,7 @@ pub struct Ncdzp {
     c4: Constant<Coord>,
     c_emit: Constant<Coord>,
     c0: Constant<Coord>,
-    zero_grad: Constant<Grad>,
+    zero_col: Constant<Column>,
     one4: Constant<Bits<4>>,
     zero4: Constant<Bits<4>>,
     ones4: Constant<Bits<4>>,
@@ -266,67 +324,40 @@ impl Ncdzp {
             abs_iy: Default::default(),
             sgn_ix: Default::default(),
             sgn_iy: Default::default(),
-            sum_x: Default::default(),
-            sum_y: Default::default(),
+            sums: Default::default(),
             in_xy: Default::default(),
             in_f: Default::default(),
-            s1_sx: Default::default(),
-            s1_sy: Default::default(),
+            s1: Default::default(),
             s2_f: Default::default(),
             s2_join: Default::default(),
             q2: Default::default(),
-            sum_x_w: Default::default(),
-            sum_y_w: Default::default(),
-            pair_x: Default::default(),
-            pair_y: Default::default(),
+            prev: Default::default(),
             a1: Default::default(),
             c1: Default::default(),
             mul_q: Default::default(),
             mul_t: Default::default(),
             t: Default::default(),
-            t_r: Default::default(),
             step: Default::default(),
             arrival: Default::default(),
             centre: Default::default(),
             nc_cur: Default::default(),
             emit: Default::default(),
             zero: Default::default(),
-            buf_ix0: Default::default(),
-            buf_ix1: Default::default(),
-            buf_ix2: Default::default(),
-            buf_iy0: Default::default(),
-            buf_iy1: Default::default(),
-            buf_iy2: Default::default(),
+            buf: Default::default(),
             buf_v: Default::default(),
-            buf_nc: Default::default(),
-            flush: Default::default(),
-            out_ix: Default::default(),
-            out_iy: Default::default(),
-            out_v: Default::default(),
-            ot_x: Default::default(),
-            ot_y: Default::default(),
-            ot_eol: Default::default(),
-            ot_eof: Default::default(),
-            started: Default::default(),
-            row_eof: Default::default(),
+            out: Default::default(),
+            ot: Default::default(),
+            ctl: Default::default(),
             next_x: Default::default(),
             next_y: Default::default(),
             pass: Default::default(),
             out_join: Default::default(),
-            out_nc: Default::default(),
-            out_skip: Default::default(),
-            out_zeros: Default::default(),
-            m_cur: Default::default(),
-            m_prev: Default::default(),
+            acc: Default::default(),
             m_next: Default::default(),
-            count_lo: Default::default(),
-            count_hi: Default::default(),
             lo_next: Default::default(),
             hi_next: Default::default(),
             lo_carry: Default::default(),
-            stat_pruned_r: Default::default(),
-            stat_max_r: Default::default(),
-            stat_t_r: Default::default(),
+            stat: Default::default(),
             exact: Constant::new(exact),
             hold: Constant::new(false),
             flush_len: Constant::new(if exact { 2 } else { 1 }.into()),
@@ -336,7 +367,7 @@ impl Ncdzp {
             c4: Constant::new(4.into()),
             c_emit: Constant::new(if exact { 4 } else { 3 }.into()),
             c0: Constant::new(0.into()),
-            zero_grad: Constant::new(0.into()),
+            zero_col: Constant::new(Column::default()),
             one4: Constant::new(1.into()),
             zero4: Constant::new(0.into()),
             ones4: Constant::new(15.into()),
@@ -361,83 +392,36 @@ impl Ncdzp {
 impl Logic for Ncdzp {
     #[hdl_gen]
     fn update(&mut self) {
-        dff_setup!(
-            self, clock, s1_sx, s1_sy, sum_x_w, sum_y_w, pair_x, pair_y, q2, t_r, flush, out_v,
-            ot_x, ot_y, ot_eol, ot_eof
-        );
-        dff_setup!(
-            self,
-            clock,
-            out_nc,
-            out_skip,
-            out_zeros,
-            started,
-            row_eof,
-            m_cur,
-            m_prev,
-            count_lo,
-            count_hi,
-            stat_pruned_r,
-            stat_max_r,
-            stat_t_r
-        );
+        dff_setup!(self, clock, s1, q2, prev, out, ot, s2_f, ctl, acc, stat);
         // `reset` clears the slots in flight, the flush, the statistics, t.
-        self.t_r.clear.next = self.reset.val();
-        self.flush.clear.next = self.reset.val();
-        self.out_v.clear.next = self.reset.val();
-        self.started.clear.next = self.reset.val();
-        self.m_cur.clear.next = self.reset.val();
-        self.m_prev.clear.next = self.reset.val();
-        self.count_lo.clear.next = self.reset.val();
-        self.count_hi.clear.next = self.reset.val();
-        self.stat_pruned_r.clear.next = self.reset.val();
-        self.stat_max_r.clear.next = self.reset.val();
-        self.stat_t_r.clear.next = self.reset.val();
+        self.s2_f.clear.next = self.reset.val();
+        self.ctl.clear.next = self.reset.val();
+        self.acc.clear.next = self.reset.val();
+        self.stat.clear.next = self.reset.val();
         for i in 0..2 {
-            self.buf_ix0[i].clock.next = self.clock.val();
-            self.buf_ix1[i].clock.next = self.clock.val();
-            self.buf_ix2[i].clock.next = self.clock.val();
-            self.buf_iy0[i].clock.next = self.clock.val();
-            self.buf_iy1[i].clock.next = self.clock.val();
-            self.buf_iy2[i].clock.next = self.clock.val();
+            self.buf[i].clock.next = self.clock.val();
             self.buf_v[i].clock.next = self.clock.val();
             self.buf_v[i].clear.next = self.reset.val();
-            self.buf_nc[i].clock.next = self.clock.val();
-            self.buf_ix0[i].d.next = self.buf_ix0[i].q.val();
-            self.buf_ix1[i].d.next = self.buf_ix1[i].q.val();
-            self.buf_ix2[i].d.next = self.buf_ix2[i].q.val();
-            self.buf_iy0[i].d.next = self.buf_iy0[i].q.val();
-            self.buf_iy1[i].d.next = self.buf_iy1[i].q.val();
-            self.buf_iy2[i].d.next = self.buf_iy2[i].q.val();
+            self.buf[i].d.next = self.buf[i].q.val();
             self.buf_v[i].d.next = self.buf_v[i].q.val();
-            self.buf_nc[i].d.next = self.buf_nc[i].q.val();
         }
-        for k in 0..3 {
-            self.out_ix[k].clock.next = self.clock.val();
-            self.out_iy[k].clock.next = self.clock.val();
-            self.out_ix[k].d.next = self.out_ix[k].q.val();
-            self.out_iy[k].d.next = self.out_iy[k].q.val();
-        }
-        // The arriving slot's flags (see `FLAGS`): the later clocks need only these.
+        // The arriving slot's flags: the later clocks need only these.
         self.in_xy.tag.next = self.tag_in.val();
-        self.in_f[0].next = self.tag_in.val().get_bit(0);
-        self.in_f[1].next = self.tag_in.val().get_bit(0) & (self.in_xy.x.val() >= self.c2.val());
-        self.in_f[2].next = self.in_xy.x.val() >= self.c_emit.val();
-        self.in_f[3].next =
+        self.in_f.next.valid = self.tag_in.val().get_bit(0);
+        self.in_f.next.starts =
+            self.tag_in.val().get_bit(0) & (self.in_xy.x.val() >= self.c2.val());
+        self.in_f.next.emits = self.in_xy.x.val() >= self.c_emit.val();
+        self.in_f.next.centre =
             (self.in_xy.x.val() >= self.c4.val()) & (self.in_xy.y.val() >= self.c4.val());
-        self.in_f[4].next = self.in_xy.y.val() < self.c4.val();
-        self.in_f[5].next = self.in_xy.eol.val();
-        self.in_f[6].next = self.in_xy.eof.val();
-        self.in_f[7].next = self.tag_in.val().get_bit(0)
+        self.in_f.next.top = self.in_xy.y.val() < self.c4.val();
+        self.in_f.next.eol = self.in_xy.eol.val();
+        self.in_f.next.eof = self.in_xy.eof.val();
+        self.in_f.next.first = self.tag_in.val().get_bit(0)
             & (self.in_xy.x.val() == self.c4.val())
             & (self.in_xy.y.val() == self.c4.val())
             & !self.in_xy.eol.val();
-        // (Read after they are written: one `always @(*)` without a loop.)
-        for i in 0..8 {
-            self.s2_f[i].clock.next = self.clock.val();
-            self.s2_f[i].clear.next = self.reset.val();
-            self.s2_f[i].d.next = self.in_f[i].val();
-        }
+        // (Read after it is written.)
+        self.s2_f.d.next = self.in_f.val();
         // |Ix|, |Iy| less their sign bit, in 8 bits: `d`, or `!d` where `d < 0`
         // (-255 ..= 255), written out: `bit_cast` takes no loop index.
         self.abs_ix[0].next = bit_cast::<8, 9>(self.ix_ahead[0].val());
@@ -477,44 +461,43 @@ impl Logic for Ncdzp {
             self.sgn_iy[2].next = self.one10.val();
         }
         // |d| = (d ^ sign) + sign: the signs are added into the column sums.
-        self.sum_x.next = bit_cast::<10, 8>(self.abs_ix[0].val())
+        self.sums.next.x = bit_cast::<10, 8>(self.abs_ix[0].val())
             + bit_cast::<10, 8>(self.abs_ix[1].val())
             + bit_cast::<10, 8>(self.abs_ix[2].val())
             + self.sgn_ix[0].val()
             + self.sgn_ix[1].val()
             + self.sgn_ix[2].val();
-        self.sum_y.next = bit_cast::<10, 8>(self.abs_iy[0].val())
+        self.sums.next.y = bit_cast::<10, 8>(self.abs_iy[0].val())
             + bit_cast::<10, 8>(self.abs_iy[1].val())
             + bit_cast::<10, 8>(self.abs_iy[2].val())
             + self.sgn_iy[0].val()
             + self.sgn_iy[1].val()
             + self.sgn_iy[2].val();
         // The sums of the next clock's slot (its q is of the centre (x-2, y-2)).
-        self.s1_sx.d.next = self.sum_x.val();
-        self.s1_sy.d.next = self.sum_y.val();
+        self.s1.d.next = self.sums.val();
         // Clock 1: a', c' over the last three columns of the row, and q.
         self.a1.next =
-            bit_cast::<12, 11>(self.pair_x.q.val()) + bit_cast::<12, 10>(self.s1_sx.q.val());
+            bit_cast::<12, 11>(self.prev.q.val().px) + bit_cast::<12, 10>(self.s1.q.val().x);
         self.c1.next =
-            bit_cast::<12, 11>(self.pair_y.q.val()) + bit_cast::<12, 10>(self.s1_sy.q.val());
+            bit_cast::<12, 11>(self.prev.q.val().py) + bit_cast::<12, 10>(self.s1.q.val().y);
         self.mul_q.a.next = bit_cast::<13, 12>(self.a1.val());
         self.mul_q.b.next = bit_cast::<13, 12>(self.c1.val());
-        if self.in_f[1].val() {
-            self.pair_x.d.next =
-                bit_cast::<11, 10>(self.sum_x_w.q.val()) + bit_cast::<11, 10>(self.s1_sx.q.val());
-            self.pair_y.d.next =
-                bit_cast::<11, 10>(self.sum_y_w.q.val()) + bit_cast::<11, 10>(self.s1_sy.q.val());
-            self.sum_x_w.d.next = self.s1_sx.q.val();
-            self.sum_y_w.d.next = self.s1_sy.q.val();
+        if self.in_f.val().starts {
+            self.prev.d.next.px =
+                bit_cast::<11, 10>(self.prev.q.val().wx) + bit_cast::<11, 10>(self.s1.q.val().x);
+            self.prev.d.next.py =
+                bit_cast::<11, 10>(self.prev.q.val().wy) + bit_cast::<11, 10>(self.s1.q.val().y);
+            self.prev.d.next.wx = self.s1.q.val().x;
+            self.prev.d.next.wy = self.s1.q.val().y;
         }
         self.q2.d.next = self.mul_q.p.val();
         // Clock 2: NC, zero propagation, the held columns, statistics.
-        self.mul_t.a.next = bit_cast::<24, 23>(self.m_prev.q.val());
-        self.s2_join.valid.next = self.s2_f[0].q.val();
+        self.mul_t.a.next = bit_cast::<24, 23>(self.acc.q.val().m_prev);
+        self.s2_join.valid.next = self.s2_f.q.val().valid;
         self.s2_join.x.next = self.c0.val();
         self.s2_join.y.next = self.c0.val();
-        self.s2_join.eol.next = self.s2_f[5].q.val();
-        self.s2_join.eof.next = self.s2_f[6].q.val();
+        self.s2_join.eol.next = self.s2_f.q.val().eol;
+        self.s2_join.eof.next = self.s2_f.q.val().eof;
         self.frame_num.clock.next = self.clock.val();
         self.frame_num.reset.next = self.reset.val();
         self.frame_num.tag.next = self.s2_join.tag.val();
@@ -524,16 +507,15 @@ impl Logic for Ncdzp {
         // it, from the registered `num` (the slot's a clock before: the last
         // load has this frame's).
         self.mul_t.b.next = bit_cast::<13, 12>(self.frame_num.q_r.val());
-        self.t_r.d.next = self.t_r.q.val();
-        if self.s2_f[0].q.val() & self.s2_f[4].q.val() {
-            self.t_r.d.next = self.mul_t.p.val();
+        if self.s2_f.q.val().valid & self.s2_f.q.val().top {
+            self.acc.d.next.t = self.mul_t.p.val();
         }
-        self.t.next = self.t_r.q.val();
-        self.centre.next = self.s2_f[3].q.val();
+        self.t.next = self.acc.q.val().t;
+        self.centre.next = self.s2_f.q.val().centre;
         self.nc_cur.next = !self.centre.val() | (self.q2.q.val() <= self.t.val());
         // An arrival step: a pixel that starts a column of some centre (x >= 2).
-        self.arrival.next = self.s2_f[1].q.val() & (self.flush.q.val() == self.zero2.val());
-        self.step.next = self.arrival.val() | (self.flush.q.val() != self.zero2.val());
+        self.arrival.next = self.s2_f.q.val().starts & (self.ctl.q.val().flush == self.zero2.val());
+        self.step.next = self.arrival.val() | (self.ctl.q.val().flush != self.zero2.val());
         if !self.arrival.val() {
             // Flush steps: the centre beyond the row's end is NC.
             self.nc_cur.next = true;
@@ -541,116 +523,99 @@ impl Logic for Ncdzp {
         // Emit the oldest held column once its right neighbours are known.
         self.emit.next = self.step.val() & !self.arrival.val();
         if self.arrival.val() {
-            self.emit.next = self.s2_f[2].q.val();
+            self.emit.next = self.s2_f.q.val().emits;
         }
         if self.exact.val() {
-            self.zero.next = self.buf_nc[1].q.val() & self.buf_nc[0].q.val() & self.nc_cur.val();
+            self.zero.next = self.buf[1].q.val().nc & self.buf[0].q.val().nc & self.nc_cur.val();
         } else {
-            self.zero.next = self.buf_nc[0].q.val() & self.nc_cur.val();
+            self.zero.next = self.buf[0].q.val().nc & self.nc_cur.val();
         }
-        self.out_skip.d.next = false;
+        self.ot.d.next.skip = false;
         // The column, unless it is zeroed or held.
         if self.emit.val() & !self.zero.val() {
-            self.out_zeros.d.next = false;
+            self.ot.d.next.zeros = false;
             if self.exact.val() {
-                self.out_ix[0].d.next = self.buf_ix0[1].q.val();
-                self.out_ix[1].d.next = self.buf_ix1[1].q.val();
-                self.out_ix[2].d.next = self.buf_ix2[1].q.val();
-                self.out_iy[0].d.next = self.buf_iy0[1].q.val();
-                self.out_iy[1].d.next = self.buf_iy1[1].q.val();
-                self.out_iy[2].d.next = self.buf_iy2[1].q.val();
+                self.out.d.next = self.buf[1].q.val();
             } else {
-                self.out_ix[0].d.next = self.buf_ix0[0].q.val();
-                self.out_ix[1].d.next = self.buf_ix1[0].q.val();
-                self.out_ix[2].d.next = self.buf_ix2[0].q.val();
-                self.out_iy[0].d.next = self.buf_iy0[0].q.val();
-                self.out_iy[1].d.next = self.buf_iy1[0].q.val();
-                self.out_iy[2].d.next = self.buf_iy2[0].q.val();
+                self.out.d.next = self.buf[0].q.val();
             }
         }
         // The tag of the column passed on: the successor of the last one
         // (the next column of its row, or the first of the next row or frame).
-        self.next_x.next = self.ot_x.q.val() + self.one.val();
-        self.next_y.next = self.ot_y.q.val();
-        if !self.started.q.val() | self.ot_eol.q.val() {
+        self.next_x.next = self.ot.q.val().x + self.one.val();
+        self.next_y.next = self.ot.q.val().y;
+        if !self.ctl.q.val().started | self.ot.q.val().eol {
             self.next_x.next = self.c2.val();
-            self.next_y.next = self.ot_y.q.val() + self.one.val();
-            if !self.started.q.val() | self.ot_eof.q.val() {
+            self.next_y.next = self.ot.q.val().y + self.one.val();
+            if !self.ctl.q.val().started | self.ot.q.val().eof {
                 self.next_y.next = self.c0.val();
             }
         }
         self.pass.next = false;
         if self.emit.val() {
+            self.ot.d.next.skip = self.zero.val();
+            // Zeros are loaded once per run of zeroed columns.
+            if self.zero.val() & !self.hold.val() & !self.ot.q.val().zeros {
+                self.out.d.next = self.zero_col.val();
+                self.ot.d.next.zeros = true;
+            }
+            // The slot's NC flag goes with it, zeroed, held or not.
             if self.exact.val() {
                 self.pass.next = self.buf_v[1].q.val();
-                self.out_nc.d.next = self.buf_nc[1].q.val();
+                self.out.d.next.nc = self.buf[1].q.val().nc;
             } else {
                 self.pass.next = self.buf_v[0].q.val();
-                self.out_nc.d.next = self.buf_nc[0].q.val();
-            }
-            self.out_skip.d.next = self.zero.val();
-            // Zeros are loaded once per run of zeroed columns.
-            if self.zero.val() & !self.hold.val() & !self.out_zeros.q.val() {
-                for k in 0..3 {
-                    self.out_ix[k].d.next = self.zero_grad.val();
-                    self.out_iy[k].d.next = self.zero_grad.val();
-                }
-                self.out_zeros.d.next = true;
+                self.out.d.next.nc = self.buf[0].q.val().nc;
             }
         }
-        self.out_v.d.next = self.pass.val();
+        self.ctl.d.next.out_v = self.pass.val();
         if self.pass.val() {
             // A row's last column leaves at its flush's last step.
-            self.started.d.next = true;
-            self.ot_x.d.next = self.next_x.val();
-            if !self.started.q.val() | self.ot_eol.q.val() {
-                self.ot_y.d.next = self.next_y.val();
+            self.ctl.d.next.started = true;
+            self.ot.d.next.x = self.next_x.val();
+            if !self.ctl.q.val().started | self.ot.q.val().eol {
+                self.ot.d.next.y = self.next_y.val();
             }
-            self.ot_eol.d.next = self.flush.q.val() == self.one2.val();
-            self.ot_eof.d.next = (self.flush.q.val() == self.one2.val()) & self.row_eof.q.val();
+            self.ot.d.next.eol = self.ctl.q.val().flush == self.one2.val();
+            self.ot.d.next.eof =
+                (self.ctl.q.val().flush == self.one2.val()) & self.ot.q.val().row_eof;
         }
         // Shift the held columns.
         if self.step.val() {
-            self.buf_ix0[1].d.next = self.buf_ix0[0].q.val();
-            self.buf_ix1[1].d.next = self.buf_ix1[0].q.val();
-            self.buf_ix2[1].d.next = self.buf_ix2[0].q.val();
-            self.buf_iy0[1].d.next = self.buf_iy0[0].q.val();
-            self.buf_iy1[1].d.next = self.buf_iy1[0].q.val();
-            self.buf_iy2[1].d.next = self.buf_iy2[0].q.val();
+            self.buf[1].d.next = self.buf[0].q.val();
             self.buf_v[1].d.next = self.buf_v[0].q.val();
-            self.buf_nc[1].d.next = self.buf_nc[0].q.val();
-            self.buf_ix0[0].d.next = self.ix[0].val();
-            self.buf_ix1[0].d.next = self.ix[1].val();
-            self.buf_ix2[0].d.next = self.ix[2].val();
-            self.buf_iy0[0].d.next = self.iy[0].val();
-            self.buf_iy1[0].d.next = self.iy[1].val();
-            self.buf_iy2[0].d.next = self.iy[2].val();
+            self.buf[0].d.next.ix0 = self.ix[0].val();
+            self.buf[0].d.next.ix1 = self.ix[1].val();
+            self.buf[0].d.next.ix2 = self.ix[2].val();
+            self.buf[0].d.next.iy0 = self.iy[0].val();
+            self.buf[0].d.next.iy1 = self.iy[1].val();
+            self.buf[0].d.next.iy2 = self.iy[2].val();
+            self.buf[0].d.next.nc = self.nc_cur.val();
             self.buf_v[0].d.next = self.arrival.val();
-            self.buf_nc[0].d.next = self.nc_cur.val();
         }
         // The row's last pixel starts the flush.
-        if self.flush.q.val() != self.zero2.val() {
-            self.flush.d.next = self.flush.q.val() - self.one2.val();
+        if self.ctl.q.val().flush != self.zero2.val() {
+            self.ctl.d.next.flush = self.ctl.q.val().flush - self.one2.val();
         }
-        if self.arrival.val() & self.s2_f[5].q.val() {
-            self.flush.d.next = self.flush_len.val();
-            self.row_eof.d.next = self.s2_f[6].q.val();
+        if self.arrival.val() & self.s2_f.q.val().eol {
+            self.ctl.d.next.flush = self.flush_len.val();
+            self.ot.d.next.row_eof = self.s2_f.q.val().eof;
         }
         // Frame statistics: maximum q and pruned count over the centres.
-        self.m_next.next = self.m_cur.q.val();
-        if self.q2.q.val() > self.m_cur.q.val() {
+        self.m_next.next = self.acc.q.val().m_cur;
+        if self.q2.q.val() > self.acc.q.val().m_cur {
             self.m_next.next = self.q2.q.val();
         }
-        self.lo_carry.next = self.count_lo.q.val() == self.ones4.val();
-        self.lo_next.next = self.count_lo.q.val();
-        self.hi_next.next = self.count_hi.q.val();
+        self.lo_carry.next = self.acc.q.val().count_lo == self.ones4.val();
+        self.lo_next.next = self.acc.q.val().count_lo;
+        self.hi_next.next = self.acc.q.val().count_hi;
         if self.nc_cur.val() {
-            self.lo_next.next = self.count_lo.q.val() + self.one4.val();
+            self.lo_next.next = self.acc.q.val().count_lo + self.one4.val();
             if self.lo_carry.val() {
-                self.hi_next.next = self.count_hi.q.val() + self.one_hi.val();
+                self.hi_next.next = self.acc.q.val().count_hi + self.one_hi.val();
             }
         }
-        if self.s2_f[7].q.val() {
+        if self.s2_f.q.val().first {
             // The frame's first centre restarts both.
             self.m_next.next = self.q2.q.val();
             self.hi_next.next = self.zero_hi.val();
@@ -661,47 +626,47 @@ impl Logic for Ncdzp {
         }
         if self.arrival.val() & self.centre.val() {
             // Each loads only when it changes (or at the frame's first centre).
-            if self.s2_f[7].q.val() | (self.q2.q.val() > self.m_cur.q.val()) {
-                self.m_cur.d.next = self.m_next.val();
+            if self.s2_f.q.val().first | (self.q2.q.val() > self.acc.q.val().m_cur) {
+                self.acc.d.next.m_cur = self.m_next.val();
             }
-            if self.s2_f[7].q.val() | self.nc_cur.val() {
-                self.count_lo.d.next = self.lo_next.val();
+            if self.s2_f.q.val().first | self.nc_cur.val() {
+                self.acc.d.next.count_lo = self.lo_next.val();
             }
-            if self.s2_f[7].q.val() | (self.nc_cur.val() & self.lo_carry.val()) {
-                self.count_hi.d.next = self.hi_next.val();
+            if self.s2_f.q.val().first | (self.nc_cur.val() & self.lo_carry.val()) {
+                self.acc.d.next.count_hi = self.hi_next.val();
             }
-            if self.s2_f[6].q.val() {
-                self.m_prev.d.next = self.m_next.val();
-                self.stat_max_r.d.next = self.m_next.val();
-                self.stat_pruned_r.d.next = (bit_cast::<24, 20>(self.hi_next.val()) << 4)
+            if self.s2_f.q.val().eof {
+                self.acc.d.next.m_prev = self.m_next.val();
+                self.stat.d.next.pruned = (bit_cast::<24, 20>(self.hi_next.val()) << 4)
                     | bit_cast::<24, 4>(self.lo_next.val());
-                self.stat_t_r.d.next = bit_cast::<32, 23>(self.t.val());
+                self.stat.d.next.t = bit_cast::<32, 23>(self.t.val());
             }
         }
-        self.out_join.valid.next = self.out_v.q.val();
-        self.out_join.x.next = self.ot_x.q.val();
-        self.out_join.y.next = self.ot_y.q.val();
-        self.out_join.eol.next = self.ot_eol.q.val();
-        self.out_join.eof.next = self.ot_eof.q.val();
-        for k in 0..3 {
-            self.ix_out[k].next = self.out_ix[k].q.val();
-            self.iy_out[k].next = self.out_iy[k].q.val();
-        }
+        self.out_join.valid.next = self.ctl.q.val().out_v;
+        self.out_join.x.next = self.ot.q.val().x;
+        self.out_join.y.next = self.ot.q.val().y;
+        self.out_join.eol.next = self.ot.q.val().eol;
+        self.out_join.eof.next = self.ot.q.val().eof;
+        self.ix_out[0].next = self.out.q.val().ix0;
+        self.ix_out[1].next = self.out.q.val().ix1;
+        self.ix_out[2].next = self.out.q.val().ix2;
+        self.iy_out[0].next = self.out.q.val().iy0;
+        self.iy_out[1].next = self.out.q.val().iy1;
+        self.iy_out[2].next = self.out.q.val().iy2;
         self.tag_out.next = self.out_join.tag.val();
-        self.nc_out.next = self.out_nc.q.val();
-        self.skip_out.next = self.out_skip.q.val();
-        self.stat_pruned.next = self.stat_pruned_r.q.val();
-        self.stat_frame_max.next = self.stat_max_r.q.val();
-        self.stat_prune_threshold.next = self.stat_t_r.q.val();
+        self.nc_out.next = self.out.q.val().nc;
+        self.skip_out.next = self.ot.q.val().skip;
+        self.stat_pruned.next = self.stat.q.val().pruned;
+        self.stat_frame_max.next = self.acc.q.val().m_prev;
+        self.stat_prune_threshold.next = self.stat.q.val().t;
     }
 }
 
-// hdl_gen needs literal widths and flag indices; they are these.
+// hdl_gen needs literal widths; they are these.
 const _: () = assert!(
     ABSSUM_BITS == 12
         && Q_BITS == 23
         && PRUNE_T_BITS == 32
         && FRAC_NUM_BITS == 12
-        && FLAGS == 8
         && COUNT_BITS == 24
 );
