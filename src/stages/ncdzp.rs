@@ -113,6 +113,25 @@ struct Flags {
     first: bool,
 }
 
+/// The lookahead column's `|Ix|`, `|Iy|` less their signs (`d ^ sign`),
+/// and the signs as numbers, added into the column sums (not `get_bits`:
+/// rust-hdl shifts through BigUint).
+#[derive(Clone, Copy, Debug, PartialEq, Default, LogicStruct)]
+struct Abs {
+    ax0: Bits<8>,
+    ax1: Bits<8>,
+    ax2: Bits<8>,
+    ay0: Bits<8>,
+    ay1: Bits<8>,
+    ay2: Bits<8>,
+    sx0: Bits<10>,
+    sx1: Bits<10>,
+    sx2: Bits<10>,
+    sy0: Bits<10>,
+    sy1: Bits<10>,
+    sy2: Bits<10>,
+}
+
 /// The column sums of one slot.
 #[derive(Clone, Copy, Debug, PartialEq, Default, LogicStruct)]
 struct Sums {
@@ -218,13 +237,8 @@ pub struct Ncdzp {
     pub stat_frame_max: Signal<Out, Q>,
     /// The `t` that frame used.
     pub stat_prune_threshold: Signal<Out, PruneT>,
-    // |Ix|, |Iy| less their signs (`d ^ sign`) of the `ix_ahead` column, and
-    // the column sums.
-    abs_ix: [Signal<Local, Bits<8>>; 3],
-    abs_iy: [Signal<Local, Bits<8>>; 3],
-    /// Their signs, as numbers (not `get_bits`: rust-hdl shifts through BigUint).
-    sgn_ix: [Signal<Local, Bits<10>>; 3],
-    sgn_iy: [Signal<Local, Bits<10>>; 3],
+    /// The absolute values of the `ix_ahead` column, and its column sums.
+    abs: Signal<Local, Abs>,
     sums: Signal<Local, Sums>,
     /// The arriving slot's tag, and its flags for the later clocks.
     in_xy: TagFields,
@@ -245,11 +259,9 @@ pub struct Ncdzp {
     mul_q: Mul<{ ABSSUM_BITS + 1 }, { ABSSUM_BITS + 1 }, Q_BITS, 0>,
     /// `t = (M_prev * num) >> FRAC_SHIFT`: the shift is wiring of the product.
     mul_t: Mul<{ Q_BITS + 1 }, { FRAC_NUM_BITS + 1 }, Q_BITS, FRAC_SHIFT>,
-    t: Signal<Local, Q>,
     /// This clock moves the column buffer: an arrival at x >= 2 or a flush.
     step: Signal<Local, bool>,
     arrival: Signal<Local, bool>,
-    centre: Signal<Local, bool>,
     nc_cur: Signal<Local, bool>,
     emit: Signal<Local, bool>,
     zero: Signal<Local, bool>,
@@ -320,10 +332,7 @@ impl Ncdzp {
             stat_pruned: Default::default(),
             stat_frame_max: Default::default(),
             stat_prune_threshold: Default::default(),
-            abs_ix: Default::default(),
-            abs_iy: Default::default(),
-            sgn_ix: Default::default(),
-            sgn_iy: Default::default(),
+            abs: Default::default(),
             sums: Default::default(),
             in_xy: Default::default(),
             in_f: Default::default(),
@@ -336,10 +345,8 @@ impl Ncdzp {
             c1: Default::default(),
             mul_q: Default::default(),
             mul_t: Default::default(),
-            t: Default::default(),
             step: Default::default(),
             arrival: Default::default(),
-            centre: Default::default(),
             nc_cur: Default::default(),
             emit: Default::default(),
             zero: Default::default(),
@@ -424,55 +431,55 @@ impl Logic for Ncdzp {
         self.s2_f.d.next = self.in_f.val();
         // |Ix|, |Iy| less their sign bit, in 8 bits: `d`, or `!d` where `d < 0`
         // (-255 ..= 255), written out: `bit_cast` takes no loop index.
-        self.abs_ix[0].next = bit_cast::<8, 9>(self.ix_ahead[0].val());
-        self.sgn_ix[0].next = self.zero10.val();
+        self.abs.next.ax0 = bit_cast::<8, 9>(self.ix_ahead[0].val());
+        self.abs.next.sx0 = self.zero10.val();
         if self.ix_ahead[0].val().get_bit(8) {
-            self.abs_ix[0].next = bit_cast::<8, 9>(!self.ix_ahead[0].val());
-            self.sgn_ix[0].next = self.one10.val();
+            self.abs.next.ax0 = bit_cast::<8, 9>(!self.ix_ahead[0].val());
+            self.abs.next.sx0 = self.one10.val();
         }
-        self.abs_iy[0].next = bit_cast::<8, 9>(self.iy_ahead[0].val());
-        self.sgn_iy[0].next = self.zero10.val();
+        self.abs.next.ay0 = bit_cast::<8, 9>(self.iy_ahead[0].val());
+        self.abs.next.sy0 = self.zero10.val();
         if self.iy_ahead[0].val().get_bit(8) {
-            self.abs_iy[0].next = bit_cast::<8, 9>(!self.iy_ahead[0].val());
-            self.sgn_iy[0].next = self.one10.val();
+            self.abs.next.ay0 = bit_cast::<8, 9>(!self.iy_ahead[0].val());
+            self.abs.next.sy0 = self.one10.val();
         }
-        self.abs_ix[1].next = bit_cast::<8, 9>(self.ix_ahead[1].val());
-        self.sgn_ix[1].next = self.zero10.val();
+        self.abs.next.ax1 = bit_cast::<8, 9>(self.ix_ahead[1].val());
+        self.abs.next.sx1 = self.zero10.val();
         if self.ix_ahead[1].val().get_bit(8) {
-            self.abs_ix[1].next = bit_cast::<8, 9>(!self.ix_ahead[1].val());
-            self.sgn_ix[1].next = self.one10.val();
+            self.abs.next.ax1 = bit_cast::<8, 9>(!self.ix_ahead[1].val());
+            self.abs.next.sx1 = self.one10.val();
         }
-        self.abs_iy[1].next = bit_cast::<8, 9>(self.iy_ahead[1].val());
-        self.sgn_iy[1].next = self.zero10.val();
+        self.abs.next.ay1 = bit_cast::<8, 9>(self.iy_ahead[1].val());
+        self.abs.next.sy1 = self.zero10.val();
         if self.iy_ahead[1].val().get_bit(8) {
-            self.abs_iy[1].next = bit_cast::<8, 9>(!self.iy_ahead[1].val());
-            self.sgn_iy[1].next = self.one10.val();
+            self.abs.next.ay1 = bit_cast::<8, 9>(!self.iy_ahead[1].val());
+            self.abs.next.sy1 = self.one10.val();
         }
-        self.abs_ix[2].next = bit_cast::<8, 9>(self.ix_ahead[2].val());
-        self.sgn_ix[2].next = self.zero10.val();
+        self.abs.next.ax2 = bit_cast::<8, 9>(self.ix_ahead[2].val());
+        self.abs.next.sx2 = self.zero10.val();
         if self.ix_ahead[2].val().get_bit(8) {
-            self.abs_ix[2].next = bit_cast::<8, 9>(!self.ix_ahead[2].val());
-            self.sgn_ix[2].next = self.one10.val();
+            self.abs.next.ax2 = bit_cast::<8, 9>(!self.ix_ahead[2].val());
+            self.abs.next.sx2 = self.one10.val();
         }
-        self.abs_iy[2].next = bit_cast::<8, 9>(self.iy_ahead[2].val());
-        self.sgn_iy[2].next = self.zero10.val();
+        self.abs.next.ay2 = bit_cast::<8, 9>(self.iy_ahead[2].val());
+        self.abs.next.sy2 = self.zero10.val();
         if self.iy_ahead[2].val().get_bit(8) {
-            self.abs_iy[2].next = bit_cast::<8, 9>(!self.iy_ahead[2].val());
-            self.sgn_iy[2].next = self.one10.val();
+            self.abs.next.ay2 = bit_cast::<8, 9>(!self.iy_ahead[2].val());
+            self.abs.next.sy2 = self.one10.val();
         }
         // |d| = (d ^ sign) + sign: the signs are added into the column sums.
-        self.sums.next.x = bit_cast::<10, 8>(self.abs_ix[0].val())
-            + bit_cast::<10, 8>(self.abs_ix[1].val())
-            + bit_cast::<10, 8>(self.abs_ix[2].val())
-            + self.sgn_ix[0].val()
-            + self.sgn_ix[1].val()
-            + self.sgn_ix[2].val();
-        self.sums.next.y = bit_cast::<10, 8>(self.abs_iy[0].val())
-            + bit_cast::<10, 8>(self.abs_iy[1].val())
-            + bit_cast::<10, 8>(self.abs_iy[2].val())
-            + self.sgn_iy[0].val()
-            + self.sgn_iy[1].val()
-            + self.sgn_iy[2].val();
+        self.sums.next.x = bit_cast::<10, 8>(self.abs.val().ax0)
+            + bit_cast::<10, 8>(self.abs.val().ax1)
+            + bit_cast::<10, 8>(self.abs.val().ax2)
+            + self.abs.val().sx0
+            + self.abs.val().sx1
+            + self.abs.val().sx2;
+        self.sums.next.y = bit_cast::<10, 8>(self.abs.val().ay0)
+            + bit_cast::<10, 8>(self.abs.val().ay1)
+            + bit_cast::<10, 8>(self.abs.val().ay2)
+            + self.abs.val().sy0
+            + self.abs.val().sy1
+            + self.abs.val().sy2;
         // The sums of the next clock's slot (its q is of the centre (x-2, y-2)).
         self.s1.d.next = self.sums.val();
         // Clock 1: a', c' over the last three columns of the row, and q.
@@ -510,9 +517,7 @@ impl Logic for Ncdzp {
         if self.s2_f.q.val().valid & self.s2_f.q.val().top {
             self.acc.d.next.t = self.mul_t.p.val();
         }
-        self.t.next = self.acc.q.val().t;
-        self.centre.next = self.s2_f.q.val().centre;
-        self.nc_cur.next = !self.centre.val() | (self.q2.q.val() <= self.t.val());
+        self.nc_cur.next = !self.s2_f.q.val().centre | (self.q2.q.val() <= self.acc.q.val().t);
         // An arrival step: a pixel that starts a column of some centre (x >= 2).
         self.arrival.next = self.s2_f.q.val().starts & (self.ctl.q.val().flush == self.zero2.val());
         self.step.next = self.arrival.val() | (self.ctl.q.val().flush != self.zero2.val());
@@ -624,7 +629,7 @@ impl Logic for Ncdzp {
                 self.lo_next.next = self.one4.val();
             }
         }
-        if self.arrival.val() & self.centre.val() {
+        if self.arrival.val() & self.s2_f.q.val().centre {
             // Each loads only when it changes (or at the frame's first centre).
             if self.s2_f.q.val().first | (self.q2.q.val() > self.acc.q.val().m_cur) {
                 self.acc.d.next.m_cur = self.m_next.val();
@@ -639,7 +644,7 @@ impl Logic for Ncdzp {
                 self.acc.d.next.m_prev = self.m_next.val();
                 self.stat.d.next.pruned = (bit_cast::<24, 20>(self.hi_next.val()) << 4)
                     | bit_cast::<24, 4>(self.lo_next.val());
-                self.stat.d.next.t = bit_cast::<32, 23>(self.t.val());
+                self.stat.d.next.t = bit_cast::<32, 23>(self.acc.q.val().t);
             }
         }
         self.out_join.valid.next = self.ctl.q.val().out_v;
