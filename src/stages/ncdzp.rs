@@ -194,9 +194,11 @@ struct Stat {
 
 /// Non-corner detection and zero propagation (see the module doc).
 ///
-/// Registers of the same enable and clear are one struct-valued register
-/// each: rust-hdl evaluates every block and signal in every settle pass, so
-/// fewer registers simulate faster natively (the Verilog is the same logic).
+/// The registers are a few struct-valued registers (`Column`, `Flags`,
+/// `Sums`, `Prev`, `OutTag`, `Ctl`, `Acc`, `Stat`), each field with its own
+/// load condition: rust-hdl evaluates every block and signal in every
+/// settle pass, so fewer registers simulate faster natively (the Verilog is
+/// the same logic).
 #[derive(LogicBlock)]
 pub struct Ncdzp {
     /// The clock.
