@@ -149,7 +149,8 @@ struct Prev {
     py: Bits<11>,
 }
 
-/// The tag fields of the last column passed on, and the row's end.
+/// The tag fields of the last column passed on, the output slot's skip
+/// flag, and two flags of the zeros and the flush.
 #[derive(Clone, Copy, Debug, PartialEq, Default, LogicStruct)]
 struct OutTag {
     x: Coord,
@@ -164,8 +165,8 @@ struct OutTag {
     row_eof: bool,
 }
 
-/// The registers `reset` clears: the output slot's valid bit, "a column has
-/// been passed on since `reset`", the flush steps still to make.
+/// The output slot's valid bit, "a column has been passed on since
+/// `reset`", the flush steps still to make (`reset` clears them).
 #[derive(Clone, Copy, Debug, PartialEq, Default, LogicStruct)]
 struct Ctl {
     out_v: bool,
