@@ -11,7 +11,7 @@ use harris_hdl::model::proposed;
 use harris_hdl::model::{self, Image};
 use harris_hdl::sim::{self, Driver, Rng, frame_inputs, frame_results};
 use harris_hdl::stages::arith::sign_extend;
-use harris_hdl::stages::ncdzp::Ncdzp;
+use harris_hdl::stages::ncdzp::{Ahead, Grads, Ncdzp};
 use harris_hdl::stages::tag::{ends, tag, tag_ends, untag};
 use harris_hdl::top::{HarrisConventional, HarrisProposed, StreamIn};
 use rust_hdl::prelude::*;
@@ -50,19 +50,41 @@ fn check_ncdzp(frames: &[&Image], mode: Mode, reset_before: usize, gaps: f64, se
     let mut expected = std::collections::VecDeque::new();
     let mut checked = 0;
     // As in the top level: a slot's tag is driven one clock after it is
-    // made, its column on `ix` two clocks after, and `ix_ahead`, `iy_ahead`
-    // show the column just made.
-    let none = (tag(false, 0, 0), [(0, 0); 3], false);
+    // made, its column on `col` two clocks after, and `ahead` shows the
+    // pixels of the column just made.
+    let none = (tag(false, 0, 0), [0; 11], false);
     let mut pending = [none, none];
-    let mut tick = |uut: &mut Ncdzp, t, cols: [(i32, i32); 3], reset: bool| {
-        let [(_, on_ix, _), (t_now, _, reset_now)] = pending;
-        pending = [pending[1], (t, cols, reset)];
-        for k in 0..3 {
-            uut.ix[k].next = twos(on_ix[k].0 as i64, 9).into();
-            uut.iy[k].next = twos(on_ix[k].1 as i64, 9).into();
-            uut.ix_ahead[k].next = twos(cols[k].0 as i64, 9).into();
-            uut.iy_ahead[k].next = twos(cols[k].1 as i64, 9).into();
-        }
+    let mut tick = |uut: &mut Ncdzp, t, px: Look, reset: bool| {
+        let [(_, on_col, _), (t_now, _, reset_now)] = pending;
+        pending = [pending[1], (t, px, reset)];
+        let g = look_gradients(&on_col).map(|(ix, iy)| {
+            (
+                Bits::<9>::from(twos(ix as i64, 9)),
+                Bits::<9>::from(twos(iy as i64, 9)),
+            )
+        });
+        uut.col.next = Grads {
+            ix0: g[0].0,
+            ix1: g[1].0,
+            ix2: g[2].0,
+            iy0: g[0].1,
+            iy1: g[1].1,
+            iy2: g[2].1,
+        };
+        let b = px.map(|p| Bits::<8>::from(p as u64));
+        uut.ahead.next = Ahead {
+            left1: b[0],
+            left2: b[1],
+            left3: b[2],
+            right1: b[3],
+            right2: b[4],
+            right3: b[5],
+            mid0: b[6],
+            mid1: b[7],
+            mid2: b[8],
+            mid3: b[9],
+            mid4: b[10],
+        };
         uut.tag_in.next = t_now;
         uut.prune_num.next = u64::from(Fraction::default().num()).into();
         uut.reset.next = reset_now;
@@ -71,7 +93,7 @@ fn check_ncdzp(frames: &[&Image], mode: Mode, reset_before: usize, gaps: f64, se
     for (n, img) in frames.iter().enumerate() {
         let (w, h) = (img.width, img.height);
         if n == reset_before {
-            tick(&mut uut, tag(false, 0, 0), [(0, 0); 3], true);
+            tick(&mut uut, tag(false, 0, 0), [0; 11], true);
             m_prev = 0;
         }
         let f = proposed::detect_frame(img, T, m_prev, mode, Fraction::default());
@@ -79,19 +101,35 @@ fn check_ncdzp(frames: &[&Image], mode: Mode, reset_before: usize, gaps: f64, se
         for y in 0..h {
             for x in 0..w {
                 while rng.chance(gaps) {
-                    tick(&mut uut, tag(false, 0, 0), [(1, -1); 3], false);
+                    tick(&mut uut, tag(false, 0, 0), random_look(&mut rng), false);
                     check_out(&uut, &mut expected, &mut checked);
                 }
-                let cols: [(i32, i32); 3] = std::array::from_fn(|k| {
-                    if x >= 2 && y >= 4 {
-                        (ix.at(x - 1, y - 3 + k), iy.at(x - 1, y - 3 + k))
-                    } else {
-                        (
-                            (rng.next_u64() % 511) as i32 - 255,
-                            (rng.next_u64() % 511) as i32 - 255,
-                        )
-                    }
-                });
+                // The column at x-1 of rows y-3 ..= y-1: `Ix` from columns
+                // x-2 and x, `Iy` from rows y-4 ..= y of column x-1.
+                let px: Look = if x >= 2 && y >= 4 {
+                    let p = |cx: usize, cy: usize| img.at(cx, cy);
+                    [
+                        p(x - 2, y - 3),
+                        p(x - 2, y - 2),
+                        p(x - 2, y - 1),
+                        p(x, y - 3),
+                        p(x, y - 2),
+                        p(x, y - 1),
+                        p(x - 1, y - 4),
+                        p(x - 1, y - 3),
+                        p(x - 1, y - 2),
+                        p(x - 1, y - 1),
+                        p(x - 1, y),
+                    ]
+                } else {
+                    random_look(&mut rng)
+                };
+                let cols = look_gradients(&px);
+                if x >= 2 && y >= 4 {
+                    let model: [(i32, i32); 3] =
+                        std::array::from_fn(|k| (ix.at(x - 1, y - 3 + k), iy.at(x - 1, y - 3 + k)));
+                    assert_eq!(cols, model, "the lookahead pixels' gradients");
+                }
                 if x >= 2 {
                     let in_rows = y >= 4;
                     let zero = !in_rows || f.zeroed.at(x - 1, y - 2);
@@ -101,13 +139,13 @@ fn check_ncdzp(frames: &[&Image], mode: Mode, reset_before: usize, gaps: f64, se
                     expected.push_back((x, y, row_end, col, nc));
                 }
                 let (eol, eof) = (x + 1 == w, x + 1 == w && y + 1 == h);
-                tick(&mut uut, tag_ends(true, x, y, eol, eof), cols, false);
+                tick(&mut uut, tag_ends(true, x, y, eol, eof), px, false);
                 check_out(&uut, &mut expected, &mut checked);
             }
         }
         // Two clocks to `ix`, NCDZP's stages and the row-end flush.
         for _ in 0..6 {
-            tick(&mut uut, tag(false, 0, 0), [(0, 0); 3], false);
+            tick(&mut uut, tag(false, 0, 0), [0; 11], false);
             check_out(&uut, &mut expected, &mut checked);
         }
         assert!(
@@ -134,6 +172,21 @@ fn check_ncdzp(frames: &[&Image], mode: Mode, reset_before: usize, gaps: f64, se
     }
     let columns: usize = frames.iter().map(|f| (f.width - 2) * f.height).sum();
     assert!(checked >= columns);
+}
+
+/// NCDZP's `ahead` pixels in the order of [`Ahead`]'s fields: the left
+/// column's rows 1 to 3, the right column's, the middle column's rows 0 to 4.
+type Look = [u8; 11];
+
+/// The gradients (`Ix`, `Iy`) of the three rows of a lookahead column.
+fn look_gradients(p: &Look) -> [(i32, i32); 3] {
+    let d = |a: u8, b: u8| a as i32 - b as i32;
+    std::array::from_fn(|k| (d(p[3 + k], p[k]), d(p[8 + k], p[6 + k])))
+}
+
+/// Pixels that no decision may read (slots outside the centre domain).
+fn random_look(rng: &mut Rng) -> Look {
+    std::array::from_fn(|_| rng.next_u64() as u8)
 }
 
 /// Per column: its trigger, its end-of-row and end-of-frame bits, the

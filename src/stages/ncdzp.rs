@@ -8,7 +8,7 @@
 //!   frame's maximum `q` (0 after `reset`), which one comparator and register
 //!   keep and hand on at the frame's last centre, and `num` from the
 //!   `prune_num` input, taken with the frame's first slot at the decision
-//!   ([`super::reg::FrameLatch`]).
+//!   (as [`super::reg::FrameLatch`] takes a setting).
 //! - Zero propagation: each gradient column (three pairs, 9-bit two's
 //!   complement) is passed on after the NC flags of the centres using it are
 //!   known, replaced by zeros when `NC(left) & NC(here)` (paper mode) or
@@ -42,32 +42,33 @@
 //!   the frame statistics `stat_*`, set at each frame's last centre. A
 //!   slot without a column has its tag's valid bit low; its other bits are
 //!   the last column's.
-//! - Lookahead: the stage runs a clock ahead of the column on `ix`. Its
+//! - Lookahead: the stage runs a clock ahead of the column on `col`. Its
 //!   slots are Gradient Computation's input slots (`tag_in`, the column on
-//!   `ix` in the next clock), and the NC path takes its column sums from
-//!   `ix_ahead`, `iy_ahead`, the gradients of the row-buffer window
-//!   shifted by its entering column (the column that Gradient
+//!   `col` in the next clock), and the NC path takes its column sums from
+//!   the gradients of the row-buffer window shifted by its entering column
+//!   (`ahead`: the pixels they need; the column that Gradient
 //!   Computation's register inputs show in the next clock, if that clock's
 //!   slot is valid; the sums of any other clock are never read). So `q` of
 //!   the centre whose right column is the slot's is registered when that
-//!   column reaches `ix`, and the gradient column itself waits in no
+//!   column reaches `col`, and the gradient column itself waits in no
 //!   register of its own before the held columns: Gradient Computation's
 //!   output register is its first. The absolute values are taken as
 //!   `d ^ sign`, and the signs added into the column sums.
 //! - Latency: the held columns (one in paper mode, two in exact mode) and
-//!   the output register: [`latency`] clocks from a column on `ix` to its
+//!   the output register: [`latency`] clocks from a column on `col` to its
 //!   departure at one pixel per clock.
 
 use super::arith::Mul;
 use super::gradient::Grad;
-use super::reg::{ClearDff, FrameLatch};
+use super::reg::ClearDff;
 use super::tag::{Coord, Tag, TagFields, TagJoin};
+use super::window::Pixel;
 use super::{Part, Parts};
 use crate::design::Mode;
 use crate::params::{ABSSUM_BITS, COUNT_BITS, FRAC_NUM_BITS, FRAC_SHIFT, PRUNE_T_BITS, Q_BITS};
 use rust_hdl::prelude::*;
 
-/// Clocks from a column on `ix` to its departure at one pixel per clock.
+/// Clocks from a column on `col` to its departure at one pixel per clock.
 pub const fn latency(mode: Mode) -> usize {
     1 + if let Mode::Exact = mode { 2 } else { 1 }
 }
@@ -79,7 +80,64 @@ pub type Q = Bits<Q_BITS>;
 
 /// The sub-blocks that are not plain data path (see [`Part`]).
 #[rustfmt::skip]
-pub const PARTS: Parts = &[("in_xy", Part::Control), ("s2_join", Part::Control), ("out_join", Part::Control), ("mul_q", Part::Multiplier), ("mul_t", Part::Multiplier), ("frame_num", Part::Control)];
+pub const PARTS: Parts = &[("in_xy", Part::Control), ("out_join", Part::Control), ("mul_q", Part::Multiplier), ("mul_t", Part::Multiplier)];
+
+pub use ports::{Ahead, Grads};
+
+/// NCDZP's struct-valued input ports (`LogicStruct` writes undocumented
+/// methods for them).
+#[allow(missing_docs)]
+mod ports {
+    use super::{Grad, Pixel};
+    use rust_hdl::prelude::*;
+
+    /// A gradient column: `Ix` and `Iy` of its three rows (`col`).
+    #[derive(Clone, Copy, Debug, PartialEq, Default, LogicStruct)]
+    pub struct Grads {
+        /// `Ix` of the column's first row.
+        pub ix0: Grad,
+        /// `Ix` of its second row.
+        pub ix1: Grad,
+        /// `Ix` of its third row.
+        pub ix2: Grad,
+        /// `Iy` of its first row.
+        pub iy0: Grad,
+        /// `Iy` of its second row.
+        pub iy1: Grad,
+        /// `Iy` of its third row.
+        pub iy2: Grad,
+    }
+
+    /// The lookahead's pixels (`ahead`): of the row-buffer window shifted by
+    /// its entering column, those that the differences of its middle column
+    /// need (`Ix` of window rows 1 to 3, `Iy` of window rows 1 to 3, as
+    /// [`crate::stages::gradient::Differences`] takes them).
+    #[derive(Clone, Copy, Debug, PartialEq, Default, LogicStruct)]
+    pub struct Ahead {
+        /// The left column (column 1 of the window, counting from 0), row 1.
+        pub left1: Pixel,
+        /// The left column, row 2.
+        pub left2: Pixel,
+        /// The left column, row 3.
+        pub left3: Pixel,
+        /// The right column (the column entering the window), row 1.
+        pub right1: Pixel,
+        /// The right column, row 2.
+        pub right2: Pixel,
+        /// The right column, row 3.
+        pub right3: Pixel,
+        /// The middle column (column 2 of the window), row 0.
+        pub mid0: Pixel,
+        /// The middle column, row 1.
+        pub mid1: Pixel,
+        /// The middle column, row 2.
+        pub mid2: Pixel,
+        /// The middle column, row 3.
+        pub mid3: Pixel,
+        /// The middle column, row 4.
+        pub mid4: Pixel,
+    }
+}
 
 /// A gradient column in one register: `Ix` and `Iy` of its three rows, and
 /// (in the held columns and the output) the NC flag that goes with it.
@@ -139,10 +197,15 @@ struct Sums {
     y: Bits<10>,
 }
 
-/// The column sums of the previous arrival (`wx`, `wy`) and those of the
-/// previous two added (`px`, `py`).
+/// The NC path's registers: the input slot's column sums (`x`, `y`, from
+/// the lookahead a clock before), `q` of clock 1's centre, the column sums
+/// of the previous arrival (`wx`, `wy`) and those of the previous two added
+/// (`px`, `py`, so `a'` and `c'` are each one addition from the registers).
 #[derive(Clone, Copy, Debug, PartialEq, Default, LogicStruct)]
-struct Prev {
+struct NcPath {
+    x: Bits<10>,
+    y: Bits<10>,
+    q: Q,
     wx: Bits<10>,
     wy: Bits<10>,
     px: Bits<11>,
@@ -166,17 +229,24 @@ struct OutTag {
 }
 
 /// The output slot's valid bit, "a column has been passed on since
-/// `reset`", the flush steps still to make (`reset` clears them).
+/// `reset`", the flush steps still to make, the held columns' "a pixel's
+/// (not a flush step's)" bits, newest first, and "the slot at the decision
+/// is inside a frame" (`num` was taken at its first slot); `reset` clears
+/// them.
 #[derive(Clone, Copy, Debug, PartialEq, Default, LogicStruct)]
 struct Ctl {
     out_v: bool,
     started: bool,
     flush: Bits<2>,
+    v0: bool,
+    v1: bool,
+    in_frame: bool,
 }
 
 /// The frame statistics in progress: maximum `q` of this frame and the last,
 /// `t`, the pruned count in two parts (the high part loads only when the low
-/// four bits carry).
+/// four bits carry), `num` of the frame at the decision; and those of the
+/// last finished frame (its maximum `q` is `m_prev`).
 #[derive(Clone, Copy, Debug, PartialEq, Default, LogicStruct)]
 struct Acc {
     m_cur: Q,
@@ -184,19 +254,15 @@ struct Acc {
     t: Q,
     count_lo: Bits<4>,
     count_hi: Bits<{ COUNT_BITS - 4 }>,
-}
-
-/// The statistics of the last finished frame (its maximum `q` is `m_prev`).
-#[derive(Clone, Copy, Debug, PartialEq, Default, LogicStruct)]
-struct Stat {
+    num: Bits<FRAC_NUM_BITS>,
     pruned: Bits<COUNT_BITS>,
-    t: PruneT,
+    t_done: Q,
 }
 
 /// Non-corner detection and zero propagation (see the module doc).
 ///
 /// The registers are a few struct-valued registers (`Column`, `Flags`,
-/// `Sums`, `Prev`, `OutTag`, `Ctl`, `Acc`, `Stat`), each field with its own
+/// `NcPath`, `OutTag`, `Ctl`, `Acc`), each field with its own
 /// load condition: rust-hdl evaluates every block and signal in every
 /// settle pass, so fewer registers simulate faster natively (the Verilog is
 /// the same logic).
@@ -206,20 +272,16 @@ pub struct Ncdzp {
     pub clock: Signal<In, Clock>,
     /// Synchronous reset, active high.
     pub reset: Signal<In, bool>,
-    /// The gradient column on Gradient Computation's output registers:
-    /// `Ix` of three rows (the column of the slot before `tag_in`'s).
-    pub ix: [Signal<In, Grad>; 3],
-    /// The `Iy` of that column.
-    pub iy: [Signal<In, Grad>; 3],
-    /// The column on Gradient Computation's register inputs in the next
-    /// clock, when that clock's slot is valid (the gradients of the
-    /// row-buffer window shifted by its entering column): the NC path's
-    /// sums start from it, two clocks ahead of `ix`.
-    pub ix_ahead: [Signal<In, Grad>; 3],
-    /// The `Iy` of that column.
-    pub iy_ahead: [Signal<In, Grad>; 3],
+    /// The gradient column on Gradient Computation's output registers
+    /// (the column of the slot before `tag_in`'s).
+    pub col: Signal<In, Grads>,
+    /// The pixels of the column on Gradient Computation's register inputs
+    /// in the next clock, when that clock's slot is valid (the row-buffer
+    /// window shifted by its entering column): the NC path's sums start
+    /// from their differences, two clocks ahead of `col`.
+    pub ahead: Signal<In, Ahead>,
     /// The tag (valid, x, y) of the input slot: of the column on Gradient
-    /// Computation's register inputs, on `ix` in the next clock.
+    /// Computation's register inputs, on `col` in the next clock.
     pub tag_in: Signal<In, Tag>,
     /// The pruning numerator `num` (`t = (M_prev * num) >> 12`), taken for
     /// each frame with its first slot at the decision.
@@ -240,25 +302,20 @@ pub struct Ncdzp {
     pub stat_frame_max: Signal<Out, Q>,
     /// The `t` that frame used.
     pub stat_prune_threshold: Signal<Out, PruneT>,
-    /// The absolute values of the `ix_ahead` column, and its column sums.
+    /// The gradients of the `ahead` column, their absolute values, and its
+    /// column sums.
+    /// (Arrays, not a struct: Icarus takes no bit of a struct's field.)
+    dx: [Signal<Local, Grad>; 3],
+    dy: [Signal<Local, Grad>; 3],
     abs: Signal<Local, Abs>,
     sums: Signal<Local, Sums>,
     /// The arriving slot's tag, and its flags for the later clocks.
     in_xy: TagFields,
     in_f: Signal<Local, Flags>,
-    /// The input slot's column sums (from `ix_ahead` a clock before).
-    s1: DFF<Sums>,
-    /// Clock 1: the flags of the slot whose column is on `ix`, and its
-    /// centre's q.
+    /// The column sums and `q` (see [`NcPath`]).
+    nc: DFF<NcPath>,
+    /// Clock 1: the flags of the slot whose column is on `col`.
     s2_f: ClearDff<Flags>,
-    /// The valid and end-of-frame bits of the slot at clock 2, as a tag.
-    s2_join: TagJoin,
-    q2: DFF<Q>,
-    /// The column sums of the previous arrival, and those of the previous
-    /// two added (so `a'` and `c'` are each one addition from the registers).
-    prev: DFF<Prev>,
-    a1: Signal<Local, Bits<ABSSUM_BITS>>,
-    c1: Signal<Local, Bits<ABSSUM_BITS>>,
     mul_q: Mul<{ ABSSUM_BITS + 1 }, { ABSSUM_BITS + 1 }, Q_BITS, 0>,
     /// `t = (M_prev * num) >> FRAC_SHIFT`: the shift is wiring of the product.
     mul_t: Mul<{ Q_BITS + 1 }, { FRAC_NUM_BITS + 1 }, Q_BITS, FRAC_SHIFT>,
@@ -270,8 +327,6 @@ pub struct Ncdzp {
     zero: Signal<Local, bool>,
     /// The held columns, newest first, with their NC flags.
     buf: [DFF<Column>; 2],
-    /// The held column is a pixel's (not a flush step's).
-    buf_v: [ClearDff<bool>; 2],
     /// The output column and its slot's NC flag.
     out: DFF<Column>,
     /// The tag of the last column passed on (the next one's is its
@@ -288,14 +343,11 @@ pub struct Ncdzp {
     lo_next: Signal<Local, Bits<4>>,
     hi_next: Signal<Local, Bits<{ COUNT_BITS - 4 }>>,
     lo_carry: Signal<Local, bool>,
-    stat: ClearDff<Stat>,
     /// Exact mode (read by the top level for its latency).
     pub(crate) exact: Constant<bool>,
     /// Pruned columns are held, not zeroed.
     hold: Constant<bool>,
     flush_len: Constant<Bits<2>>,
-    /// `num` of the frame of the slot being decided.
-    frame_num: FrameLatch<FRAC_NUM_BITS>,
     one: Constant<Coord>,
     c2: Constant<Coord>,
     c4: Constant<Coord>,
@@ -321,10 +373,8 @@ impl Ncdzp {
         Self {
             clock: Default::default(),
             reset: Default::default(),
-            ix: Default::default(),
-            iy: Default::default(),
-            ix_ahead: Default::default(),
-            iy_ahead: Default::default(),
+            col: Default::default(),
+            ahead: Default::default(),
             tag_in: Default::default(),
             prune_num: Default::default(),
             ix_out: Default::default(),
@@ -335,17 +385,14 @@ impl Ncdzp {
             stat_pruned: Default::default(),
             stat_frame_max: Default::default(),
             stat_prune_threshold: Default::default(),
+            dx: Default::default(),
+            dy: Default::default(),
             abs: Default::default(),
             sums: Default::default(),
             in_xy: Default::default(),
             in_f: Default::default(),
-            s1: Default::default(),
+            nc: Default::default(),
             s2_f: Default::default(),
-            s2_join: Default::default(),
-            q2: Default::default(),
-            prev: Default::default(),
-            a1: Default::default(),
-            c1: Default::default(),
             mul_q: Default::default(),
             mul_t: Default::default(),
             step: Default::default(),
@@ -354,7 +401,6 @@ impl Ncdzp {
             emit: Default::default(),
             zero: Default::default(),
             buf: Default::default(),
-            buf_v: Default::default(),
             out: Default::default(),
             ot: Default::default(),
             ctl: Default::default(),
@@ -367,11 +413,9 @@ impl Ncdzp {
             lo_next: Default::default(),
             hi_next: Default::default(),
             lo_carry: Default::default(),
-            stat: Default::default(),
             exact: Constant::new(exact),
             hold: Constant::new(false),
             flush_len: Constant::new(if exact { 2 } else { 1 }.into()),
-            frame_num: Default::default(),
             one: Constant::new(1.into()),
             c2: Constant::new(2.into()),
             c4: Constant::new(4.into()),
@@ -402,18 +446,14 @@ impl Ncdzp {
 impl Logic for Ncdzp {
     #[hdl_gen]
     fn update(&mut self) {
-        dff_setup!(self, clock, s1, q2, prev, out, ot, s2_f, ctl, acc, stat);
+        dff_setup!(self, clock, nc, out, ot, s2_f, ctl, acc);
         // `reset` clears the slots in flight, the flush, the statistics, t.
         self.s2_f.clear.next = self.reset.val();
         self.ctl.clear.next = self.reset.val();
         self.acc.clear.next = self.reset.val();
-        self.stat.clear.next = self.reset.val();
         for i in 0..2 {
             self.buf[i].clock.next = self.clock.val();
-            self.buf_v[i].clock.next = self.clock.val();
-            self.buf_v[i].clear.next = self.reset.val();
             self.buf[i].d.next = self.buf[i].q.val();
-            self.buf_v[i].d.next = self.buf_v[i].q.val();
         }
         // The arriving slot's flags: the later clocks need only these.
         self.in_xy.tag.next = self.tag_in.val();
@@ -432,42 +472,56 @@ impl Logic for Ncdzp {
             & !self.in_xy.eol.val();
         // (Read after it is written.)
         self.s2_f.d.next = self.in_f.val();
+        // The lookahead's gradients (two's complement differences of
+        // zero-extended pixels, as Gradient Computation's).
+        self.dx[0].next =
+            bit_cast::<9, 8>(self.ahead.val().right1) - bit_cast::<9, 8>(self.ahead.val().left1);
+        self.dx[1].next =
+            bit_cast::<9, 8>(self.ahead.val().right2) - bit_cast::<9, 8>(self.ahead.val().left2);
+        self.dx[2].next =
+            bit_cast::<9, 8>(self.ahead.val().right3) - bit_cast::<9, 8>(self.ahead.val().left3);
+        self.dy[0].next =
+            bit_cast::<9, 8>(self.ahead.val().mid2) - bit_cast::<9, 8>(self.ahead.val().mid0);
+        self.dy[1].next =
+            bit_cast::<9, 8>(self.ahead.val().mid3) - bit_cast::<9, 8>(self.ahead.val().mid1);
+        self.dy[2].next =
+            bit_cast::<9, 8>(self.ahead.val().mid4) - bit_cast::<9, 8>(self.ahead.val().mid2);
         // |Ix|, |Iy| less their sign bit, in 8 bits: `d`, or `!d` where `d < 0`
         // (-255 ..= 255), written out: `bit_cast` takes no loop index.
-        self.abs.next.ax0 = bit_cast::<8, 9>(self.ix_ahead[0].val());
+        self.abs.next.ax0 = bit_cast::<8, 9>(self.dx[0].val());
         self.abs.next.sx0 = self.zero10.val();
-        if self.ix_ahead[0].val().get_bit(8) {
-            self.abs.next.ax0 = bit_cast::<8, 9>(!self.ix_ahead[0].val());
+        if self.dx[0].val().get_bit(8) {
+            self.abs.next.ax0 = bit_cast::<8, 9>(!self.dx[0].val());
             self.abs.next.sx0 = self.one10.val();
         }
-        self.abs.next.ay0 = bit_cast::<8, 9>(self.iy_ahead[0].val());
+        self.abs.next.ay0 = bit_cast::<8, 9>(self.dy[0].val());
         self.abs.next.sy0 = self.zero10.val();
-        if self.iy_ahead[0].val().get_bit(8) {
-            self.abs.next.ay0 = bit_cast::<8, 9>(!self.iy_ahead[0].val());
+        if self.dy[0].val().get_bit(8) {
+            self.abs.next.ay0 = bit_cast::<8, 9>(!self.dy[0].val());
             self.abs.next.sy0 = self.one10.val();
         }
-        self.abs.next.ax1 = bit_cast::<8, 9>(self.ix_ahead[1].val());
+        self.abs.next.ax1 = bit_cast::<8, 9>(self.dx[1].val());
         self.abs.next.sx1 = self.zero10.val();
-        if self.ix_ahead[1].val().get_bit(8) {
-            self.abs.next.ax1 = bit_cast::<8, 9>(!self.ix_ahead[1].val());
+        if self.dx[1].val().get_bit(8) {
+            self.abs.next.ax1 = bit_cast::<8, 9>(!self.dx[1].val());
             self.abs.next.sx1 = self.one10.val();
         }
-        self.abs.next.ay1 = bit_cast::<8, 9>(self.iy_ahead[1].val());
+        self.abs.next.ay1 = bit_cast::<8, 9>(self.dy[1].val());
         self.abs.next.sy1 = self.zero10.val();
-        if self.iy_ahead[1].val().get_bit(8) {
-            self.abs.next.ay1 = bit_cast::<8, 9>(!self.iy_ahead[1].val());
+        if self.dy[1].val().get_bit(8) {
+            self.abs.next.ay1 = bit_cast::<8, 9>(!self.dy[1].val());
             self.abs.next.sy1 = self.one10.val();
         }
-        self.abs.next.ax2 = bit_cast::<8, 9>(self.ix_ahead[2].val());
+        self.abs.next.ax2 = bit_cast::<8, 9>(self.dx[2].val());
         self.abs.next.sx2 = self.zero10.val();
-        if self.ix_ahead[2].val().get_bit(8) {
-            self.abs.next.ax2 = bit_cast::<8, 9>(!self.ix_ahead[2].val());
+        if self.dx[2].val().get_bit(8) {
+            self.abs.next.ax2 = bit_cast::<8, 9>(!self.dx[2].val());
             self.abs.next.sx2 = self.one10.val();
         }
-        self.abs.next.ay2 = bit_cast::<8, 9>(self.iy_ahead[2].val());
+        self.abs.next.ay2 = bit_cast::<8, 9>(self.dy[2].val());
         self.abs.next.sy2 = self.zero10.val();
-        if self.iy_ahead[2].val().get_bit(8) {
-            self.abs.next.ay2 = bit_cast::<8, 9>(!self.iy_ahead[2].val());
+        if self.dy[2].val().get_bit(8) {
+            self.abs.next.ay2 = bit_cast::<8, 9>(!self.dy[2].val());
             self.abs.next.sy2 = self.one10.val();
         }
         // |d| = (d ^ sign) + sign: the signs are added into the column sums.
@@ -484,43 +538,43 @@ impl Logic for Ncdzp {
             + self.abs.val().sy1
             + self.abs.val().sy2;
         // The sums of the next clock's slot (its q is of the centre (x-2, y-2)).
-        self.s1.d.next = self.sums.val();
+        self.nc.d.next.x = self.sums.val().x;
+        self.nc.d.next.y = self.sums.val().y;
         // Clock 1: a', c' over the last three columns of the row, and q.
-        self.a1.next =
-            bit_cast::<12, 11>(self.prev.q.val().px) + bit_cast::<12, 10>(self.s1.q.val().x);
-        self.c1.next =
-            bit_cast::<12, 11>(self.prev.q.val().py) + bit_cast::<12, 10>(self.s1.q.val().y);
-        self.mul_q.a.next = bit_cast::<13, 12>(self.a1.val());
-        self.mul_q.b.next = bit_cast::<13, 12>(self.c1.val());
+        self.mul_q.a.next = bit_cast::<13, 12>(
+            bit_cast::<12, 11>(self.nc.q.val().px) + bit_cast::<12, 10>(self.nc.q.val().x),
+        );
+        self.mul_q.b.next = bit_cast::<13, 12>(
+            bit_cast::<12, 11>(self.nc.q.val().py) + bit_cast::<12, 10>(self.nc.q.val().y),
+        );
         if self.in_f.val().starts {
-            self.prev.d.next.px =
-                bit_cast::<11, 10>(self.prev.q.val().wx) + bit_cast::<11, 10>(self.s1.q.val().x);
-            self.prev.d.next.py =
-                bit_cast::<11, 10>(self.prev.q.val().wy) + bit_cast::<11, 10>(self.s1.q.val().y);
-            self.prev.d.next.wx = self.s1.q.val().x;
-            self.prev.d.next.wy = self.s1.q.val().y;
+            self.nc.d.next.px =
+                bit_cast::<11, 10>(self.nc.q.val().wx) + bit_cast::<11, 10>(self.nc.q.val().x);
+            self.nc.d.next.py =
+                bit_cast::<11, 10>(self.nc.q.val().wy) + bit_cast::<11, 10>(self.nc.q.val().y);
+            self.nc.d.next.wx = self.nc.q.val().x;
+            self.nc.d.next.wy = self.nc.q.val().y;
         }
-        self.q2.d.next = self.mul_q.p.val();
+        self.nc.d.next.q = self.mul_q.p.val();
         // Clock 2: NC, zero propagation, the held columns, statistics.
         self.mul_t.a.next = bit_cast::<24, 23>(self.acc.q.val().m_prev);
-        self.s2_join.valid.next = self.s2_f.q.val().valid;
-        self.s2_join.x.next = self.c0.val();
-        self.s2_join.y.next = self.c0.val();
-        self.s2_join.eol.next = self.s2_f.q.val().eol;
-        self.s2_join.eof.next = self.s2_f.q.val().eof;
-        self.frame_num.clock.next = self.clock.val();
-        self.frame_num.reset.next = self.reset.val();
-        self.frame_num.tag.next = self.s2_join.tag.val();
-        self.frame_num.d.next = self.prune_num.val();
+        // `num` is taken with each frame's first slot at the decision (as
+        // `FrameLatch` does, here in two fields of registers cleared by reset).
+        if self.s2_f.q.val().valid {
+            if !self.ctl.q.val().in_frame {
+                self.acc.d.next.num = self.prune_num.val();
+            }
+            self.ctl.d.next.in_frame = !self.s2_f.q.val().eof;
+        }
         // t changes only when a frame ends; it is loaded on every slot of the
         // first four rows of each frame, long before the first centre needs
         // it, from the registered `num` (the slot's a clock before: the last
         // load has this frame's).
-        self.mul_t.b.next = bit_cast::<13, 12>(self.frame_num.q_r.val());
+        self.mul_t.b.next = bit_cast::<13, 12>(self.acc.q.val().num);
         if self.s2_f.q.val().valid & self.s2_f.q.val().top {
             self.acc.d.next.t = self.mul_t.p.val();
         }
-        self.nc_cur.next = !self.s2_f.q.val().centre | (self.q2.q.val() <= self.acc.q.val().t);
+        self.nc_cur.next = !self.s2_f.q.val().centre | (self.nc.q.val().q <= self.acc.q.val().t);
         // An arrival step: a pixel that starts a column of some centre (x >= 2).
         self.arrival.next = self.s2_f.q.val().starts & (self.ctl.q.val().flush == self.zero2.val());
         self.step.next = self.arrival.val() | (self.ctl.q.val().flush != self.zero2.val());
@@ -569,10 +623,10 @@ impl Logic for Ncdzp {
             }
             // The slot's NC flag goes with it, zeroed, held or not.
             if self.exact.val() {
-                self.pass.next = self.buf_v[1].q.val();
+                self.pass.next = self.ctl.q.val().v1;
                 self.out.d.next.nc = self.buf[1].q.val().nc;
             } else {
-                self.pass.next = self.buf_v[0].q.val();
+                self.pass.next = self.ctl.q.val().v0;
                 self.out.d.next.nc = self.buf[0].q.val().nc;
             }
         }
@@ -591,15 +645,15 @@ impl Logic for Ncdzp {
         // Shift the held columns.
         if self.step.val() {
             self.buf[1].d.next = self.buf[0].q.val();
-            self.buf_v[1].d.next = self.buf_v[0].q.val();
-            self.buf[0].d.next.ix0 = self.ix[0].val();
-            self.buf[0].d.next.ix1 = self.ix[1].val();
-            self.buf[0].d.next.ix2 = self.ix[2].val();
-            self.buf[0].d.next.iy0 = self.iy[0].val();
-            self.buf[0].d.next.iy1 = self.iy[1].val();
-            self.buf[0].d.next.iy2 = self.iy[2].val();
+            self.ctl.d.next.v1 = self.ctl.q.val().v0;
+            self.buf[0].d.next.ix0 = self.col.val().ix0;
+            self.buf[0].d.next.ix1 = self.col.val().ix1;
+            self.buf[0].d.next.ix2 = self.col.val().ix2;
+            self.buf[0].d.next.iy0 = self.col.val().iy0;
+            self.buf[0].d.next.iy1 = self.col.val().iy1;
+            self.buf[0].d.next.iy2 = self.col.val().iy2;
             self.buf[0].d.next.nc = self.nc_cur.val();
-            self.buf_v[0].d.next = self.arrival.val();
+            self.ctl.d.next.v0 = self.arrival.val();
         }
         // The row's last pixel starts the flush.
         if self.ctl.q.val().flush != self.zero2.val() {
@@ -611,8 +665,8 @@ impl Logic for Ncdzp {
         }
         // Frame statistics: maximum q and pruned count over the centres.
         self.m_next.next = self.acc.q.val().m_cur;
-        if self.q2.q.val() > self.acc.q.val().m_cur {
-            self.m_next.next = self.q2.q.val();
+        if self.nc.q.val().q > self.acc.q.val().m_cur {
+            self.m_next.next = self.nc.q.val().q;
         }
         self.lo_carry.next = self.acc.q.val().count_lo == self.ones4.val();
         self.lo_next.next = self.acc.q.val().count_lo;
@@ -625,7 +679,7 @@ impl Logic for Ncdzp {
         }
         if self.s2_f.q.val().first {
             // The frame's first centre restarts both.
-            self.m_next.next = self.q2.q.val();
+            self.m_next.next = self.nc.q.val().q;
             self.hi_next.next = self.zero_hi.val();
             self.lo_next.next = self.zero4.val();
             if self.nc_cur.val() {
@@ -634,7 +688,7 @@ impl Logic for Ncdzp {
         }
         if self.arrival.val() & self.s2_f.q.val().centre {
             // Each loads only when it changes (or at the frame's first centre).
-            if self.s2_f.q.val().first | (self.q2.q.val() > self.acc.q.val().m_cur) {
+            if self.s2_f.q.val().first | (self.nc.q.val().q > self.acc.q.val().m_cur) {
                 self.acc.d.next.m_cur = self.m_next.val();
             }
             if self.s2_f.q.val().first | self.nc_cur.val() {
@@ -645,9 +699,9 @@ impl Logic for Ncdzp {
             }
             if self.s2_f.q.val().eof {
                 self.acc.d.next.m_prev = self.m_next.val();
-                self.stat.d.next.pruned = (bit_cast::<24, 20>(self.hi_next.val()) << 4)
+                self.acc.d.next.pruned = (bit_cast::<24, 20>(self.hi_next.val()) << 4)
                     | bit_cast::<24, 4>(self.lo_next.val());
-                self.stat.d.next.t = bit_cast::<32, 23>(self.acc.q.val().t);
+                self.acc.d.next.t_done = self.acc.q.val().t;
             }
         }
         self.out_join.valid.next = self.ctl.q.val().out_v;
@@ -664,9 +718,9 @@ impl Logic for Ncdzp {
         self.tag_out.next = self.out_join.tag.val();
         self.nc_out.next = self.out.q.val().nc;
         self.skip_out.next = self.ot.q.val().skip;
-        self.stat_pruned.next = self.stat.q.val().pruned;
+        self.stat_pruned.next = self.acc.q.val().pruned;
         self.stat_frame_max.next = self.acc.q.val().m_prev;
-        self.stat_prune_threshold.next = self.stat.q.val().t;
+        self.stat_prune_threshold.next = bit_cast::<32, 23>(self.acc.q.val().t_done);
     }
 }
 

@@ -19,6 +19,16 @@ pub const FLAG_DELAY: usize = product::LATENCY + smoothing::LATENCY;
 /// The sub-blocks that are not plain data path (see [`super::Part`]).
 pub const PARTS: Parts = &[];
 
+/// `nc_in` one to four clocks later, in one register (one block to
+/// simulate instead of four).
+#[derive(Clone, Copy, Debug, PartialEq, Default, LogicStruct)]
+struct Delayed {
+    d1: bool,
+    d2: bool,
+    d3: bool,
+    d4: bool,
+}
+
 /// RPG: `a = b = c = 0` at NC centres (proposed architecture).
 #[derive(LogicBlock)]
 pub struct Rpg {
@@ -38,7 +48,7 @@ pub struct Rpg {
     pub b: Signal<Out, B>,
     /// `c`, or 0 at an NC centre.
     pub c: Signal<Out, Ac>,
-    nc: [DFF<bool>; FLAG_DELAY],
+    nc: DFF<Delayed>,
     zero_ac: Constant<Ac>,
     zero_b: Constant<B>,
 }
@@ -64,17 +74,15 @@ impl Default for Rpg {
 impl Logic for Rpg {
     #[hdl_gen]
     fn update(&mut self) {
-        for i in 0..FLAG_DELAY {
-            self.nc[i].clock.next = self.clock.val();
-        }
-        self.nc[0].d.next = self.nc_in.val();
-        for i in 1..FLAG_DELAY {
-            self.nc[i].d.next = self.nc[i - 1].q.val();
-        }
+        self.nc.clock.next = self.clock.val();
+        self.nc.d.next.d1 = self.nc_in.val();
+        self.nc.d.next.d2 = self.nc.q.val().d1;
+        self.nc.d.next.d3 = self.nc.q.val().d2;
+        self.nc.d.next.d4 = self.nc.q.val().d3;
         self.a.next = self.a_in.val();
         self.b.next = self.b_in.val();
         self.c.next = self.c_in.val();
-        if self.nc[3].q.val() {
+        if self.nc.q.val().d4 {
             self.a.next = self.zero_ac.val();
             self.b.next = self.zero_b.val();
             self.c.next = self.zero_ac.val();

@@ -40,7 +40,7 @@ use crate::params::check_frame_size;
 use crate::stages::{
     boundary::{InputRegs, Num},
     events::{self, EventFifo, FrameMax, Pruned},
-    gradient::{self, Differences, Gradient},
+    gradient::{self, Gradient},
     ncdzp::{self, Ncdzp},
     nms::{self, Nms},
     position::{self, PositionCounter},
@@ -62,18 +62,29 @@ pub const STAGES: super::Stages = &[
     member("position", "row buffers and window", position::PARTS),
     member("window", "row buffers and window", window::PARTS),
     member("gradient", "gradient", gradient::PARTS),
-    member("lookahead", "ncdzp", &[]),
     member("ncdzp", "ncdzp", ncdzp::PARTS),
     member("product", "product", product::PARTS),
     member("smoothing", "smoothing", smoothing::PARTS),
     member("rpg", "rpg", rpg::PARTS),
-    member("skip_d", "rpg", &[]),
-    member("nc_d", "rpg", &[]),
+    member("holds", "rpg", &[]),
     member("response", "response", response::PARTS),
     member("nms", "nms", nms::PARTS),
     member("done", "control", &[]),
     member("events", "control", &[]),
 ];
+
+/// GATED: `skip_out` one and two clocks later (the second with the
+/// column's products) and `nc_out` one to four clocks later, in one
+/// register; all 0 on the other proposed tops.
+#[derive(Clone, Copy, Debug, PartialEq, Default, LogicStruct)]
+struct Holds {
+    skip1: bool,
+    skip2: bool,
+    nc1: bool,
+    nc2: bool,
+    nc3: bool,
+    nc4: bool,
+}
 
 /// The proposed detector, in paper or exact mode (see the module doc).
 #[derive(LogicBlock)]
@@ -123,8 +134,6 @@ pub struct HarrisProposed {
     position: PositionCounter,
     window: RowWindow,
     gradient: Gradient,
-    /// PROPOSED: the gradients of the window's next state, for NCDZP.
-    lookahead: Differences,
     /// Public for probing (tests, activity counts).
     pub ncdzp: Ncdzp,
     /// Public for probing (tests, activity counts).
@@ -139,11 +148,8 @@ pub struct HarrisProposed {
     events: EventFifo,
     /// GATED: the stages hold pruned columns and centres.
     gated: Constant<bool>,
-    /// GATED: `skip_out` one and two clocks later, the second with the
-    /// column's products (0 on the other proposed tops).
-    skip_d: [DFF<bool>; 2],
-    /// GATED: `nc_out` one to four clocks later (0 on the others).
-    nc_d: [DFF<bool>; 4],
+    /// GATED: the delayed flags of the holds (see [`Holds`]).
+    holds: DFF<Holds>,
     /// The largest frame the core takes (its row buffers' depth).
     _max_size: (usize, usize),
 }
@@ -179,7 +185,6 @@ impl HarrisProposed {
             position: Default::default(),
             window: RowWindow::new(width),
             gradient: Default::default(),
-            lookahead: Default::default(),
             ncdzp: Ncdzp::new(mode),
             product: Default::default(),
             smoothing: Default::default(),
@@ -189,8 +194,7 @@ impl HarrisProposed {
             done: Default::default(),
             events: EventFifo::new(super::latency(Some(mode)) - events::LATENCY),
             gated: Constant::new(false),
-            skip_d: Default::default(),
-            nc_d: Default::default(),
+            holds: Default::default(),
             _max_size: (width, height),
         })
     }
@@ -242,13 +246,7 @@ const _: () = assert!(product::LATENCY == 2 && smoothing::LATENCY == 2);
 impl Logic for HarrisProposed {
     #[hdl_gen]
     fn update(&mut self) {
-        dff_setup!(self, clock, done, frame_t, frame_num);
-        for i in 0..4 {
-            self.nc_d[i].clock.next = self.clock.val();
-        }
-        for i in 0..2 {
-            self.skip_d[i].clock.next = self.clock.val();
-        }
+        dff_setup!(self, clock, done, frame_t, frame_num, holds);
         // Every input port is registered first (see stages::boundary).
         self.inputs.clock.next = self.clock.val();
         self.inputs.reset.next = self.reset.val();
@@ -297,20 +295,26 @@ impl Logic for HarrisProposed {
         }
         self.gradient.tag_in.next = self.window.tag_out.val();
         // PROPOSED: NCDZP between Gradient Computation and Product of Gradients.
-        // Its sums look ahead: the gradients of the window shifted by the
+        // Its sums look ahead: the pixels of the window shifted by the
         // column entering it (which it is when the next slot is valid); its
         // tag is Gradient Computation's input tag.
-        for r in 0..5 {
-            self.lookahead.window[r * 3].next = self.window.window[r * 3 + 1].val();
-            self.lookahead.window[r * 3 + 1].next = self.window.window[r * 3 + 2].val();
-            self.lookahead.window[r * 3 + 2].next = self.window.column_in[r].val();
-        }
-        for k in 0..3 {
-            self.ncdzp.ix[k].next = self.gradient.ix[k].val();
-            self.ncdzp.iy[k].next = self.gradient.iy[k].val();
-            self.ncdzp.ix_ahead[k].next = self.lookahead.ix[k].val();
-            self.ncdzp.iy_ahead[k].next = self.lookahead.iy[k].val();
-        }
+        self.ncdzp.ahead.next.left1 = self.window.window[4].val();
+        self.ncdzp.ahead.next.left2 = self.window.window[7].val();
+        self.ncdzp.ahead.next.left3 = self.window.window[10].val();
+        self.ncdzp.ahead.next.right1 = self.window.column_in[1].val();
+        self.ncdzp.ahead.next.right2 = self.window.column_in[2].val();
+        self.ncdzp.ahead.next.right3 = self.window.column_in[3].val();
+        self.ncdzp.ahead.next.mid0 = self.window.window[2].val();
+        self.ncdzp.ahead.next.mid1 = self.window.window[5].val();
+        self.ncdzp.ahead.next.mid2 = self.window.window[8].val();
+        self.ncdzp.ahead.next.mid3 = self.window.window[11].val();
+        self.ncdzp.ahead.next.mid4 = self.window.window[14].val();
+        self.ncdzp.col.next.ix0 = self.gradient.ix[0].val();
+        self.ncdzp.col.next.ix1 = self.gradient.ix[1].val();
+        self.ncdzp.col.next.ix2 = self.gradient.ix[2].val();
+        self.ncdzp.col.next.iy0 = self.gradient.iy[0].val();
+        self.ncdzp.col.next.iy1 = self.gradient.iy[1].val();
+        self.ncdzp.col.next.iy2 = self.gradient.iy[2].val();
         self.ncdzp.tag_in.next = self.window.tag_out.val();
         self.ncdzp.prune_num.next = self.frame_num.q.val();
         // Product of Gradients, fed by NCDZP.
@@ -321,16 +325,16 @@ impl Logic for HarrisProposed {
         self.product.tag_in.next = self.ncdzp.tag_out.val();
         // GATED: what zero propagation feeds zeros is held instead.
         // (Delays of Product's latency, and of one and two clocks more.)
-        self.skip_d[0].d.next = self.gated.val() & self.ncdzp.skip_out.val();
-        self.skip_d[1].d.next = self.skip_d[0].q.val();
-        self.nc_d[0].d.next = self.gated.val() & self.ncdzp.nc_out.val();
-        for i in 1..4 {
-            self.nc_d[i].d.next = self.nc_d[i - 1].q.val();
-        }
+        self.holds.d.next.skip1 = self.gated.val() & self.ncdzp.skip_out.val();
+        self.holds.d.next.skip2 = self.holds.q.val().skip1;
+        self.holds.d.next.nc1 = self.gated.val() & self.ncdzp.nc_out.val();
+        self.holds.d.next.nc2 = self.holds.q.val().nc1;
+        self.holds.d.next.nc3 = self.holds.q.val().nc2;
+        self.holds.d.next.nc4 = self.holds.q.val().nc3;
         self.product.hold.next = self.gated.val() & self.ncdzp.skip_out.val();
-        self.smoothing.hold_column.next = self.skip_d[1].q.val();
-        self.smoothing.hold_centre.next = self.nc_d[2].q.val();
-        self.response.hold.next = self.nc_d[3].q.val();
+        self.smoothing.hold_column.next = self.holds.q.val().skip2;
+        self.smoothing.hold_centre.next = self.holds.q.val().nc3;
+        self.response.hold.next = self.holds.q.val().nc4;
         // Gaussian Smoothing.
         for k in 0..3 {
             self.smoothing.xx[k].next = self.product.xx[k].val();
