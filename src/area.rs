@@ -7,6 +7,21 @@
 //! `ALMs ~= max(ALUT6 + ceil((ALUT2..5 + ALUT_ARITH) / 2), ceil(FF / 4))`.
 //! It is a lower bound of what Quartus reports; Quartus packs differently
 //! and is the authority.
+//!
+//! By stage ([`by_stage`], `area --by-stage`): the same synthesis with
+//! each of the top's direct children kept as a module of its own (yosys
+//! `keep_hierarchy`, as the gate-level power flow builds its netlist), each
+//! module's cells estimated alone and summed by the stage the top's
+//! `STAGES` table gives it; the top's own cells are `top`. Nothing is
+//! optimised across a kept boundary, so the sum is above the flat figure.
+//! It says what NCDZP and RPG cost, and how far the estimate moves on its
+//! own: the stages the tops share are the same Verilog in each, yet yosys
+//! maps them differently by up to tens of ALMs (the order it visits cells
+//! in follows the whole design's names), as it moves the flat estimate (at
+//! 640 x 480 the exact top's took 958, 1010, 1011, 970 and 1024 ALMs in
+//! five builds whose changes kept its logic and its 2503 flip-flops). A
+//! difference between tops below that spread is not a difference in the
+//! design.
 
 use crate::design::Design;
 use anyhow::{Context, Result, bail};
@@ -30,6 +45,21 @@ pub struct Area {
     pub dsp: u64,
     /// Every MISTRAL cell kind yosys reported, with its count.
     pub cells: BTreeMap<String, u64>,
+    /// By stage ([`by_stage`]): each stage's estimate, and the top's own
+    /// cells as `top`; the fields above are then their sums.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub stages: Option<BTreeMap<&'static str, StageArea>>,
+}
+
+/// The cells of one stage of a top synthesised by stage.
+#[derive(Clone, Debug, Default, PartialEq, Eq, Serialize)]
+pub struct StageArea {
+    /// The sum of its modules' estimates, each estimated alone.
+    pub alm_estimate: u64,
+    pub luts: u64,
+    pub ffs: u64,
+    pub m10k: u64,
+    pub dsp: u64,
 }
 
 /// Parses yosys's `stat` of the top module.
@@ -56,11 +86,94 @@ pub fn parse_stat(arch: &'static str, stat: &str) -> Area {
         m10k: get("M10K"),
         dsp: get("MUL9X9").div_ceil(3) + get("MUL18X18").div_ceil(2) + get("MUL27X27"),
         cells,
+        stages: None,
     }
+}
+
+/// Splits yosys's `stat` of a design with hierarchy into its modules'
+/// sections (`=== name ===`), the `design hierarchy` summary left out.
+pub fn stat_modules(stat: &str) -> Vec<(&str, String)> {
+    let mut out: Vec<(&str, String)> = Vec::new();
+    for line in stat.lines() {
+        let t = line.trim();
+        if let Some(name) = t.strip_prefix("=== ").and_then(|r| r.strip_suffix(" ===")) {
+            out.push((name, String::new()));
+        } else if let Some((_, text)) = out.last_mut() {
+            text.push_str(line);
+            text.push('\n');
+        }
+    }
+    out.retain(|(name, _)| *name != "design hierarchy");
+    out
 }
 
 /// Synthesises one architecture at one frame size.
 pub fn synthesise(design: &Design) -> Result<Area> {
+    let stat = run_yosys(design, false)?;
+    let interface = design.interface();
+    Ok(Area {
+        interface: (interface != crate::design::Interface::Raw).then(|| interface.name()),
+        ..parse_stat(design.arch().name(), &stat)
+    })
+}
+
+/// Synthesises one raw top with its direct children kept apart, and
+/// estimates each stage (see the module doc).
+pub fn by_stage(design: &Design) -> Result<Area> {
+    if design.interface() != crate::design::Interface::Raw {
+        bail!("the area by stage is of the core's own ports (--interface raw)");
+    }
+    let arch = design.arch();
+    let top = design.module_name();
+    let stat = run_yosys(design, true)?;
+    let mut stages: BTreeMap<&'static str, StageArea> = BTreeMap::new();
+    let mut cells = BTreeMap::new();
+    for (module, text) in stat_modules(&stat) {
+        let a = parse_stat(arch.name(), &text);
+        let stage = match module.strip_prefix(&format!("{top}$")) {
+            None => "top",
+            Some(child) => crate::power::classify(arch, &[child])?.0,
+        };
+        let s = stages.entry(stage).or_default();
+        s.alm_estimate += a.alm_estimate;
+        s.luts += a.luts;
+        s.ffs += a.ffs;
+        s.m10k += a.m10k;
+        s.dsp += a.dsp;
+        for (k, n) in a.cells {
+            *cells.entry(k).or_insert(0) += n;
+        }
+    }
+    let sum = |f: fn(&StageArea) -> u64| stages.values().map(f).sum();
+    Ok(Area {
+        arch: arch.name(),
+        interface: None,
+        alm_estimate: sum(|s| s.alm_estimate),
+        luts: sum(|s| s.luts),
+        ffs: sum(|s| s.ffs),
+        m10k: sum(|s| s.m10k),
+        dsp: sum(|s| s.dsp),
+        cells,
+        stages: Some(stages),
+    })
+}
+
+/// The modules of the top's direct children in its exported Verilog (the
+/// stages, and the small blocks beside them).
+pub(crate) fn stage_modules(verilog: &str, top: &str) -> Vec<String> {
+    let prefix = format!("module {top}$");
+    verilog
+        .lines()
+        .filter_map(|l| l.strip_prefix(&prefix))
+        .filter_map(|l| l.split_once('(').map(|(m, _)| m))
+        .filter(|m| !m.contains('$'))
+        .map(|m| format!("{top}${m}"))
+        .collect()
+}
+
+/// yosys's `stat` of `design`, flattened or with the top's direct children
+/// kept as modules.
+fn run_yosys(design: &Design, keep_stages: bool) -> Result<String> {
     if Command::new("yosys").arg("-V").output().is_err() {
         bail!("yosys is not installed (Debian: apt-get install yosys)");
     }
@@ -71,9 +184,18 @@ pub fn synthesise(design: &Design) -> Result<Area> {
         std::process::id()
     ));
     std::fs::create_dir_all(&dir).with_context(|| format!("cannot create {}", dir.display()))?;
-    std::fs::write(dir.join("top.v"), crate::export::verilog::verilog(design))?;
+    let verilog = crate::export::verilog::verilog(design);
+    std::fs::write(dir.join("top.v"), &verilog)?;
+    let keep = if keep_stages {
+        format!(
+            "hierarchy -top {top}; setattr -mod -set keep_hierarchy 1 {}; ",
+            stage_modules(&verilog, top).join(" ")
+        )
+    } else {
+        String::new()
+    };
     let script = format!(
-        "read_verilog top.v; synth_intel_alm -family cyclonev -top {top}; tee -q -o stat.txt stat"
+        "read_verilog top.v; {keep}synth_intel_alm -family cyclonev -top {top}; tee -q -o stat.txt stat"
     );
     let out = Command::new("yosys")
         .current_dir(&dir)
@@ -85,11 +207,7 @@ pub fn synthesise(design: &Design) -> Result<Area> {
     if !out.status.success() || stat.is_empty() {
         bail!("yosys failed on {top}: {}", yosys_error(&out.stderr));
     }
-    let interface = design.interface();
-    Ok(Area {
-        interface: (interface != crate::design::Interface::Raw).then(|| interface.name()),
-        ..parse_stat(design.arch().name(), &stat)
-    })
+    Ok(stat)
 }
 
 /// The first line of yosys's error output that names an error.

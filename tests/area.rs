@@ -78,6 +78,34 @@ fn the_register_build_puts_the_row_buffers_into_flip_flops() {
     );
 }
 
+#[test]
+fn by_stage_the_proposed_tops_add_ncdzp_and_rpg_to_the_same_stages() {
+    let text = area_stdout(&["--all", "--json", "--max-size", "32x23", "--by-stage"]);
+    let v: serde_json::Value = serde_json::from_str(&text).unwrap();
+    let r = v["results"].as_array().unwrap();
+    let stages = |x: &serde_json::Value| x["stages"].as_object().unwrap().clone();
+    let conv = stages(&r[0]);
+    for x in r {
+        let s = stages(x);
+        // The top's figures are its stages' sums.
+        for key in ["alm_estimate", "luts", "ffs", "m10k", "dsp"] {
+            let sum: u64 = s.values().map(|st| st[key].as_u64().unwrap()).sum();
+            assert_eq!(x[key].as_u64().unwrap(), sum, "{key} of {}", x["arch"]);
+        }
+        let proposed = x["arch"] != "conventional";
+        for extra in ["ncdzp", "rpg"] {
+            assert_eq!(s.contains_key(extra), proposed, "{extra} in {}", x["arch"]);
+        }
+        // Each stage they share is the same design: the same flip-flops
+        // (its LUTs move with yosys's mapping, see harris_hdl::area).
+        for (name, c) in &conv {
+            if !["control", "top"].contains(&name.as_str()) {
+                assert_eq!(s[name]["ffs"], c["ffs"], "{name} of {}", x["arch"]);
+            }
+        }
+    }
+}
+
 /// `harris-hdl area ARGS...`: its standard output, the run successful.
 fn area_stdout(args: &[&str]) -> String {
     common::harris_stdout(&[&["area"], args].concat())

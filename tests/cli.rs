@@ -210,6 +210,11 @@ fn bad_input_gets_one_line_and_a_nonzero_exit() {
         "threshold",
     );
     assert_clean_failure(&harris(&["frobnicate"]), "frobnicate");
+    // The area by stage is of the raw core's stages.
+    assert_clean_failure(
+        &harris(&["area", "--by-stage", "--interface", "avalon"]),
+        "--interface raw",
+    );
     // An unwritable overlay.
     assert_clean_failure(
         &harris(&["detect", &img, "--overlay", &p("no/such/dir/x.png")]),

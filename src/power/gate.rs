@@ -158,14 +158,7 @@ pub fn build(design: &Design) -> Result<(PathBuf, PathBuf)> {
     let dir = crate::verilator::cached(&name, &["obj/sim", "net.json"], |dir| {
         std::fs::write(dir.join("top.v"), &verilog)?;
         // The stages: the top's direct children keep their own module.
-        let prefix = format!("module {top}$");
-        let stages: Vec<String> = verilog
-            .lines()
-            .filter_map(|l| l.strip_prefix(&prefix))
-            .filter_map(|l| l.split_once('(').map(|(m, _)| m))
-            .filter(|m| !m.contains('$'))
-            .map(|m| format!("{top}${m}"))
-            .collect();
+        let stages = crate::area::stage_modules(&verilog, top);
         let script = format!(
             "read_verilog top.v; hierarchy -top {top}; setattr -mod -set keep_hierarchy 1 {}; \
              synth_intel_alm -family cyclonev -top {top}; \
