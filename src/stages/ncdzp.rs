@@ -60,7 +60,7 @@
 
 use super::arith::Mul;
 use super::gradient::Grad;
-use super::reg::ClearDff;
+use super::reg::{ClearDff, ClearEnDff};
 use super::tag::{Coord, Tag, TagFields, TagJoin};
 use super::window::Pixel;
 use super::{Part, Parts};
@@ -140,7 +140,7 @@ mod ports {
 }
 
 /// A gradient column in one register: `Ix` and `Iy` of its three rows, and
-/// (in the held columns and the output) the NC flag that goes with it.
+/// (in the held columns) the NC flag that goes with it.
 #[derive(Clone, Copy, Debug, PartialEq, Default, LogicStruct)]
 struct Column {
     ix0: Grad,
@@ -149,8 +149,8 @@ struct Column {
     iy0: Grad,
     iy1: Grad,
     iy2: Grad,
-    /// Held column: the NC flag of the centre it was decided with; output:
-    /// the NC flag of the output slot's centre.
+    /// The NC flag of the centre it was decided with (the output column's
+    /// is unused: its slot's NC flag is in `OutTag`).
     nc: bool,
 }
 
@@ -224,6 +224,8 @@ struct OutTag {
     skip: bool,
     /// The output column holds zeros that zero propagation put there.
     zeros: bool,
+    /// The NC flag of the output slot's centre (`nc_out`).
+    nc: bool,
     /// The row being flushed is its frame's last.
     row_eof: bool,
 }
@@ -328,7 +330,7 @@ pub struct Ncdzp {
     /// The held columns, newest first, with their NC flags.
     buf: [DFF<Column>; 2],
     /// The output column and its slot's NC flag.
-    out: DFF<Column>,
+    out: ClearEnDff<Column>,
     /// The tag of the last column passed on (the next one's is its
     /// successor in the stream, see the module doc), and flags.
     ot: DFF<OutTag>,
@@ -353,7 +355,6 @@ pub struct Ncdzp {
     c4: Constant<Coord>,
     c_emit: Constant<Coord>,
     c0: Constant<Coord>,
-    zero_col: Constant<Column>,
     one4: Constant<Bits<4>>,
     zero4: Constant<Bits<4>>,
     ones4: Constant<Bits<4>>,
@@ -421,7 +422,6 @@ impl Ncdzp {
             c4: Constant::new(4.into()),
             c_emit: Constant::new(if exact { 4 } else { 3 }.into()),
             c0: Constant::new(0.into()),
-            zero_col: Constant::new(Column::default()),
             one4: Constant::new(1.into()),
             zero4: Constant::new(0.into()),
             ones4: Constant::new(15.into()),
@@ -446,7 +446,7 @@ impl Ncdzp {
 impl Logic for Ncdzp {
     #[hdl_gen]
     fn update(&mut self) {
-        dff_setup!(self, clock, nc, out, ot, s2_f, ctl, acc);
+        dff_setup!(self, clock, nc, ot, s2_f, ctl, acc);
         // `reset` clears the slots in flight, the flush, the statistics, t.
         self.s2_f.clear.next = self.reset.val();
         self.ctl.clear.next = self.reset.val();
@@ -594,13 +594,16 @@ impl Logic for Ncdzp {
         }
         self.ot.d.next.skip = false;
         // The column, unless it is zeroed or held.
+        self.out.clock.next = self.clock.val();
+        if self.exact.val() {
+            self.out.d.next = self.buf[1].q.val();
+        } else {
+            self.out.d.next = self.buf[0].q.val();
+        }
+        self.out.en.next = self.emit.val() & !self.zero.val();
+        self.out.clear.next = false;
         if self.emit.val() & !self.zero.val() {
             self.ot.d.next.zeros = false;
-            if self.exact.val() {
-                self.out.d.next = self.buf[1].q.val();
-            } else {
-                self.out.d.next = self.buf[0].q.val();
-            }
         }
         // The tag of the column passed on: the successor of the last one
         // (the next column of its row, or the first of the next row or frame).
@@ -617,17 +620,18 @@ impl Logic for Ncdzp {
         if self.emit.val() {
             self.ot.d.next.skip = self.zero.val();
             // Zeros are loaded once per run of zeroed columns.
+            // (A synchronous clear of the output register, not a multiplexer.)
             if self.zero.val() & !self.hold.val() & !self.ot.q.val().zeros {
-                self.out.d.next = self.zero_col.val();
+                self.out.clear.next = true;
                 self.ot.d.next.zeros = true;
             }
             // The slot's NC flag goes with it, zeroed, held or not.
             if self.exact.val() {
                 self.pass.next = self.ctl.q.val().v1;
-                self.out.d.next.nc = self.buf[1].q.val().nc;
+                self.ot.d.next.nc = self.buf[1].q.val().nc;
             } else {
                 self.pass.next = self.ctl.q.val().v0;
-                self.out.d.next.nc = self.buf[0].q.val().nc;
+                self.ot.d.next.nc = self.buf[0].q.val().nc;
             }
         }
         self.ctl.d.next.out_v = self.pass.val();
@@ -716,7 +720,7 @@ impl Logic for Ncdzp {
         self.iy_out[1].next = self.out.q.val().iy1;
         self.iy_out[2].next = self.out.q.val().iy2;
         self.tag_out.next = self.out_join.tag.val();
-        self.nc_out.next = self.out.q.val().nc;
+        self.nc_out.next = self.ot.q.val().nc;
         self.skip_out.next = self.ot.q.val().skip;
         self.stat_pruned.next = self.acc.q.val().pruned;
         self.stat_frame_max.next = self.acc.q.val().m_prev;

@@ -56,6 +56,58 @@ impl<T: Synth> Logic for ClearDff<T> {
     }
 }
 
+/// A flip-flop with a clock enable and a synchronous clear: `q <= clear ?
+/// 0 : en ? d : q` on the rising clock edge. Written so in its own
+/// Verilog, yosys maps both to the Cyclone V register's `SCLR` and `ENA`
+/// pins, where a multiplexer of zeros in front of `d` would take LUTs
+/// (NCDZP's output column: 54 bits).
+#[derive(Clone, Debug, LogicBlock)]
+pub struct ClearEnDff<T: Synth> {
+    /// Data, loaded at the rising edge with `en` high.
+    pub d: Signal<In, T>,
+    /// Load `d` (when `clear` is low).
+    pub en: Signal<In, bool>,
+    /// Synchronous, active high: `q` becomes `T::default()` (zero).
+    pub clear: Signal<In, bool>,
+    /// The registered value.
+    pub q: Signal<Out, T>,
+    /// The clock.
+    pub clock: Signal<In, Clock>,
+}
+
+impl<T: Synth> Default for ClearEnDff<T> {
+    fn default() -> Self {
+        Self {
+            d: Signal::default(),
+            en: Signal::default(),
+            clear: Signal::default(),
+            q: Signal::default(),
+            clock: Signal::default(),
+        }
+    }
+}
+
+impl<T: Synth> Logic for ClearEnDff<T> {
+    fn update(&mut self) {
+        if self.clock.pos_edge() {
+            if self.clear.val() {
+                self.q.next = T::default();
+            } else if self.en.val() {
+                self.q.next = self.d.val();
+            }
+        }
+    }
+    fn connect(&mut self) {
+        self.q.connect();
+    }
+    fn hdl(&self) -> Verilog {
+        let zero = T::default().verilog();
+        Verilog::Custom(format!(
+            "initial begin\n   q = {zero:x};\nend\n\nalways @(posedge clock) begin\n   if (clear) q <= {zero:x};\n   else if (en) q <= d;\nend\n"
+        ))
+    }
+}
+
 /// A frame's setting inside a stage: `q` is `d` in the first valid slot
 /// after a frame's last slot (or after `reset`), and in every later slot of
 /// that frame the value taken then. A stage latches a per-frame input
