@@ -23,12 +23,17 @@
 //!   the input column is skipped, so the column sums do not shift;
 //!   `hold_centre`, the sums are not wanted, so their registers keep their
 //!   value. Both are clock enables.
+//! - Clear (RPG of the proposed architectures; low on the conventional
+//!   top): `clear_centre`, the centre is NC, so the sum registers take
+//!   zeros, by their synchronous clear (the register's `SCLR` pin, not a
+//!   multiplexer).
 //! - Border rule: defined at the centres `2 <= x <= W-3`, `2 <= y <= H-3`,
 //!   whose windows hold gradients of the gradient domain only; elsewhere the
 //!   outputs are masked downstream.
 
 use super::arith::Gauss3;
 use super::product::{Cross, Square};
+use super::reg::ClearEnDff;
 use super::tag::{Tag, TagPipe};
 use super::{Part, Parts};
 use crate::params::{
@@ -67,6 +72,8 @@ pub struct Smoothing {
     pub hold_column: Signal<In, bool>,
     /// Keep the sum registers (the centre whose sums they would take is NC).
     pub hold_centre: Signal<In, bool>,
+    /// Load zeros into the sum registers (before `hold_centre`).
+    pub clear_centre: Signal<In, bool>,
     /// Smoothed `Ix^2`.
     pub a: Signal<Out, Ac>,
     /// Smoothed `Ix*Iy`.
@@ -87,16 +94,15 @@ pub struct Smoothing {
     gauss_xx: Gauss3<COL_SQ_BITS, SUM_SQ_BITS, AC_BITS, GAUSS_SHIFT, false>,
     gauss_yy: Gauss3<COL_SQ_BITS, SUM_SQ_BITS, AC_BITS, GAUSS_SHIFT, false>,
     gauss_xy: Gauss3<COL_CROSS_BITS, SUM_CROSS_BITS, B_BITS, GAUSS_SHIFT, true>,
-    a_r: DFF<Ac>,
-    b_r: DFF<B>,
-    c_r: DFF<Ac>,
+    a_r: ClearEnDff<Ac>,
+    b_r: ClearEnDff<B>,
+    c_r: ClearEnDff<Ac>,
     tags: TagPipe<LATENCY>,
 }
 
 impl Logic for Smoothing {
     #[hdl_gen]
     fn update(&mut self) {
-        dff_setup!(self, clock, a_r, b_r, c_r);
         self.tags.clock.next = self.clock.val();
         self.tags.reset.next = self.reset.val();
         self.tags.tag_in.next = self.tag_in.val();
@@ -129,11 +135,18 @@ impl Logic for Smoothing {
             self.gauss_yy.w[i].next = self.yy_w[i].q.val();
             self.gauss_xy.w[i].next = self.xy_w[i].q.val();
         }
-        if !self.hold_centre.val() {
-            self.a_r.d.next = self.gauss_xx.out.val();
-            self.c_r.d.next = self.gauss_yy.out.val();
-            self.b_r.d.next = self.gauss_xy.out.val();
-        }
+        self.a_r.clock.next = self.clock.val();
+        self.b_r.clock.next = self.clock.val();
+        self.c_r.clock.next = self.clock.val();
+        self.a_r.d.next = self.gauss_xx.out.val();
+        self.c_r.d.next = self.gauss_yy.out.val();
+        self.b_r.d.next = self.gauss_xy.out.val();
+        self.a_r.en.next = !self.hold_centre.val();
+        self.b_r.en.next = !self.hold_centre.val();
+        self.c_r.en.next = !self.hold_centre.val();
+        self.a_r.clear.next = self.clear_centre.val();
+        self.b_r.clear.next = self.clear_centre.val();
+        self.c_r.clear.next = self.clear_centre.val();
         self.a.next = self.a_r.q.val();
         self.b.next = self.b_r.q.val();
         self.c.next = self.c_r.q.val();

@@ -261,6 +261,7 @@ impl Logic for HarrisConventional {
         self.product.hold.next = false;
         self.smoothing.hold_column.next = false;
         self.smoothing.hold_centre.next = false;
+        self.smoothing.clear_centre.next = false;
         self.response.hold.next = false;
         // Corner Response and threshold.
         self.response.a.next = self.smoothing.a.val();

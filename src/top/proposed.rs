@@ -1,12 +1,14 @@
 //! The proposed low-power architecture (paper mode and exact mode).
 //!
 //! The conventional stages, unchanged, with two additions where the paper
-//! puts them (marked `PROPOSED` in `update`):
+//! puts them (marked `PROPOSED` in `update`); RPG's reset is the
+//! synchronous clear of Smoothing's sum registers, an input the
+//! conventional top ties low:
 //!
 //! ```text
-//! pixel ─► InputRegs ─► RowWindow ─► Gradient ─► NCDZP ─► Product ─► Smoothing ─► RPG ─► Response ─► Nms ─► corner events
-//!                                    │ zeros for pruned columns             ▲ a=b=c=0 at NC centres
-//!                                    └────────────── NC flag ───────────────┘
+//! pixel ─► InputRegs ─► RowWindow ─► Gradient ─► NCDZP ─► Product ─► Smoothing ─► Response ─► Nms ─► corner events
+//!                                    │ zeros for pruned columns          ▲ RPG: a=b=c=0 at NC centres
+//!                                    └─────────── NC flag ───────► RPG ──┘ (the sum registers' clear)
 //! ```
 //!
 //! The gated variant ([`HarrisProposed::gated`], `--arch proposed-gated`),
@@ -342,15 +344,14 @@ impl Logic for HarrisProposed {
             self.smoothing.xy[k].next = self.product.xy[k].val();
         }
         self.smoothing.tag_in.next = self.product.tag_out.val();
-        // PROPOSED: RPG resets a, b, c of NC centres.
+        // PROPOSED: RPG resets a, b, c of NC centres (Smoothing's sum registers,
+        // by their synchronous clear).
         self.rpg.nc_in.next = !self.gated.val() & self.ncdzp.nc_out.val();
-        self.rpg.a_in.next = self.smoothing.a.val();
-        self.rpg.b_in.next = self.smoothing.b.val();
-        self.rpg.c_in.next = self.smoothing.c.val();
+        self.smoothing.clear_centre.next = self.rpg.clear.val();
         // Corner Response and threshold.
-        self.response.a.next = self.rpg.a.val();
-        self.response.b.next = self.rpg.b.val();
-        self.response.c.next = self.rpg.c.val();
+        self.response.a.next = self.smoothing.a.val();
+        self.response.b.next = self.smoothing.b.val();
+        self.response.c.next = self.smoothing.c.val();
         self.response.threshold.next = self.frame_t.q.val();
         self.response.tag_in.next = self.smoothing.tag_out.val();
         // Non-Maximal Suppression.
