@@ -60,7 +60,7 @@ impl<T: Synth> Logic for ClearDff<T> {
 /// 0 : en ? d : q` on the rising clock edge. Written so in its own
 /// Verilog, yosys maps both to the Cyclone V register's `SCLR` and `ENA`
 /// pins, where a multiplexer of zeros in front of `d` would take LUTs
-/// (NCDZP's output column: 54 bits).
+/// (NCDZP's output column, 54 bits; Smoothing's sums, which RPG resets, 49).
 #[derive(Clone, Debug, LogicBlock)]
 pub struct ClearEnDff<T: Synth> {
     /// Data, loaded at the rising edge with `en` high.
