@@ -18,7 +18,7 @@ use std::collections::HashMap;
 struct Tracked {
     hier: String,
     name: String,
-    last: u128,
+    last: Bits256,
     counts: Vec<u64>,
 }
 
@@ -30,24 +30,32 @@ struct Counter {
     counting: bool,
 }
 
-/// The bits of a value, least significant at bit 0, and their number. A
+/// A value of up to 256 bits, least significant word first (NCDZP's
+/// statistics register is 152 bits wide).
+type Bits256 = [u128; 2];
+
+/// Appends the bits of a value to `out`, least significant first. A
 /// struct-valued signal's fields are laid out as its Verilog has them: the
 /// first field in the lowest bits.
-fn value_bits(v: &VCDValue) -> (u128, usize) {
+fn push_bits(v: &VCDValue, out: &mut Vec<bool>) {
     match v {
-        VCDValue::Single(b) => ((*b == vcd::Value::V1) as u128, 1),
+        VCDValue::Single(b) => out.push(*b == vcd::Value::V1),
         // Most significant bit first.
-        VCDValue::Vector(bits) => (
-            bits.iter()
-                .fold(0, |acc, b| (acc << 1) | (*b == vcd::Value::V1) as u128),
-            bits.len(),
-        ),
-        VCDValue::Composite(fields) => fields.iter().rev().fold((0, 0), |(acc, n), f| {
-            let (b, w) = value_bits(f);
-            ((acc << w) | b, n + w)
-        }),
-        VCDValue::String(_) => (0, 0),
+        VCDValue::Vector(bits) => out.extend(bits.iter().rev().map(|b| *b == vcd::Value::V1)),
+        VCDValue::Composite(fields) => fields.iter().for_each(|f| push_bits(f, out)),
+        VCDValue::String(_) => {}
     }
+}
+
+/// The first 256 bits of a value.
+fn value_bits(v: &VCDValue) -> Bits256 {
+    let mut bits = Vec::new();
+    push_bits(v, &mut bits);
+    let mut w = [0u128; 2];
+    for (i, _) in bits.iter().enumerate().take(256).filter(|(_, b)| **b) {
+        w[i / 128] |= 1 << (i % 128);
+    }
+    w
 }
 
 impl Probe for Counter {
@@ -60,8 +68,8 @@ impl Probe for Counter {
     }
 
     fn visit_atom(&mut self, name: &str, signal: &dyn Atom) {
-        let bits = signal.bits().min(128);
-        let value = value_bits(&signal.vcd()).0;
+        let bits = signal.bits().min(256);
+        let value = value_bits(&signal.vcd());
         let counting = self.counting;
         let t = self.signals.entry(signal.id()).or_insert_with(|| Tracked {
             hier: self.scope.join("."),
@@ -69,13 +77,14 @@ impl Probe for Counter {
             last: value,
             counts: vec![0; bits],
         });
-        let mut changed = t.last ^ value;
-        t.last = value;
+        let last = std::mem::replace(&mut t.last, value);
         if counting {
-            while changed != 0 {
-                let i = changed.trailing_zeros() as usize;
-                t.counts[i] += 1;
-                changed &= changed - 1;
+            for (k, mut changed) in (0..2).map(|k| (k, last[k] ^ value[k])) {
+                while changed != 0 {
+                    let i = changed.trailing_zeros() as usize;
+                    t.counts[k * 128 + i] += 1;
+                    changed &= changed - 1;
+                }
             }
         }
     }
