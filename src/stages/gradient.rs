@@ -7,8 +7,8 @@
 //!   -255 ..= 255) at column `x-1` of rows `y-3+k`, `k = 0..3`: the three
 //!   middle rows of the window, as in the paper.
 //! - Latency 1 (output registers). The differences alone, without the
-//!   registers, are [`Differences`] (NCDZP's lookahead takes them of the
-//!   window shifted by its entering column).
+//!   registers, are [`Differences`] (NCDZP takes the same differences of
+//!   the window shifted by its entering column, from the pixels it needs).
 //! - Border rule: defined for `1 <= x <= W-2`, `1 <= y <= H-2`; elsewhere
 //!   the outputs are whatever the window holds and are never used.
 
@@ -28,7 +28,7 @@ pub const LATENCY: usize = 1;
 pub const PARTS: Parts = &[("tags", Part::Control)];
 
 /// The differences of a window's middle column, combinational: Gradient
-/// Computation's register inputs, and NCDZP's lookahead.
+/// Computation's register inputs.
 #[derive(LogicBlock, Default)]
 pub struct Differences {
     /// The 5x3 window, `[row * 3 + col]`.
