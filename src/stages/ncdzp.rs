@@ -171,30 +171,68 @@ struct Flags {
     first: bool,
 }
 
-/// The lookahead column's `|Ix|`, `|Iy|` less their signs (`d ^ sign`),
-/// and the signs as numbers, added into the column sums (not `get_bits`:
-/// rust-hdl shifts through BigUint).
-#[derive(Clone, Copy, Debug, PartialEq, Default, LogicStruct)]
-struct Abs {
-    ax0: Bits<8>,
-    ax1: Bits<8>,
-    ax2: Bits<8>,
-    ay0: Bits<8>,
-    ay1: Bits<8>,
-    ay2: Bits<8>,
-    sx0: Bits<10>,
-    sx1: Bits<10>,
-    sx2: Bits<10>,
-    sy0: Bits<10>,
-    sy1: Bits<10>,
-    sy2: Bits<10>,
-}
-
 /// The column sums of one slot.
 #[derive(Clone, Copy, Debug, PartialEq, Default, LogicStruct)]
 struct Sums {
     x: Bits<10>,
     y: Bits<10>,
+}
+
+/// The lookahead column's sums `sum |Ix|`, `sum |Iy|` over its three rows,
+/// from the pixels of [`Ahead`] (combinational). `|d|` is `(d ^ sign) +
+/// sign`, the signs added into the sums. A block of its own, in plain
+/// integers natively and plain Verilog when exported: rust-hdl would
+/// otherwise settle its eighteen intermediate values as signals in every
+/// pass. Its differences are wires of its Verilog alone, outside toggle
+/// coverage, as the multiplier's full product is: the RTL estimate counts
+/// its ports, the gate-level one its gates.
+#[derive(LogicBlock, Default)]
+struct Lookahead {
+    ahead: Signal<In, Ahead>,
+    sums: Signal<Out, Sums>,
+}
+
+impl Logic for Lookahead {
+    fn update(&mut self) {
+        let a = self.ahead.val();
+        let d = |p: Pixel, m: Pixel| p.to_u64().abs_diff(m.to_u64());
+        self.sums.next = Sums {
+            x: (d(a.right1, a.left1) + d(a.right2, a.left2) + d(a.right3, a.left3)).into(),
+            y: (d(a.mid2, a.mid0) + d(a.mid3, a.mid1) + d(a.mid4, a.mid2)).into(),
+        };
+    }
+    fn connect(&mut self) {
+        self.sums.connect();
+    }
+    fn hdl(&self) -> Verilog {
+        // `Ahead`'s fields, first at bit 0; the differences as Gradient
+        // Computation takes them (zero-extended pixels, 9-bit two's complement).
+        let px = |k: usize| format!("ahead[{}:{}]", 8 * k + 7, 8 * k);
+        let pairs = [(3, 0), (4, 1), (5, 2), (8, 6), (9, 7), (10, 8)];
+        let mut v = String::from("/*verilator coverage_off*/\n");
+        for (i, (p, m)) in pairs.iter().enumerate() {
+            v += &format!(
+                "wire [8:0] d{i} = {{1'b0, {}}} - {{1'b0, {}}};\n",
+                px(*p),
+                px(*m)
+            );
+        }
+        let sum = |r: std::ops::Range<usize>| {
+            let terms: Vec<String> = r
+                .clone()
+                .map(|i| format!("{{2'b0, d{i}[7:0] ^ {{8{{d{i}[8]}}}}}}"))
+                .chain(r.map(|i| format!("{{9'b0, d{i}[8]}}")))
+                .collect();
+            terms.join(" + ")
+        };
+        v += "/*verilator coverage_on*/\n";
+        v += &format!(
+            "always @(*) begin\n    sums[9:0] = {};\n    sums[19:10] = {};\nend",
+            sum(0..3),
+            sum(3..6)
+        );
+        Verilog::Custom(v)
+    }
 }
 
 /// The NC path's registers: the input slot's column sums (`x`, `y`, from
@@ -304,13 +342,8 @@ pub struct Ncdzp {
     pub stat_frame_max: Signal<Out, Q>,
     /// The `t` that frame used.
     pub stat_prune_threshold: Signal<Out, PruneT>,
-    /// The gradients of the `ahead` column, their absolute values, and its
-    /// column sums.
-    /// (Arrays, not a struct: Icarus takes no bit of a struct's field.)
-    dx: [Signal<Local, Grad>; 3],
-    dy: [Signal<Local, Grad>; 3],
-    abs: Signal<Local, Abs>,
-    sums: Signal<Local, Sums>,
+    /// The lookahead column's sums.
+    look: Lookahead,
     /// The arriving slot's tag, and its flags for the later clocks.
     in_xy: TagFields,
     in_f: Signal<Local, Flags>,
@@ -361,8 +394,6 @@ pub struct Ncdzp {
     one_hi: Constant<Bits<{ COUNT_BITS - 4 }>>,
     zero_hi: Constant<Bits<{ COUNT_BITS - 4 }>>,
     one2: Constant<Bits<2>>,
-    zero10: Constant<Bits<10>>,
-    one10: Constant<Bits<10>>,
     zero2: Constant<Bits<2>>,
 }
 
@@ -386,10 +417,7 @@ impl Ncdzp {
             stat_pruned: Default::default(),
             stat_frame_max: Default::default(),
             stat_prune_threshold: Default::default(),
-            dx: Default::default(),
-            dy: Default::default(),
-            abs: Default::default(),
-            sums: Default::default(),
+            look: Default::default(),
             in_xy: Default::default(),
             in_f: Default::default(),
             nc: Default::default(),
@@ -428,8 +456,6 @@ impl Ncdzp {
             one_hi: Constant::new(1.into()),
             zero_hi: Constant::new(0.into()),
             one2: Constant::new(1.into()),
-            zero10: Constant::new(0.into()),
-            one10: Constant::new(1.into()),
             zero2: Constant::new(0.into()),
         }
     }
@@ -472,74 +498,10 @@ impl Logic for Ncdzp {
             & !self.in_xy.eol.val();
         // (Read after it is written.)
         self.s2_f.d.next = self.in_f.val();
-        // The lookahead's gradients (two's complement differences of
-        // zero-extended pixels, as Gradient Computation's).
-        self.dx[0].next =
-            bit_cast::<9, 8>(self.ahead.val().right1) - bit_cast::<9, 8>(self.ahead.val().left1);
-        self.dx[1].next =
-            bit_cast::<9, 8>(self.ahead.val().right2) - bit_cast::<9, 8>(self.ahead.val().left2);
-        self.dx[2].next =
-            bit_cast::<9, 8>(self.ahead.val().right3) - bit_cast::<9, 8>(self.ahead.val().left3);
-        self.dy[0].next =
-            bit_cast::<9, 8>(self.ahead.val().mid2) - bit_cast::<9, 8>(self.ahead.val().mid0);
-        self.dy[1].next =
-            bit_cast::<9, 8>(self.ahead.val().mid3) - bit_cast::<9, 8>(self.ahead.val().mid1);
-        self.dy[2].next =
-            bit_cast::<9, 8>(self.ahead.val().mid4) - bit_cast::<9, 8>(self.ahead.val().mid2);
-        // |Ix|, |Iy| less their sign bit, in 8 bits: `d`, or `!d` where `d < 0`
-        // (-255 ..= 255), written out: `bit_cast` takes no loop index.
-        self.abs.next.ax0 = bit_cast::<8, 9>(self.dx[0].val());
-        self.abs.next.sx0 = self.zero10.val();
-        if self.dx[0].val().get_bit(8) {
-            self.abs.next.ax0 = bit_cast::<8, 9>(!self.dx[0].val());
-            self.abs.next.sx0 = self.one10.val();
-        }
-        self.abs.next.ay0 = bit_cast::<8, 9>(self.dy[0].val());
-        self.abs.next.sy0 = self.zero10.val();
-        if self.dy[0].val().get_bit(8) {
-            self.abs.next.ay0 = bit_cast::<8, 9>(!self.dy[0].val());
-            self.abs.next.sy0 = self.one10.val();
-        }
-        self.abs.next.ax1 = bit_cast::<8, 9>(self.dx[1].val());
-        self.abs.next.sx1 = self.zero10.val();
-        if self.dx[1].val().get_bit(8) {
-            self.abs.next.ax1 = bit_cast::<8, 9>(!self.dx[1].val());
-            self.abs.next.sx1 = self.one10.val();
-        }
-        self.abs.next.ay1 = bit_cast::<8, 9>(self.dy[1].val());
-        self.abs.next.sy1 = self.zero10.val();
-        if self.dy[1].val().get_bit(8) {
-            self.abs.next.ay1 = bit_cast::<8, 9>(!self.dy[1].val());
-            self.abs.next.sy1 = self.one10.val();
-        }
-        self.abs.next.ax2 = bit_cast::<8, 9>(self.dx[2].val());
-        self.abs.next.sx2 = self.zero10.val();
-        if self.dx[2].val().get_bit(8) {
-            self.abs.next.ax2 = bit_cast::<8, 9>(!self.dx[2].val());
-            self.abs.next.sx2 = self.one10.val();
-        }
-        self.abs.next.ay2 = bit_cast::<8, 9>(self.dy[2].val());
-        self.abs.next.sy2 = self.zero10.val();
-        if self.dy[2].val().get_bit(8) {
-            self.abs.next.ay2 = bit_cast::<8, 9>(!self.dy[2].val());
-            self.abs.next.sy2 = self.one10.val();
-        }
-        // |d| = (d ^ sign) + sign: the signs are added into the column sums.
-        self.sums.next.x = bit_cast::<10, 8>(self.abs.val().ax0)
-            + bit_cast::<10, 8>(self.abs.val().ax1)
-            + bit_cast::<10, 8>(self.abs.val().ax2)
-            + self.abs.val().sx0
-            + self.abs.val().sx1
-            + self.abs.val().sx2;
-        self.sums.next.y = bit_cast::<10, 8>(self.abs.val().ay0)
-            + bit_cast::<10, 8>(self.abs.val().ay1)
-            + bit_cast::<10, 8>(self.abs.val().ay2)
-            + self.abs.val().sy0
-            + self.abs.val().sy1
-            + self.abs.val().sy2;
+        self.look.ahead.next = self.ahead.val();
         // The sums of the next clock's slot (its q is of the centre (x-2, y-2)).
-        self.nc.d.next.x = self.sums.val().x;
-        self.nc.d.next.y = self.sums.val().y;
+        self.nc.d.next.x = self.look.sums.val().x;
+        self.nc.d.next.y = self.look.sums.val().y;
         // Clock 1: a', c' over the last three columns of the row, and q.
         self.mul_q.a.next = bit_cast::<13, 12>(
             bit_cast::<12, 11>(self.nc.q.val().px) + bit_cast::<12, 10>(self.nc.q.val().x),
