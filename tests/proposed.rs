@@ -11,7 +11,7 @@ use harris_hdl::model::proposed;
 use harris_hdl::model::{self, Image};
 use harris_hdl::sim::{self, Driver, Rng, frame_inputs, frame_results};
 use harris_hdl::stages::arith::sign_extend;
-use harris_hdl::stages::ncdzp::{Ahead, Grads, Ncdzp};
+use harris_hdl::stages::ncdzp::{Ahead, Grads, Lookahead, Ncdzp};
 use harris_hdl::stages::tag::{ends, tag, tag_ends, untag};
 use harris_hdl::top::{HarrisConventional, HarrisProposed, StreamIn};
 use rust_hdl::prelude::*;
@@ -45,13 +45,16 @@ fn hw_frames(results: Vec<model::Frame>) -> Vec<(Vec<model::Corner>, Pruning)> {
 fn check_ncdzp(frames: &[&Image], mode: Mode, reset_before: usize, gaps: f64, seed: u64) {
     let mut uut = Ncdzp::new(mode);
     uut.connect_all();
+    // The top's lookahead block, between the pixels and NCDZP's `sums`.
+    let mut look = Lookahead::default();
+    look.connect_all();
     let mut rng = Rng::new(seed);
     let mut m_prev = 0;
     let mut expected = std::collections::VecDeque::new();
     let mut checked = 0;
     // As in the top level: a slot's tag is driven one clock after it is
-    // made, its column on `col` two clocks after, and `ahead` shows the
-    // pixels of the column just made.
+    // made, its column on `col` two clocks after, and `sums` are those of the
+    // pixels of the column just made (through the top's `Lookahead`).
     let none = (tag(false, 0, 0), [0; 11], false);
     let mut pending = [none, none];
     let mut tick = |uut: &mut Ncdzp, t, px: Look, reset: bool| {
@@ -72,7 +75,7 @@ fn check_ncdzp(frames: &[&Image], mode: Mode, reset_before: usize, gaps: f64, se
             iy2: g[2].1,
         };
         let b = px.map(|p| Bits::<8>::from(p as u64));
-        uut.ahead.next = Ahead {
+        look.ahead.next = Ahead {
             left1: b[0],
             left2: b[1],
             left3: b[2],
@@ -85,6 +88,8 @@ fn check_ncdzp(frames: &[&Image], mode: Mode, reset_before: usize, gaps: f64, se
             mid3: b[9],
             mid4: b[10],
         };
+        assert!(simulate(&mut look, 1000));
+        uut.sums.next = look.sums.val();
         uut.tag_in.next = t_now;
         uut.prune_num.next = u64::from(Fraction::default().num()).into();
         uut.reset.next = reset_now;

@@ -46,9 +46,10 @@
 //!   slots are Gradient Computation's input slots (`tag_in`, the column on
 //!   `col` in the next clock), and the NC path takes its column sums from
 //!   the gradients of the row-buffer window shifted by its entering column
-//!   (`ahead`: the pixels they need; the column that Gradient
-//!   Computation's register inputs show in the next clock, if that clock's
-//!   slot is valid; the sums of any other clock are never read). So `q` of
+//!   (`sums`, which the top's [`Lookahead`] block makes of the pixels they
+//!   need; the column that Gradient Computation's register inputs show in
+//!   the next clock, if that clock's slot is valid; the sums of any other
+//!   clock are never read). So `q` of
 //!   the centre whose right column is the slot's is registered when that
 //!   column reaches `col`, and the gradient column itself waits in no
 //!   register of its own before the held columns: Gradient Computation's
@@ -82,7 +83,7 @@ pub type Q = Bits<Q_BITS>;
 #[rustfmt::skip]
 pub const PARTS: Parts = &[("in_xy", Part::Control), ("out_join", Part::Control), ("mul_q", Part::Multiplier), ("mul_t", Part::Multiplier)];
 
-pub use ports::{Ahead, Grads};
+pub use ports::{Ahead, Grads, Sums};
 
 /// NCDZP's struct-valued input ports (`LogicStruct` writes undocumented
 /// methods for them).
@@ -108,9 +109,19 @@ mod ports {
         pub iy2: Grad,
     }
 
-    /// The lookahead's pixels (`ahead`): of the row-buffer window shifted by
-    /// its entering column, those that the differences of its middle column
-    /// need (`Ix` of window rows 1 to 3, `Iy` of window rows 1 to 3, as
+    /// The column sums `sum |Ix|`, `sum |Iy|` of the lookahead column
+    /// (`sums`, from [`super::Lookahead`]).
+    #[derive(Clone, Copy, Debug, PartialEq, Default, LogicStruct)]
+    pub struct Sums {
+        /// `sum |Ix|` over its three rows.
+        pub x: Bits<10>,
+        /// `sum |Iy|` over its three rows.
+        pub y: Bits<10>,
+    }
+
+    /// The lookahead's pixels ([`super::Lookahead`]'s `ahead`): of the
+    /// row-buffer window shifted by its entering column, those that the
+    /// differences of its middle column need (`Ix` of window rows 1 to 3, `Iy` of window rows 1 to 3, as
     /// [`crate::stages::gradient::Differences`] takes them).
     #[derive(Clone, Copy, Debug, PartialEq, Default, LogicStruct)]
     pub struct Ahead {
@@ -171,25 +182,22 @@ struct Flags {
     first: bool,
 }
 
-/// The column sums of one slot.
-#[derive(Clone, Copy, Debug, PartialEq, Default, LogicStruct)]
-struct Sums {
-    x: Bits<10>,
-    y: Bits<10>,
-}
-
 /// The lookahead column's sums `sum |Ix|`, `sum |Iy|` over its three rows,
-/// from the pixels of [`Ahead`] (combinational). `|d|` is `(d ^ sign) +
-/// sign`, the signs added into the sums. A block of its own, in plain
-/// integers natively and plain Verilog when exported: rust-hdl would
-/// otherwise settle its eighteen intermediate values as signals in every
-/// pass. Its differences are wires of its Verilog alone, outside toggle
-/// coverage, as the multiplier's full product is: the RTL estimate counts
-/// its ports, the gate-level one its gates.
+/// from the pixels of [`Ahead`] (combinational), for NCDZP's `sums`: part
+/// of the NCDZP stage, a child of the top level beside it (so the pixels
+/// are one signal, not two). `|d|` is `(d ^ sign) + sign`, the signs added
+/// into the sums. A block of its own, in plain integers natively and plain
+/// Verilog when exported: rust-hdl would otherwise settle its eighteen
+/// intermediate values as signals in every pass. Its differences are wires
+/// of its Verilog alone, outside toggle coverage, as the multiplier's full
+/// product is: the RTL estimate counts its ports, the gate-level one its
+/// gates.
 #[derive(LogicBlock, Default)]
-struct Lookahead {
-    ahead: Signal<In, Ahead>,
-    sums: Signal<Out, Sums>,
+pub struct Lookahead {
+    /// The lookahead column's pixels.
+    pub ahead: Signal<In, Ahead>,
+    /// Its column sums.
+    pub sums: Signal<Out, Sums>,
 }
 
 impl Logic for Lookahead {
@@ -315,11 +323,11 @@ pub struct Ncdzp {
     /// The gradient column on Gradient Computation's output registers
     /// (the column of the slot before `tag_in`'s).
     pub col: Signal<In, Grads>,
-    /// The pixels of the column on Gradient Computation's register inputs
-    /// in the next clock, when that clock's slot is valid (the row-buffer
-    /// window shifted by its entering column): the NC path's sums start
-    /// from their differences, two clocks ahead of `col`.
-    pub ahead: Signal<In, Ahead>,
+    /// The column sums ([`Lookahead`]) of the column on Gradient
+    /// Computation's register inputs in the next clock, when that clock's
+    /// slot is valid (of the row-buffer window shifted by its entering
+    /// column): the NC path starts from them, two clocks ahead of `col`.
+    pub sums: Signal<In, Sums>,
     /// The tag (valid, x, y) of the input slot: of the column on Gradient
     /// Computation's register inputs, on `col` in the next clock.
     pub tag_in: Signal<In, Tag>,
@@ -342,8 +350,6 @@ pub struct Ncdzp {
     pub stat_frame_max: Signal<Out, Q>,
     /// The `t` that frame used.
     pub stat_prune_threshold: Signal<Out, PruneT>,
-    /// The lookahead column's sums.
-    look: Lookahead,
     /// The arriving slot's tag, and its flags for the later clocks.
     in_xy: TagFields,
     in_f: Signal<Local, Flags>,
@@ -406,7 +412,7 @@ impl Ncdzp {
             clock: Default::default(),
             reset: Default::default(),
             col: Default::default(),
-            ahead: Default::default(),
+            sums: Default::default(),
             tag_in: Default::default(),
             prune_num: Default::default(),
             ix_out: Default::default(),
@@ -417,10 +423,9 @@ impl Ncdzp {
             stat_pruned: Default::default(),
             stat_frame_max: Default::default(),
             stat_prune_threshold: Default::default(),
-            look: Default::default(),
             in_xy: Default::default(),
-            in_f: Default::default(),
             nc: Default::default(),
+            in_f: Default::default(),
             s2_f: Default::default(),
             mul_q: Default::default(),
             mul_t: Default::default(),
@@ -498,10 +503,9 @@ impl Logic for Ncdzp {
             & !self.in_xy.eol.val();
         // (Read after it is written.)
         self.s2_f.d.next = self.in_f.val();
-        self.look.ahead.next = self.ahead.val();
         // The sums of the next clock's slot (its q is of the centre (x-2, y-2)).
-        self.nc.d.next.x = self.look.sums.val().x;
-        self.nc.d.next.y = self.look.sums.val().y;
+        self.nc.d.next.x = self.sums.val().x;
+        self.nc.d.next.y = self.sums.val().y;
         // Clock 1: a', c' over the last three columns of the row, and q.
         self.mul_q.a.next = bit_cast::<13, 12>(
             bit_cast::<12, 11>(self.nc.q.val().px) + bit_cast::<12, 10>(self.nc.q.val().x),

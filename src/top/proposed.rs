@@ -43,7 +43,7 @@ use crate::stages::{
     boundary::{InputRegs, Num},
     events::{self, EventFifo, FrameMax, Pruned},
     gradient::{self, Gradient},
-    ncdzp::{self, Ncdzp},
+    ncdzp::{self, Lookahead, Ncdzp},
     nms::{self, Nms},
     position::{self, PositionCounter},
     product::{self, Product},
@@ -64,6 +64,7 @@ pub const STAGES: super::Stages = &[
     member("position", "row buffers and window", position::PARTS),
     member("window", "row buffers and window", window::PARTS),
     member("gradient", "gradient", gradient::PARTS),
+    member("lookahead", "ncdzp", &[]),
     member("ncdzp", "ncdzp", ncdzp::PARTS),
     member("product", "product", product::PARTS),
     member("smoothing", "smoothing", smoothing::PARTS),
@@ -136,6 +137,8 @@ pub struct HarrisProposed {
     position: PositionCounter,
     window: RowWindow,
     gradient: Gradient,
+    /// NCDZP's column sums (part of the NCDZP stage).
+    lookahead: Lookahead,
     /// Public for probing (tests, activity counts).
     pub ncdzp: Ncdzp,
     /// Public for probing (tests, activity counts).
@@ -187,6 +190,7 @@ impl HarrisProposed {
             position: Default::default(),
             window: RowWindow::new(width),
             gradient: Default::default(),
+            lookahead: Default::default(),
             ncdzp: Ncdzp::new(mode),
             product: Default::default(),
             smoothing: Default::default(),
@@ -300,17 +304,18 @@ impl Logic for HarrisProposed {
         // Its sums look ahead: the pixels of the window shifted by the
         // column entering it (which it is when the next slot is valid); its
         // tag is Gradient Computation's input tag.
-        self.ncdzp.ahead.next.left1 = self.window.window[4].val();
-        self.ncdzp.ahead.next.left2 = self.window.window[7].val();
-        self.ncdzp.ahead.next.left3 = self.window.window[10].val();
-        self.ncdzp.ahead.next.right1 = self.window.column_in[1].val();
-        self.ncdzp.ahead.next.right2 = self.window.column_in[2].val();
-        self.ncdzp.ahead.next.right3 = self.window.column_in[3].val();
-        self.ncdzp.ahead.next.mid0 = self.window.window[2].val();
-        self.ncdzp.ahead.next.mid1 = self.window.window[5].val();
-        self.ncdzp.ahead.next.mid2 = self.window.window[8].val();
-        self.ncdzp.ahead.next.mid3 = self.window.window[11].val();
-        self.ncdzp.ahead.next.mid4 = self.window.window[14].val();
+        self.lookahead.ahead.next.left1 = self.window.window[4].val();
+        self.lookahead.ahead.next.left2 = self.window.window[7].val();
+        self.lookahead.ahead.next.left3 = self.window.window[10].val();
+        self.lookahead.ahead.next.right1 = self.window.column_in[1].val();
+        self.lookahead.ahead.next.right2 = self.window.column_in[2].val();
+        self.lookahead.ahead.next.right3 = self.window.column_in[3].val();
+        self.lookahead.ahead.next.mid0 = self.window.window[2].val();
+        self.lookahead.ahead.next.mid1 = self.window.window[5].val();
+        self.lookahead.ahead.next.mid2 = self.window.window[8].val();
+        self.lookahead.ahead.next.mid3 = self.window.window[11].val();
+        self.lookahead.ahead.next.mid4 = self.window.window[14].val();
+        self.ncdzp.sums.next = self.lookahead.sums.val();
         self.ncdzp.col.next.ix0 = self.gradient.ix[0].val();
         self.ncdzp.col.next.ix1 = self.gradient.ix[1].val();
         self.ncdzp.col.next.ix2 = self.gradient.ix[2].val();
