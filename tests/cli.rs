@@ -264,3 +264,25 @@ fn bad_prune_fractions_get_one_line() {
         assert_clean_failure(&out, "prune-fraction");
     }
 }
+
+/// Output into a pipe whose reader has gone (`harris-hdl eval --help |
+/// head -1`, `harris-hdl detect IMG | head -1`) ends quietly: no panic, no
+/// backtrace.
+#[test]
+fn output_into_a_closed_pipe_does_not_panic() {
+    for args in [
+        vec!["eval", "--help"],
+        vec!["detect", &fixture("checker.png")],
+    ] {
+        let mut child = Command::new(env!("CARGO_BIN_EXE_harris-hdl"))
+            .args(&args)
+            .stdout(std::process::Stdio::piped())
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .expect("harris-hdl runs");
+        drop(child.stdout.take());
+        let out = child.wait_with_output().expect("harris-hdl ends");
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert!(stderr.is_empty(), "{args:?}: {stderr}");
+    }
+}
