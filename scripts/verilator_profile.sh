@@ -41,6 +41,8 @@ for x in b:
 open("../complete", "w").write("obj/sim %d %016x\n" % (len(b), h))
 PY
 )
+# The -pg build writes its call counts on exit: into the work folder, not here.
+export GMON_OUT_PREFIX=$WORK/gmon
 perf record -q -o "$WORK/perf.data" -F 4000 -- "$BIN" bench --engine verilator --arch "$ARCH" --frames "$FRAMES"
 perf report -i "$WORK/perf.data" --comm sim --sort sym --stdio 2>/dev/null >"$WORK/report.txt"
 python3 - "$ENTRY/$TOP.v" "$WORK/report.txt" "$TOP" <<'PY'

@@ -49,12 +49,12 @@
 //!   (`sums`, which the top's [`Lookahead`] block makes of the pixels they
 //!   need; the column that Gradient Computation's register inputs show in
 //!   the next clock, if that clock's slot is valid; the sums of any other
-//!   clock are never read). So `q` of
-//!   the centre whose right column is the slot's is registered when that
-//!   column reaches `col`, and the gradient column itself waits in no
-//!   register of its own before the held columns: Gradient Computation's
-//!   output register is its first. The absolute values are taken as
-//!   `d ^ sign`, and the signs added into the column sums.
+//!   clock are never read). So `q` of the centre whose right column is the
+//!   slot's is registered when that column reaches `col`, and the gradient
+//!   column itself waits in no register of its own before the held
+//!   columns: Gradient Computation's output register is its first. The
+//!   absolute values are taken as `d ^ sign`, and the signs added into the
+//!   column sums.
 //! - Latency: the held columns (one in paper mode, two in exact mode) and
 //!   the output register: [`latency`] clocks from a column on `col` to its
 //!   departure at one pixel per clock.
@@ -121,7 +121,8 @@ mod ports {
 
     /// The lookahead's pixels ([`super::Lookahead`]'s `ahead`): of the
     /// row-buffer window shifted by its entering column, those that the
-    /// differences of its middle column need (`Ix` of window rows 1 to 3, `Iy` of window rows 1 to 3, as
+    /// differences of its middle column need (`Ix` of window rows 1 to 3,
+    /// `Iy` of window rows 1 to 3, as
     /// [`crate::stages::gradient::Differences`] takes them).
     #[derive(Clone, Copy, Debug, PartialEq, Default, LogicStruct)]
     pub struct Ahead {
@@ -424,8 +425,8 @@ impl Ncdzp {
             stat_frame_max: Default::default(),
             stat_prune_threshold: Default::default(),
             in_xy: Default::default(),
-            nc: Default::default(),
             in_f: Default::default(),
+            nc: Default::default(),
             s2_f: Default::default(),
             mul_q: Default::default(),
             mul_t: Default::default(),
