@@ -34,27 +34,30 @@ struct Counter {
 /// statistics register is 152 bits wide).
 type Bits256 = [u128; 2];
 
-/// Appends the bits of a value to `out`, least significant first. A
+/// Sets the bits of a value in `out` from bit `*at` up, least significant
+/// first, and moves `*at` past them (bits beyond 256 are dropped). A
 /// struct-valued signal's fields are laid out as its Verilog has them: the
 /// first field in the lowest bits.
-fn push_bits(v: &VCDValue, out: &mut Vec<bool>) {
+fn put_bits(v: &VCDValue, out: &mut Bits256, at: &mut usize) {
+    let mut put = |b: &vcd::Value| {
+        if *at < 256 && *b == vcd::Value::V1 {
+            out[*at / 128] |= 1 << (*at % 128);
+        }
+        *at += 1;
+    };
     match v {
-        VCDValue::Single(b) => out.push(*b == vcd::Value::V1),
+        VCDValue::Single(b) => put(b),
         // Most significant bit first.
-        VCDValue::Vector(bits) => out.extend(bits.iter().rev().map(|b| *b == vcd::Value::V1)),
-        VCDValue::Composite(fields) => fields.iter().for_each(|f| push_bits(f, out)),
+        VCDValue::Vector(bits) => bits.iter().rev().for_each(put),
+        VCDValue::Composite(fields) => fields.iter().for_each(|f| put_bits(f, out, at)),
         VCDValue::String(_) => {}
     }
 }
 
 /// The first 256 bits of a value.
 fn value_bits(v: &VCDValue) -> Bits256 {
-    let mut bits = Vec::new();
-    push_bits(v, &mut bits);
     let mut w = [0u128; 2];
-    for (i, _) in bits.iter().enumerate().take(256).filter(|(_, b)| **b) {
-        w[i / 128] |= 1 << (i % 128);
-    }
+    put_bits(v, &mut w, &mut 0);
     w
 }
 

@@ -7,8 +7,8 @@
 //!   -255 ..= 255) at column `x-1` of rows `y-3+k`, `k = 0..3`: the three
 //!   middle rows of the window, as in the paper.
 //! - Latency 1 (output registers). The differences alone, without the
-//!   registers, are [`Differences`] (NCDZP takes the same differences of
-//!   the window shifted by its entering column, from the pixels it needs).
+//!   registers, are [`Differences`] (NCDZP's `Lookahead` takes the same
+//!   differences of the window shifted by its entering column).
 //! - Border rule: defined for `1 <= x <= W-2`, `1 <= y <= H-2`; elsewhere
 //!   the outputs are whatever the window holds and are never used.
 
