@@ -29,6 +29,49 @@ pub struct BenchResult {
     pub mpix_per_s: f64,
     /// Clocks per second of the hardware engines (`null` for the model).
     pub clocks_per_s: Option<f64>,
+    /// Runs made, of which this is the fastest (see [`fastest`]).
+    pub rounds: usize,
+    /// Its speed over the conventional top's in the same rounds (clocks
+    /// per second, the model's pixels per second); absent when the
+    /// conventional top was not measured with it.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub vs_conventional: Option<f64>,
+}
+
+impl BenchResult {
+    /// The speed that the ratios compare: clocks per second of a hardware
+    /// engine, pixels per second of the model.
+    pub fn speed(&self) -> f64 {
+        self.clocks_per_s.unwrap_or(self.mpix_per_s * 1e6)
+    }
+}
+
+/// Of the runs of each top over several rounds (a round runs every top
+/// once, so a busy spell of a shared machine falls on all of them alike),
+/// the fastest: another process can only slow a run down, so the fastest
+/// is the closest to the machine's own speed. With the conventional top
+/// among them, each result gets its ratio to it.
+pub fn fastest(runs: Vec<Vec<BenchResult>>) -> Vec<BenchResult> {
+    let rounds = runs.len();
+    let mut best: Vec<BenchResult> = Vec::new();
+    for round in runs {
+        for (i, r) in round.into_iter().enumerate() {
+            match best.get_mut(i) {
+                Some(b) if b.seconds <= r.seconds => {}
+                Some(b) => *b = r,
+                None => best.push(r),
+            }
+        }
+    }
+    let base = best
+        .iter()
+        .find(|r| r.arch == crate::design::Arch::Conventional.name())
+        .map(BenchResult::speed);
+    for r in &mut best {
+        r.rounds = rounds;
+        r.vs_conventional = base.map(|b| r.speed() / b);
+    }
+    best
 }
 
 /// The bundled camera image resized to `width x height` (triangle filter).
@@ -73,5 +116,7 @@ pub fn bench(
         seconds,
         mpix_per_s: (w * h * frames) as f64 / seconds / 1e6,
         clocks_per_s: run.clocks.map(|c| c as f64 / seconds),
+        rounds: 1,
+        vs_conventional: None,
     })
 }

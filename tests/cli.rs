@@ -286,3 +286,49 @@ fn output_into_a_closed_pipe_does_not_panic() {
         assert!(stderr.is_empty(), "{args:?}: {stderr}");
     }
 }
+
+/// `bench --rounds N` reports each top once, its fastest of N runs, and
+/// with `--all` each top's speed over the conventional one's.
+#[test]
+fn bench_rounds_report_the_fastest_run_and_the_ratio() {
+    let out = harris(&[
+        "bench", "--engine", "rtl", "--all", "--size", "16x12", "--rounds", "2", "--json",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8(out.stdout).unwrap();
+    let runs: Vec<serde_json::Value> = text
+        .lines()
+        .map(|l| serde_json::from_str(l).expect("one JSON object per line"))
+        .collect();
+    let archs: Vec<&str> = runs.iter().map(|r| r["arch"].as_str().unwrap()).collect();
+    assert_eq!(
+        archs,
+        [
+            "conventional",
+            "proposed",
+            "proposed-exact",
+            "proposed-gated"
+        ]
+    );
+    let base = runs[0]["clocks_per_s"].as_f64().unwrap();
+    for r in &runs {
+        assert_eq!(r["rounds"], 2);
+        let ratio = r["vs_conventional"].as_f64().unwrap();
+        assert_eq!(ratio, r["clocks_per_s"].as_f64().unwrap() / base);
+    }
+    assert_eq!(runs[0]["vs_conventional"], 1.0);
+    // One architecture: no conventional run to compare with.
+    let one = json(&harris(&[
+        "bench", "--engine", "model", "--arch", "proposed", "--size", "16x12", "--json",
+    ]));
+    assert_eq!(one["rounds"], 1);
+    assert!(one.get("vs_conventional").is_none());
+    for bad in ["0", "101", "x"] {
+        let out = harris(&["bench", "--size", "16x12", &format!("--rounds={bad}")]);
+        assert_clean_failure(&out, "rounds");
+    }
+}

@@ -2,6 +2,7 @@
 
 use super::DesignArgs;
 use anyhow::Result;
+use harris_hdl::design::Arch;
 use harris_hdl::engine::Engine;
 use harris_hdl::io;
 use indicatif::ProgressBar;
@@ -21,6 +22,10 @@ pub struct BenchArgs {
     /// Frames per run [default: 50 model, 1 rtl, 10 verilator].
     #[arg(long, value_parser = clap::value_parser!(u32).range(1..=100000))]
     pub frames: Option<u32>,
+    /// Rounds: each runs every top once, and each top's fastest run is
+    /// reported (a shared machine's other jobs only slow runs down).
+    #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..=100))]
+    pub rounds: u32,
     /// Threshold T.
     #[arg(long, default_value_t = 1_000_000)]
     pub threshold: u32,
@@ -58,30 +63,57 @@ pub fn run(args: &BenchArgs) -> Result<()> {
         .map_or(harris_hdl::bench::default_frames(args.engine), |f| {
             f as usize
         });
-    for design in args.tops.designs(&args.design, w, h)? {
-        let clocks = (w * h * frames) as u64;
-        let bar = if args.engine == Engine::Rtl {
-            super::bar(clocks, "rtl {bar:40} {pos}/{len} clocks, {per_sec}")
-        } else {
-            ProgressBar::hidden()
-        };
-        let r = harris_hdl::bench::bench(
-            args.engine,
-            &design,
-            &img,
-            frames,
-            args.threshold,
-            &mut |c| bar.set_position(c.min(clocks)),
-        )?;
-        bar.finish_and_clear();
+    let designs = args.tops.designs(&args.design, w, h)?;
+    let mut runs = Vec::new();
+    for round in 0..args.rounds {
+        let mut results = Vec::new();
+        for design in &designs {
+            let clocks = (w * h * frames) as u64;
+            let bar = if args.engine == Engine::Rtl {
+                let of = if args.rounds > 1 {
+                    format!(" (round {} of {})", round + 1, args.rounds)
+                } else {
+                    String::new()
+                };
+                super::bar(
+                    clocks,
+                    &format!("rtl {{bar:40}} {{pos}}/{{len}} clocks, {{per_sec}}{of}"),
+                )
+            } else {
+                ProgressBar::hidden()
+            };
+            results.push(harris_hdl::bench::bench(
+                args.engine,
+                design,
+                &img,
+                frames,
+                args.threshold,
+                &mut |c| bar.set_position(c.min(clocks)),
+            )?);
+            bar.finish_and_clear();
+        }
+        runs.push(results);
+    }
+    for r in harris_hdl::bench::fastest(runs) {
         if args.json {
             println!("{}", serde_json::to_string(&r)?);
         } else {
             let clocks = r
                 .clocks_per_s
                 .map_or(String::new(), |c| format!(", {:.0} clocks/s", c));
+            let best = if r.rounds > 1 {
+                format!(" (fastest of {} rounds)", r.rounds)
+            } else {
+                String::new()
+            };
+            let ratio = match r.vs_conventional {
+                Some(v) if r.arch != Arch::Conventional.name() => {
+                    format!(", {v:.3} x conventional")
+                }
+                _ => String::new(),
+            };
             println!(
-                "{} {}{} {}x{}: {} frames in {:.3} s: {:.1} frames/s, {:.1} Mpixel/s{}",
+                "{} {}{} {}x{}: {} frames in {:.3} s{best}: {:.1} frames/s, {:.1} Mpixel/s{}{ratio}",
                 r.engine,
                 r.arch,
                 r.interface.map_or(String::new(), |i| format!(" {i}")),
