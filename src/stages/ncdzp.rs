@@ -244,15 +244,22 @@ impl Logic for Lookahead {
     }
 }
 
-/// The NC path's registers: the input slot's column sums (`x`, `y`, from
-/// the lookahead a clock before), `q` of clock 1's centre, the column sums
-/// of the previous arrival (`wx`, `wy`) and those of the previous two added
-/// (`px`, `py`, so `a'` and `c'` are each one addition from the registers).
+/// The NC path's registers loaded on every clock: the input slot's column
+/// sums (`x`, `y`, from the lookahead a clock before) and `q` of clock 1's
+/// centre. (A wider register would be several words in Verilator's C++,
+/// each field's load a masked write across them: see [`Ncdzp`].)
 #[derive(Clone, Copy, Debug, PartialEq, Default, LogicStruct)]
 struct NcPath {
     x: Bits<10>,
     y: Bits<10>,
     q: Q,
+}
+
+/// The NC path's registers loaded on starts: the column sums of the
+/// previous arrival (`wx`, `wy`) and those of the previous two added (`px`,
+/// `py`, so `a'` and `c'` are each one addition from the registers).
+#[derive(Clone, Copy, Debug, PartialEq, Default, LogicStruct)]
+struct NcPair {
     wx: Bits<10>,
     wy: Bits<10>,
     px: Bits<11>,
@@ -292,18 +299,29 @@ struct Ctl {
     in_frame: bool,
 }
 
-/// The frame statistics in progress: maximum `q` of this frame and the last,
-/// `t`, the pruned count in two parts (the high part loads only when the low
-/// four bits carry), `num` of the frame at the decision; and those of the
-/// last finished frame (its maximum `q` is `m_prev`).
+/// The frame statistics in progress: maximum `q` of this frame and the
+/// pruned count in two parts (the high part loads only when the low four
+/// bits carry).
 #[derive(Clone, Copy, Debug, PartialEq, Default, LogicStruct)]
-struct Acc {
+struct Count {
     m_cur: Q,
-    m_prev: Q,
-    t: Q,
     count_lo: Bits<4>,
     count_hi: Bits<{ COUNT_BITS - 4 }>,
+}
+
+/// The threshold: maximum `q` of the last finished frame, `num` of the
+/// frame at the decision, and `t` made of them.
+#[derive(Clone, Copy, Debug, PartialEq, Default, LogicStruct)]
+struct Thr {
+    m_prev: Q,
     num: Bits<FRAC_NUM_BITS>,
+    t: Q,
+}
+
+/// The statistics of the last finished frame besides its maximum `q`
+/// (`Thr::m_prev`): its pruned count and the `t` it used.
+#[derive(Clone, Copy, Debug, PartialEq, Default, LogicStruct)]
+struct Stat {
     pruned: Bits<COUNT_BITS>,
     t_done: Q,
 }
@@ -311,10 +329,11 @@ struct Acc {
 /// Non-corner detection and zero propagation (see the module doc).
 ///
 /// The registers are a few struct-valued registers (`Column`, `Flags`,
-/// `NcPath`, `OutTag`, `Ctl`, `Acc`), each field with its own
-/// load condition: rust-hdl evaluates every block and signal in every
-/// settle pass, so fewer registers simulate faster natively (the Verilog is
-/// the same logic).
+/// `NcPath`, `NcPair`, `OutTag`, `Ctl`, `Count`, `Thr`, `Stat`), each field
+/// with its own load condition: rust-hdl evaluates every block and signal
+/// in every settle pass, so fewer registers simulate faster natively, and
+/// none is wider than 64 bits, so that each is one word in Verilator's C++
+/// (the Verilog is the same logic either way).
 #[derive(LogicBlock)]
 pub struct Ncdzp {
     /// The clock.
@@ -354,8 +373,9 @@ pub struct Ncdzp {
     /// The arriving slot's tag, and its flags for the later clocks.
     in_xy: TagFields,
     in_f: Signal<Local, Flags>,
-    /// The column sums and `q` (see [`NcPath`]).
+    /// The column sums and `q` (see [`NcPath`], [`NcPair`]).
     nc: DFF<NcPath>,
+    pair: DFF<NcPair>,
     /// Clock 1: the flags of the slot whose column is on `col`.
     s2_f: ClearDff<Flags>,
     mul_q: Mul<{ ABSSUM_BITS + 1 }, { ABSSUM_BITS + 1 }, Q_BITS, 0>,
@@ -380,7 +400,9 @@ pub struct Ncdzp {
     /// A pixel's column leaves in this clock.
     pass: Signal<Local, bool>,
     out_join: TagJoin,
-    acc: ClearDff<Acc>,
+    count: ClearDff<Count>,
+    thr: ClearDff<Thr>,
+    stat: ClearDff<Stat>,
     m_next: Signal<Local, Q>,
     lo_next: Signal<Local, Bits<4>>,
     hi_next: Signal<Local, Bits<{ COUNT_BITS - 4 }>>,
@@ -427,6 +449,7 @@ impl Ncdzp {
             in_xy: Default::default(),
             in_f: Default::default(),
             nc: Default::default(),
+            pair: Default::default(),
             s2_f: Default::default(),
             mul_q: Default::default(),
             mul_t: Default::default(),
@@ -443,7 +466,9 @@ impl Ncdzp {
             next_y: Default::default(),
             pass: Default::default(),
             out_join: Default::default(),
-            acc: Default::default(),
+            count: Default::default(),
+            thr: Default::default(),
+            stat: Default::default(),
             m_next: Default::default(),
             lo_next: Default::default(),
             hi_next: Default::default(),
@@ -478,11 +503,13 @@ impl Ncdzp {
 impl Logic for Ncdzp {
     #[hdl_gen]
     fn update(&mut self) {
-        dff_setup!(self, clock, nc, ot, s2_f, ctl, acc);
+        dff_setup!(self, clock, nc, pair, ot, s2_f, ctl, count, thr, stat);
         // `reset` clears the slots in flight, the flush, the statistics, t.
         self.s2_f.clear.next = self.reset.val();
         self.ctl.clear.next = self.reset.val();
-        self.acc.clear.next = self.reset.val();
+        self.count.clear.next = self.reset.val();
+        self.thr.clear.next = self.reset.val();
+        self.stat.clear.next = self.reset.val();
         for i in 0..2 {
             self.buf[i].clock.next = self.clock.val();
             self.buf[i].d.next = self.buf[i].q.val();
@@ -509,27 +536,27 @@ impl Logic for Ncdzp {
         self.nc.d.next.y = self.sums.val().y;
         // Clock 1: a', c' over the last three columns of the row, and q.
         self.mul_q.a.next = bit_cast::<13, 12>(
-            bit_cast::<12, 11>(self.nc.q.val().px) + bit_cast::<12, 10>(self.nc.q.val().x),
+            bit_cast::<12, 11>(self.pair.q.val().px) + bit_cast::<12, 10>(self.nc.q.val().x),
         );
         self.mul_q.b.next = bit_cast::<13, 12>(
-            bit_cast::<12, 11>(self.nc.q.val().py) + bit_cast::<12, 10>(self.nc.q.val().y),
+            bit_cast::<12, 11>(self.pair.q.val().py) + bit_cast::<12, 10>(self.nc.q.val().y),
         );
         if self.in_f.val().starts {
-            self.nc.d.next.px =
-                bit_cast::<11, 10>(self.nc.q.val().wx) + bit_cast::<11, 10>(self.nc.q.val().x);
-            self.nc.d.next.py =
-                bit_cast::<11, 10>(self.nc.q.val().wy) + bit_cast::<11, 10>(self.nc.q.val().y);
-            self.nc.d.next.wx = self.nc.q.val().x;
-            self.nc.d.next.wy = self.nc.q.val().y;
+            self.pair.d.next.px =
+                bit_cast::<11, 10>(self.pair.q.val().wx) + bit_cast::<11, 10>(self.nc.q.val().x);
+            self.pair.d.next.py =
+                bit_cast::<11, 10>(self.pair.q.val().wy) + bit_cast::<11, 10>(self.nc.q.val().y);
+            self.pair.d.next.wx = self.nc.q.val().x;
+            self.pair.d.next.wy = self.nc.q.val().y;
         }
         self.nc.d.next.q = self.mul_q.p.val();
         // Clock 2: NC, zero propagation, the held columns, statistics.
-        self.mul_t.a.next = bit_cast::<24, 23>(self.acc.q.val().m_prev);
+        self.mul_t.a.next = bit_cast::<24, 23>(self.thr.q.val().m_prev);
         // `num` is taken with each frame's first slot at the decision (as
         // `FrameLatch` does, here in two fields of registers cleared by reset).
         if self.s2_f.q.val().valid {
             if !self.ctl.q.val().in_frame {
-                self.acc.d.next.num = self.prune_num.val();
+                self.thr.d.next.num = self.prune_num.val();
             }
             self.ctl.d.next.in_frame = !self.s2_f.q.val().eof;
         }
@@ -537,11 +564,11 @@ impl Logic for Ncdzp {
         // first four rows of each frame, long before the first centre needs
         // it, from the registered `num` (the slot's a clock before: the last
         // load has this frame's).
-        self.mul_t.b.next = bit_cast::<13, 12>(self.acc.q.val().num);
+        self.mul_t.b.next = bit_cast::<13, 12>(self.thr.q.val().num);
         if self.s2_f.q.val().valid & self.s2_f.q.val().top {
-            self.acc.d.next.t = self.mul_t.p.val();
+            self.thr.d.next.t = self.mul_t.p.val();
         }
-        self.nc_cur.next = !self.s2_f.q.val().centre | (self.nc.q.val().q <= self.acc.q.val().t);
+        self.nc_cur.next = !self.s2_f.q.val().centre | (self.nc.q.val().q <= self.thr.q.val().t);
         // An arrival step: a pixel that starts a column of some centre (x >= 2).
         self.arrival.next = self.s2_f.q.val().starts & (self.ctl.q.val().flush == self.zero2.val());
         self.step.next = self.arrival.val() | (self.ctl.q.val().flush != self.zero2.val());
@@ -635,17 +662,17 @@ impl Logic for Ncdzp {
             self.ot.d.next.row_eof = self.s2_f.q.val().eof;
         }
         // Frame statistics: maximum q and pruned count over the centres.
-        self.m_next.next = self.acc.q.val().m_cur;
-        if self.nc.q.val().q > self.acc.q.val().m_cur {
+        self.m_next.next = self.count.q.val().m_cur;
+        if self.nc.q.val().q > self.count.q.val().m_cur {
             self.m_next.next = self.nc.q.val().q;
         }
-        self.lo_carry.next = self.acc.q.val().count_lo == self.ones4.val();
-        self.lo_next.next = self.acc.q.val().count_lo;
-        self.hi_next.next = self.acc.q.val().count_hi;
+        self.lo_carry.next = self.count.q.val().count_lo == self.ones4.val();
+        self.lo_next.next = self.count.q.val().count_lo;
+        self.hi_next.next = self.count.q.val().count_hi;
         if self.nc_cur.val() {
-            self.lo_next.next = self.acc.q.val().count_lo + self.one4.val();
+            self.lo_next.next = self.count.q.val().count_lo + self.one4.val();
             if self.lo_carry.val() {
-                self.hi_next.next = self.acc.q.val().count_hi + self.one_hi.val();
+                self.hi_next.next = self.count.q.val().count_hi + self.one_hi.val();
             }
         }
         if self.s2_f.q.val().first {
@@ -659,20 +686,20 @@ impl Logic for Ncdzp {
         }
         if self.arrival.val() & self.s2_f.q.val().centre {
             // Each loads only when it changes (or at the frame's first centre).
-            if self.s2_f.q.val().first | (self.nc.q.val().q > self.acc.q.val().m_cur) {
-                self.acc.d.next.m_cur = self.m_next.val();
+            if self.s2_f.q.val().first | (self.nc.q.val().q > self.count.q.val().m_cur) {
+                self.count.d.next.m_cur = self.m_next.val();
             }
             if self.s2_f.q.val().first | self.nc_cur.val() {
-                self.acc.d.next.count_lo = self.lo_next.val();
+                self.count.d.next.count_lo = self.lo_next.val();
             }
             if self.s2_f.q.val().first | (self.nc_cur.val() & self.lo_carry.val()) {
-                self.acc.d.next.count_hi = self.hi_next.val();
+                self.count.d.next.count_hi = self.hi_next.val();
             }
             if self.s2_f.q.val().eof {
-                self.acc.d.next.m_prev = self.m_next.val();
-                self.acc.d.next.pruned = (bit_cast::<24, 20>(self.hi_next.val()) << 4)
+                self.thr.d.next.m_prev = self.m_next.val();
+                self.stat.d.next.pruned = (bit_cast::<24, 20>(self.hi_next.val()) << 4)
                     | bit_cast::<24, 4>(self.lo_next.val());
-                self.acc.d.next.t_done = self.acc.q.val().t;
+                self.stat.d.next.t_done = self.thr.q.val().t;
             }
         }
         self.out_join.valid.next = self.ctl.q.val().out_v;
@@ -689,9 +716,9 @@ impl Logic for Ncdzp {
         self.tag_out.next = self.out_join.tag.val();
         self.nc_out.next = self.ot.q.val().nc;
         self.skip_out.next = self.ot.q.val().skip;
-        self.stat_pruned.next = self.acc.q.val().pruned;
-        self.stat_frame_max.next = self.acc.q.val().m_prev;
-        self.stat_prune_threshold.next = bit_cast::<32, 23>(self.acc.q.val().t_done);
+        self.stat_pruned.next = self.stat.q.val().pruned;
+        self.stat_frame_max.next = self.thr.q.val().m_prev;
+        self.stat_prune_threshold.next = bit_cast::<32, 23>(self.stat.q.val().t_done);
     }
 }
 
