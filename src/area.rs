@@ -8,20 +8,21 @@
 //! It is a lower bound of what Quartus reports; Quartus packs differently
 //! and is the authority.
 //!
-//! By stage ([`by_stage`], `area --by-stage`): the same synthesis with
-//! each of the top's direct children kept as a module of its own (yosys
-//! `keep_hierarchy`, as the gate-level power flow builds its netlist), each
-//! module's cells estimated alone and summed by the stage the top's
-//! `STAGES` table gives it; the top's own cells are `top`. Nothing is
-//! optimised across a kept boundary, so the sum is above the flat figure.
-//! It says what NCDZP and RPG cost, and how far the estimate moves on its
-//! own: the stages the tops share are the same Verilog in each, yet yosys
-//! maps them differently by up to tens of ALMs (the order it visits cells
-//! in follows the whole design's names), as it moves the flat estimate (at
-//! 640 x 480 the exact top's took 958, 1010, 1011, 970 and 1024 ALMs in
-//! five builds whose changes kept its logic and its 2503 flip-flops). A
-//! difference between tops below that spread is not a difference in the
-//! design.
+//! By stage ([`by_stage`], `area --by-stage`): each of the top's direct
+//! children synthesised in a yosys run of its own, from its own Verilog,
+//! then the top around them (`synth_apart`; the gate-level power flow
+//! builds its netlist the same way), each part's cells estimated alone and
+//! summed by the stage the top's `STAGES` table gives it; the top's own
+//! cells are `top`. Nothing is optimised across a part's boundary, so the
+//! sum is above the flat figure. It says what NCDZP and RPG cost: a stage
+//! the tops share is the same Verilog in each and now maps to the same
+//! cells in each. In one run of the whole design yosys maps the same
+//! module to other cells whenever another module changes (its hash tables
+//! follow the order in which it met every name in the file): the flat
+//! estimate still moves so (at 640 x 480 the exact top's took 958, 1010,
+//! 1011, 970 and 1024 ALMs in five builds whose changes kept its logic and
+//! its 2503 flip-flops), and a difference between flat estimates below
+//! that spread is not a difference in the design.
 
 use crate::design::Design;
 use anyhow::{Context, Result, bail};
@@ -171,6 +172,82 @@ pub(crate) fn stage_modules(verilog: &str, top: &str) -> Vec<String> {
         .collect()
 }
 
+/// Synthesises the top `top` of `dir/top.v` part by part: each module of
+/// `stages` in a yosys run of its own, then the top with those modules as
+/// black boxes, each run ending with `tail` (yosys commands that write the
+/// part's files, `{part}` in them replaced by a file-name stem of the
+/// part). A part's netlist so depends on its own Verilog alone: in one run
+/// of the whole design yosys visits each module's cells in an order that
+/// follows the names made in every module before it, so the same stage
+/// maps to other cells when another changes. Returns the stems, the
+/// stages' first, the top's last.
+pub(crate) fn synth_apart(
+    dir: &std::path::Path,
+    top: &str,
+    stages: &[String],
+    tail: &str,
+) -> Result<Vec<String>> {
+    if Command::new("yosys").arg("-V").output().is_err() {
+        bail!("yosys is not installed (Debian: apt-get install yosys)");
+    }
+    let verilog = std::fs::read_to_string(dir.join("top.v"))
+        .with_context(|| format!("cannot read {}", dir.join("top.v").display()))?;
+    let mut stems = Vec::new();
+    for (i, part) in stages.iter().map(String::as_str).chain([top]).enumerate() {
+        let stem = format!("part{i}");
+        // A stage's run reads only its own modules (its children are named
+        // below it), since yosys's hash tables follow the order in which
+        // it first met each name; the top's reads everything, the stages
+        // as black boxes.
+        let (source, boxes) = if part == top {
+            (
+                "top.v".to_string(),
+                format!("blackbox {}; ", stages.join(" ")),
+            )
+        } else {
+            let own = format!("{stem}_in.v");
+            std::fs::write(dir.join(&own), modules_below(&verilog, part))?;
+            (own, String::new())
+        };
+        let script = format!(
+            "read_verilog {source}; hierarchy -top {part}; {boxes}\
+             synth_intel_alm -family cyclonev -top {part}; {}",
+            tail.replace("{part}", &stem)
+        );
+        let out = Command::new("yosys")
+            .current_dir(dir)
+            .args(["-q", "-p", &script])
+            .output()
+            .context("cannot run yosys")?;
+        if !out.status.success() {
+            bail!("yosys failed on {part}: {}", yosys_error(&out.stderr));
+        }
+        stems.push(stem);
+    }
+    Ok(stems)
+}
+
+/// The Verilog of module `name` and of the modules named below it
+/// (`name$...`, its children in rust-hdl's naming), in the order of `verilog`.
+fn modules_below(verilog: &str, name: &str) -> String {
+    let mut out = String::new();
+    let mut inside = false;
+    for line in verilog.lines() {
+        if let Some(rest) = line.strip_prefix("module ") {
+            let m = &rest[..rest.find(['(', ' ', ';']).unwrap_or(rest.len())];
+            inside = m == name || m.strip_prefix(name).is_some_and(|r| r.starts_with('$'));
+        }
+        if inside {
+            out += line;
+            out.push('\n');
+        }
+        if line.starts_with("endmodule") {
+            inside = false;
+        }
+    }
+    out
+}
+
 /// yosys's `stat` of `design`, flattened or with the top's direct children
 /// kept as modules.
 fn run_yosys(design: &Design, keep_stages: bool) -> Result<String> {
@@ -186,28 +263,33 @@ fn run_yosys(design: &Design, keep_stages: bool) -> Result<String> {
     std::fs::create_dir_all(&dir).with_context(|| format!("cannot create {}", dir.display()))?;
     let verilog = crate::export::verilog::verilog(design);
     std::fs::write(dir.join("top.v"), &verilog)?;
-    let keep = if keep_stages {
-        format!(
-            "hierarchy -top {top}; setattr -mod -set keep_hierarchy 1 {}; ",
-            stage_modules(&verilog, top).join(" ")
-        )
+    let stat = if keep_stages {
+        let stages = stage_modules(&verilog, top);
+        synth_apart(&dir, top, &stages, "tee -q -o {part}.stat stat").map(|stems| {
+            stems
+                .iter()
+                .map(|s| std::fs::read_to_string(dir.join(format!("{s}.stat"))).unwrap_or_default())
+                .collect::<String>()
+        })
     } else {
-        String::new()
+        let script = format!(
+            "read_verilog top.v; synth_intel_alm -family cyclonev -top {top}; tee -q -o stat.txt stat"
+        );
+        Command::new("yosys")
+            .current_dir(&dir)
+            .args(["-q", "-p", &script])
+            .output()
+            .context("cannot run yosys")
+            .and_then(|out| {
+                let stat = std::fs::read_to_string(dir.join("stat.txt")).unwrap_or_default();
+                if !out.status.success() || stat.is_empty() {
+                    bail!("yosys failed on {top}: {}", yosys_error(&out.stderr));
+                }
+                Ok(stat)
+            })
     };
-    let script = format!(
-        "read_verilog top.v; {keep}synth_intel_alm -family cyclonev -top {top}; tee -q -o stat.txt stat"
-    );
-    let out = Command::new("yosys")
-        .current_dir(&dir)
-        .args(["-q", "-p", &script])
-        .output()
-        .context("cannot run yosys")?;
-    let stat = std::fs::read_to_string(dir.join("stat.txt")).unwrap_or_default();
     let _ = std::fs::remove_dir_all(&dir);
-    if !out.status.success() || stat.is_empty() {
-        bail!("yosys failed on {top}: {}", yosys_error(&out.stderr));
-    }
-    Ok(stat)
+    stat
 }
 
 /// The first line of yosys's error output that names an error.

@@ -96,11 +96,11 @@ fn by_stage_the_proposed_tops_add_ncdzp_and_rpg_to_the_same_stages() {
         for extra in ["ncdzp", "rpg"] {
             assert_eq!(s.contains_key(extra), proposed, "{extra} in {}", x["arch"]);
         }
-        // Each stage they share is the same design: the same flip-flops
-        // (its LUTs move with yosys's mapping, see harris_hdl::area).
+        // Each stage they share is the same Verilog, synthesised on its
+        // own: the same cells in every top (harris_hdl::area::synth_apart).
         for (name, c) in &conv {
             if !["control", "top"].contains(&name.as_str()) {
-                assert_eq!(s[name]["ffs"], c["ffs"], "{name} of {}", x["arch"]);
+                assert_eq!(&s[name], c, "{name} of {}", x["arch"]);
             }
         }
     }

@@ -2,10 +2,13 @@
 //! Verilog, simulated with yosys's own cell models, its toggles counted per
 //! net and weighted by fanout.
 //!
-//! The flow: `synth_intel_alm -family cyclonev` with each pipeline stage kept
-//! as a module of its own (`keep_hierarchy`; the logic inside a stage is
-//! flattened and optimised as usual), every internal net renamed to a short
-//! name, then `write_json` (the netlist, to compute fanout) and
+//! The flow: `synth_intel_alm -family cyclonev` of each pipeline stage in a
+//! yosys run of its own, from its own Verilog, then of the top around them
+//! (`area::synth_apart`; the logic inside a stage is flattened and
+//! optimised as usual, nothing across its boundary), so that a stage the
+//! tops share is the same netlist in each and a change in one stage moves
+//! no other stage's figure; every internal net renamed to a short name,
+//! then `write_json` (the netlist, to compute fanout) and
 //! `write_verilog` (to simulate). Verilator compiles the netlist with the
 //! cell models of `<yosys>/share/yosys/intel_alm/common` and this crate's
 //! own memory models (`synth/cells/ram_sim.v`: M10K, since yosys's does not
@@ -151,32 +154,47 @@ pub fn build(design: &Design) -> Result<(PathBuf, PathBuf)> {
         RAM_MODEL,
         tool_version("yosys")?,
         tool_version("verilator")?,
-        "gate-3",
+        "gate-4",
     )
         .hash(&mut h);
     let name = format!("{top}-{width}x{height}-gate-{:016x}", h.finish());
     let dir = crate::verilator::cached(&name, &["obj/sim", "net.json"], |dir| {
         std::fs::write(dir.join("top.v"), &verilog)?;
-        // The stages: the top's direct children keep their own module.
+        // The stages (the top's direct children) each synthesised apart,
+        // then the top around them (`area::synth_apart`); the parts'
+        // netlists are joined into one.
         let stages = crate::area::stage_modules(&verilog, top);
-        let script = format!(
-            "read_verilog top.v; hierarchy -top {top}; setattr -mod -set keep_hierarchy 1 {}; \
-             synth_intel_alm -family cyclonev -top {top}; \
-             rename -hide w:* i:* %d o:* %d; rename -enumerate -pattern n_%; \
-             write_json net.json; write_verilog -noattr net.v",
-            stages.join(" ")
-        );
-        let out = Command::new("yosys")
-            .current_dir(dir)
-            .args(["-q", "-p", &script])
-            .output()
-            .context("cannot run yosys")?;
-        if !out.status.success() {
-            bail!(
-                "yosys failed on {top}: {}",
-                crate::area::yosys_error(&out.stderr)
-            );
+        let stems = crate::area::synth_apart(
+            dir,
+            top,
+            &stages,
+            "rename -hide w:* i:* %d o:* %d; rename -enumerate -pattern n_%; \
+             write_json {part}.json; write_verilog -noattr {part}.v",
+        )?;
+        let mut modules = serde_json::Map::new();
+        let mut netlist = String::new();
+        for stem in &stems {
+            let part: Value =
+                serde_json::from_str(&std::fs::read_to_string(dir.join(format!("{stem}.json")))?)?;
+            let Some(Value::Object(ms)) = part.get("modules").cloned() else {
+                bail!("yosys wrote no modules into {stem}.json");
+            };
+            // A part's own module, not the black box of it in the top's run
+            // (the stages' runs come first).
+            for (name, m) in ms {
+                if m["attributes"].get("blackbox").is_none() {
+                    modules.insert(name, m);
+                } else {
+                    modules.entry(name).or_insert(m);
+                }
+            }
+            netlist += &std::fs::read_to_string(dir.join(format!("{stem}.v")))?;
         }
+        std::fs::write(
+            dir.join("net.json"),
+            serde_json::to_string(&serde_json::json!({ "modules": modules }))?,
+        )?;
+        std::fs::write(dir.join("net.v"), netlist)?;
         gate_clocks(dir)?;
         std::fs::write(dir.join("ram_sim.v"), RAM_MODEL)?;
         std::fs::write(dir.join("harness.cpp"), HARNESS)?;
