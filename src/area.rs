@@ -187,9 +187,6 @@ pub(crate) fn synth_apart(
     stages: &[String],
     tail: &str,
 ) -> Result<Vec<String>> {
-    if Command::new("yosys").arg("-V").output().is_err() {
-        bail!("yosys is not installed (Debian: apt-get install yosys)");
-    }
     let verilog = std::fs::read_to_string(dir.join("top.v"))
         .with_context(|| format!("cannot read {}", dir.join("top.v").display()))?;
     let mut stems = Vec::new();
@@ -249,7 +246,7 @@ fn modules_below(verilog: &str, name: &str) -> String {
 }
 
 /// yosys's `stat` of `design`, flattened or with the top's direct children
-/// kept as modules.
+/// synthesised apart (a section per part).
 fn run_yosys(design: &Design, keep_stages: bool) -> Result<String> {
     if Command::new("yosys").arg("-V").output().is_err() {
         bail!("yosys is not installed (Debian: apt-get install yosys)");
