@@ -291,29 +291,19 @@ fn output_into_a_closed_pipe_does_not_panic() {
 /// with `--all` each top's speed over the conventional one's.
 #[test]
 fn bench_rounds_report_the_fastest_run_and_the_ratio() {
-    let out = harris(&[
+    let text = common::harris_stdout(&[
         "bench", "--engine", "rtl", "--all", "--size", "16x12", "--rounds", "2", "--json",
     ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let text = String::from_utf8(out.stdout).unwrap();
     let runs: Vec<serde_json::Value> = text
         .lines()
         .map(|l| serde_json::from_str(l).expect("one JSON object per line"))
         .collect();
     let archs: Vec<&str> = runs.iter().map(|r| r["arch"].as_str().unwrap()).collect();
-    assert_eq!(
-        archs,
-        [
-            "conventional",
-            "proposed",
-            "proposed-exact",
-            "proposed-gated"
-        ]
-    );
+    let all: Vec<&str> = harris_hdl::design::Arch::ALL
+        .iter()
+        .map(|a| a.name())
+        .collect();
+    assert_eq!(archs, all);
     let base = runs[0]["clocks_per_s"].as_f64().unwrap();
     for r in &runs {
         assert_eq!(r["rounds"], 2);
