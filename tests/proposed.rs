@@ -285,6 +285,9 @@ fn random_gaps_and_different_frames_back_to_back() {
             model_frames(&refs, mode),
             "{mode:?}"
         );
+        // ... with NCDZP and its lookahead left alone in quiet passes.
+        let (ncdzp, lookahead) = driver.uut().skipped_passes();
+        assert!(ncdzp > 0 && lookahead > 0, "{mode:?}: {ncdzp}, {lookahead}");
     }
     // The natural image too, with gaps.
     let camera = fixture("camera-160x120.png");

@@ -30,6 +30,7 @@ pub mod ncdzp;
 pub mod nms;
 pub mod position;
 pub mod product;
+pub mod quiet;
 pub mod ram;
 pub mod reg;
 pub mod response;

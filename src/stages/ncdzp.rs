@@ -61,6 +61,7 @@
 
 use super::arith::Mul;
 use super::gradient::Grad;
+use super::quiet::{Inputs, pending};
 use super::reg::{ClearDff, ClearEnDff};
 use super::tag::{Coord, Tag, TagFields, TagJoin};
 use super::window::Pixel;
@@ -497,6 +498,23 @@ impl Ncdzp {
             hold: Constant::new(true),
             ..self
         }
+    }
+}
+
+impl Inputs for Lookahead {
+    fn pending(&self) -> bool {
+        pending(&self.ahead)
+    }
+}
+
+impl Inputs for Ncdzp {
+    fn pending(&self) -> bool {
+        pending(&self.clock)
+            || pending(&self.reset)
+            || pending(&self.col)
+            || pending(&self.sums)
+            || pending(&self.tag_in)
+            || pending(&self.prune_num)
     }
 }
 

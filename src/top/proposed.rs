@@ -47,6 +47,7 @@ use crate::stages::{
     nms::{self, Nms},
     position::{self, PositionCounter},
     product::{self, Product},
+    quiet::Quiet,
     reg::ClearDff,
     response::{self, Response, Score},
     rpg::{self, Rpg},
@@ -138,9 +139,9 @@ pub struct HarrisProposed {
     window: RowWindow,
     gradient: Gradient,
     /// NCDZP's column sums (part of the NCDZP stage).
-    lookahead: Lookahead,
+    lookahead: Quiet<Lookahead>,
     /// Public for probing (tests, activity counts).
-    pub ncdzp: Ncdzp,
+    pub ncdzp: Quiet<Ncdzp>,
     /// Public for probing (tests, activity counts).
     pub product: Product,
     /// Public for probing (tests, activity counts).
@@ -191,7 +192,7 @@ impl HarrisProposed {
             window: RowWindow::new(width),
             gradient: Default::default(),
             lookahead: Default::default(),
-            ncdzp: Ncdzp::new(mode),
+            ncdzp: Quiet::new(Ncdzp::new(mode)),
             product: Default::default(),
             smoothing: Default::default(),
             rpg: Default::default(),
@@ -211,10 +212,16 @@ impl HarrisProposed {
     pub fn gated(width: usize, height: usize) -> Result<Self, String> {
         let top = Self::new(width, height, Mode::Exact)?;
         Ok(Self {
-            ncdzp: top.ncdzp.holding(),
+            ncdzp: Quiet::new(top.ncdzp.into_inner().holding()),
             gated: Constant::new(true),
             ..top
         })
+    }
+
+    /// Native simulation: the settle passes in which NCDZP and its
+    /// lookahead were left alone, having nothing to change ([`Quiet`]).
+    pub fn skipped_passes(&self) -> (u64, u64) {
+        (self.ncdzp.skipped(), self.lookahead.skipped())
     }
 
     /// Whether this is the gated variant.
