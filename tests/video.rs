@@ -254,6 +254,30 @@ fn register_writes_take_effect_at_the_next_frame_and_status_reads_back() {
     }
 }
 
+/// AXI4-Stream: WIDTH and HEIGHT take a write in range (a clock after the
+/// bus's write, for the clock rate) and ignore one out of range; a read
+/// right after the write's response sees the new value.
+#[test]
+fn size_registers_take_writes_in_range_and_read_back_at_once() {
+    let design = Design::with_size(Arch::Conventional, 41, 29)
+        .unwrap()
+        .with_interface(Interface::Axis);
+    let items = [
+        Item::Write(reg::WIDTH, 30),
+        Item::Read(reg::WIDTH),
+        Item::Write(reg::WIDTH, 6),
+        Item::Read(reg::WIDTH),
+        Item::Write(reg::HEIGHT, 4000),
+        Item::Read(reg::HEIGHT),
+        Item::Write(reg::HEIGHT, 20),
+        Item::Read(reg::HEIGHT),
+        Item::Write(reg::WIDTH, 41),
+        Item::Read(reg::WIDTH),
+    ];
+    let run = both(&design, &items, 0.0, 0);
+    assert_eq!(run.reads, vec![30, 30, 29, 20, 41]);
+}
+
 #[test]
 fn control_packets_resize_bad_ones_and_other_packets_are_skipped_and_disabled_frames_dropped() {
     let a = random_image(23, 17, 8, 1);

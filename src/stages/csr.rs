@@ -25,7 +25,9 @@
 //!
 //! THRESHOLD, PRUNE_NUM, WIDTH, HEIGHT and CONTROL's enable are taken by the
 //! video input at each frame start, so a write takes effect with the next
-//! frame. A WIDTH or HEIGHT outside `7 ..=` the maximum is ignored. The
+//! frame. A WIDTH or HEIGHT outside `7 ..=` the maximum is ignored; one in
+//! range lands a clock after the bus's write (for the clock rate; a read
+//! issued after the write's response sees it). The
 //! statistics registers change together when the sink takes a frame-end
 //! record, which also raises the interrupt (`irq` = pending and enabled).
 
@@ -117,6 +119,13 @@ pub struct CsrFile {
     long_r: DFF<Word>,
     control_r: DFF<Word>,
     size_ok: Signal<Local, bool>,
+    /// A write of WIDTH or HEIGHT lands a clock after its bus cycle, from
+    /// these registers: the value, and that it is in range for each (so
+    /// the range compares feed one register, not the size registers' load
+    /// enables).
+    size_d: DFF<Size>,
+    w_ok: DFF<bool>,
+    h_ok: DFF<bool>,
     avalon: Constant<bool>,
     info: Constant<Word>,
     default_t: Constant<Score>,
@@ -183,6 +192,9 @@ impl CsrFile {
             long_r: Default::default(),
             control_r: Default::default(),
             size_ok: Default::default(),
+            size_d: Default::default(),
+            w_ok: Default::default(),
+            h_ok: Default::default(),
             avalon: Constant::new(avalon),
             info: Constant::new((arch_code << 30 | h << 16 | w).into()),
             default_t: Constant::new(u64::from(default_t).into()),
@@ -224,11 +236,29 @@ impl Logic for CsrFile {
             frames_r,
             short_r,
             long_r,
-            control_r
+            control_r,
+            size_d,
+            w_ok,
+            h_ok
         );
         // Writes.
         self.size_ok.next = (bit_cast::<13, 32>(self.wr_data.val()) >= self.min_side.val())
-            & (self.wr_data.val().get_bits::<19>(13) == self.zero_high.val());
+            & (self.wr_data.val().get_bits::<19>(13) == self.zero_high.val())
+            & self.wr.val()
+            & !self.reset.val();
+        self.size_d.d.next = bit_cast::<13, 32>(self.wr_data.val());
+        self.w_ok.d.next = self.size_ok.val()
+            & (self.wr_addr.val().index() == 4)
+            & (bit_cast::<13, 32>(self.wr_data.val()) <= self.max_w.val());
+        self.h_ok.d.next = self.size_ok.val()
+            & (self.wr_addr.val().index() == 5)
+            & (bit_cast::<13, 32>(self.wr_data.val()) <= self.max_h.val());
+        if self.w_ok.q.val() {
+            self.w_r.d.next = self.size_d.q.val();
+        }
+        if self.h_ok.q.val() {
+            self.h_r.d.next = self.size_d.q.val();
+        }
         if self.wr.val() {
             match self.wr_addr.val().index() {
                 0 => {
@@ -245,20 +275,6 @@ impl Logic for CsrFile {
                 }
                 3 => {
                     self.num_r.d.next = self.wr_data.val().get_bits::<12>(0);
-                }
-                4 => {
-                    if self.size_ok.val()
-                        & (bit_cast::<13, 32>(self.wr_data.val()) <= self.max_w.val())
-                    {
-                        self.w_r.d.next = bit_cast::<13, 32>(self.wr_data.val());
-                    }
-                }
-                5 => {
-                    if self.size_ok.val()
-                        & (bit_cast::<13, 32>(self.wr_data.val()) <= self.max_h.val())
-                    {
-                        self.h_r.d.next = bit_cast::<13, 32>(self.wr_data.val());
-                    }
                 }
                 _ => {}
             }

@@ -13,7 +13,11 @@
 //! - Output: `score` = `S`, 32-bit unsigned.
 //! - Latency 4: the factors (the DSP blocks' input registers, with `a+c`),
 //!   the three products, `R` (as its sign and low 32 bits, [`Residual`]),
-//!   then the compare with `T` and the mask: one carry chain per clock.
+//!   then the compare with `T` (a one-bit register, `pass_r`) beside `R`'s
+//!   low bits (`score_r`, loaded only where `R >= 0` in the domain): one
+//!   carry chain per clock. The score is `score_r` masked by `pass_r`, one
+//!   gate from two registers, so that no compare drives the 32 bits' clear
+//!   or enable (the next stage registers the score).
 //! - `hold` (the gated architecture; low on every other top): the input
 //!   slot's centre is NC, so the factor, product and `R` registers keep
 //!   their value (clock enables, a clock apart) and its score is 0, as `R`
@@ -133,7 +137,9 @@ pub struct Response {
     low_r: DFF<Score>,
     /// `T` of the frame of the slot being compared.
     frame_t: FrameLatch<SCORE_BITS>,
+    /// `R`'s low bits, and whether the slot scores (`R > T` in the domain).
     score_r: DFF<Score>,
+    pass_r: DFF<bool>,
     /// `hold` one and two clocks later.
     hold_r: [DFF<bool>; 2],
     en: Signal<Local, bool>,
@@ -168,6 +174,7 @@ impl Default for Response {
             low_r: Default::default(),
             frame_t: Default::default(),
             score_r: Default::default(),
+            pass_r: Default::default(),
             hold: Default::default(),
             hold_r: Default::default(),
             en: Default::default(),
@@ -183,7 +190,7 @@ impl Logic for Response {
     #[hdl_gen]
     fn update(&mut self) {
         dff_setup!(
-            self, clock, ac_r, bb_r, kk_r, domain_r, neg_r, low_r, score_r
+            self, clock, ac_r, bb_r, kk_r, domain_r, neg_r, low_r, score_r, pass_r
         );
         self.tags.clock.next = self.clock.val();
         self.tags.reset.next = self.reset.val();
@@ -232,14 +239,19 @@ impl Logic for Response {
         // (Taken a clock early, so that the compare reads a register.)
         self.frame_t.tag.next = self.tags.taps[1].val();
         self.frame_t.d.next = self.threshold.val();
-        self.score_r.d.next = self.zero.val();
-        if self.domain_r.q.val()
-            & !self.neg_r.q.val()
-            & (self.low_r.q.val() > self.frame_t.q_r.val())
-        {
+        // `R`'s low bits load only where `R >= 0` in the domain (a clock
+        // enable of two registers): elsewhere the slot cannot score.
+        if self.domain_r.q.val() & !self.neg_r.q.val() {
             self.score_r.d.next = self.low_r.q.val();
         }
-        self.score.next = self.score_r.q.val();
+        self.pass_r.d.next = self.domain_r.q.val()
+            & !self.neg_r.q.val()
+            & (self.low_r.q.val() > self.frame_t.q_r.val());
+        // The mask, from the two registers.
+        self.score.next = self.zero.val();
+        if self.pass_r.q.val() {
+            self.score.next = self.score_r.q.val();
+        }
         self.tag_out.next = self.tags.taps[3].val();
     }
 }

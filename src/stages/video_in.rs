@@ -11,7 +11,9 @@
 //!     clock after one with `ready` high; every beat with `valid` is taken.
 //!   - AXI4-Stream (ready latency 0): a beat is taken in a clock with
 //!     `valid` and `ready` both high.
-//! - The taken beats enter a FIFO of [`DEPTH`] beats; `ready` is high while
+//! - The taken beats enter a FIFO of [`DEPTH`] beats (a shift register,
+//!   its head always the first entry, so the state machine reads
+//!   registers); `ready` is high while
 //!   at most `DEPTH - 2` are stored, which leaves room for the two beats
 //!   that can still arrive after it falls (the one in the input register
 //!   and the one in flight), so no beat is ever lost.
@@ -61,8 +63,6 @@ pub const DEPTH: usize = 4;
 /// Clocks from a beat on the ports to its pixel on the core's inputs.
 pub const LATENCY: usize = 3;
 
-/// A FIFO pointer.
-type Ptr = Bits<2>;
 /// A count of stored beats, `0 ..= DEPTH`.
 type Count = Bits<3>;
 /// A size field of a control packet.
@@ -146,10 +146,13 @@ pub struct VideoIn {
     fifo_data: [DFF<Pixel>; DEPTH],
     fifo_first: [DFF<bool>; DEPTH],
     fifo_last: [DFF<bool>; DEPTH],
-    wr: DFF<Ptr>,
-    rd: DFF<Ptr>,
     count: DFF<Count>,
+    /// `count != 0`, decided from the next count (so the FIFO's "a beat
+    /// is there" reads one register, not a compare of the count).
+    have_r: DFF<bool>,
     count_next: Signal<Local, Count>,
+    /// The entry a pushed beat goes into.
+    slot: Signal<Local, Count>,
     push: Signal<Local, bool>,
     pop: Signal<Local, bool>,
     have: Signal<Local, bool>,
@@ -161,6 +164,15 @@ pub struct VideoIn {
     y: DFF<Coord>,
     last_x: DFF<Coord>,
     last_y: DFF<Coord>,
+    /// `x == last_x`, `y == last_y` and `x == y == 0`, kept as registers
+    /// beside the position (set at a frame start and at each pixel sent,
+    /// from the compares of the next position): the state machine reads
+    /// them, not the compares.
+    eol_r: DFF<bool>,
+    lasty_r: DFF<bool>,
+    at_start_r: DFF<bool>,
+    x_inc: Signal<Local, Coord>,
+    y_inc: Signal<Local, Coord>,
     eol: Signal<Local, bool>,
     eof: Signal<Local, bool>,
     emit: Signal<Local, bool>,
@@ -170,6 +182,13 @@ pub struct VideoIn {
     nib: DFF<Bits<4>>,
     cw: DFF<Field>,
     ch: DFF<Field>,
+    /// A control packet's width and height so far, shifted by the beat in
+    /// the head, and whether each lies in `7 ..=` the maximum: registers
+    /// loaded with `cw`, `ch`, so the packet's last beat reads them.
+    cw_next: Signal<Local, Field>,
+    ch_next: Signal<Local, Field>,
+    cw_ok: DFF<bool>,
+    ch_ok: DFF<bool>,
     pkt_w: DFF<Size>,
     pkt_h: DFF<Size>,
     new_w: Signal<Local, Size>,
@@ -194,11 +213,9 @@ pub struct VideoIn {
     one_size: Constant<Size>,
     zero_coord: Constant<Coord>,
     one_coord: Constant<Coord>,
-    one_ptr: Constant<Ptr>,
     one_count: Constant<Count>,
     zero_count: Constant<Count>,
     room: Constant<Count>,
-    zero_ptr: Constant<Ptr>,
     zero_nib: Constant<Bits<4>>,
     one_nib: Constant<Bits<4>>,
     last_nib: Constant<Bits<4>>,
@@ -246,10 +263,10 @@ impl VideoIn {
             fifo_data: Default::default(),
             fifo_first: Default::default(),
             fifo_last: Default::default(),
-            wr: Default::default(),
-            rd: Default::default(),
             count: Default::default(),
+            have_r: Default::default(),
             count_next: Default::default(),
+            slot: Default::default(),
             push: Default::default(),
             pop: Default::default(),
             have: Default::default(),
@@ -261,6 +278,11 @@ impl VideoIn {
             y: Default::default(),
             last_x: Default::default(),
             last_y: Default::default(),
+            eol_r: Default::default(),
+            lasty_r: Default::default(),
+            at_start_r: Default::default(),
+            x_inc: Default::default(),
+            y_inc: Default::default(),
             eol: Default::default(),
             eof: Default::default(),
             emit: Default::default(),
@@ -270,6 +292,10 @@ impl VideoIn {
             nib: Default::default(),
             cw: Default::default(),
             ch: Default::default(),
+            cw_next: Default::default(),
+            ch_next: Default::default(),
+            cw_ok: Default::default(),
+            ch_ok: Default::default(),
             pkt_w: Default::default(),
             pkt_h: Default::default(),
             new_w: Default::default(),
@@ -294,11 +320,9 @@ impl VideoIn {
             one_size: Constant::new(1.into()),
             zero_coord: Constant::new(0.into()),
             one_coord: Constant::new(1.into()),
-            one_ptr: Constant::new(1.into()),
             one_count: Constant::new(1.into()),
             zero_count: Constant::new(0.into()),
             room: Constant::new(((DEPTH - 2) as u64).into()),
-            zero_ptr: Constant::new(0.into()),
             zero_nib: Constant::new(0.into()),
             one_nib: Constant::new(1.into()),
             last_nib: Constant::new(8.into()),
@@ -312,9 +336,10 @@ impl Logic for VideoIn {
     #[hdl_gen]
     fn update(&mut self) {
         dff_setup!(
-            self, clock, in_data, in_valid, in_first, in_last, ready_r, wr, rd, count, state, x, y,
-            last_x, last_y, nib, cw, ch, pkt_w, pkt_h, o_pixel, o_valid, o_sof, o_width, o_height,
-            o_t, o_num, o_started, o_short, o_long, o_control
+            self, clock, in_data, in_valid, in_first, in_last, ready_r, count, have_r, state, x, y,
+            last_x, last_y, eol_r, lasty_r, at_start_r, nib, cw, ch, cw_ok, ch_ok, pkt_w, pkt_h,
+            o_pixel, o_valid, o_sof, o_width, o_height, o_t, o_num, o_started, o_short, o_long,
+            o_control
         );
         for i in 0..DEPTH {
             self.fifo_data[i].clock.next = self.clock.val();
@@ -334,34 +359,20 @@ impl Logic for VideoIn {
         } else {
             self.in_valid.d.next = self.valid.val() & self.ready_r.q.val();
         }
-        // The FIFO: write the registered beat, read the head.
+        // The FIFO: its head is entry 0, a register.
         self.push.next = self.in_valid.q.val();
-        if self.push.val() {
-            for i in 0..DEPTH {
-                if self.wr.q.val().index() == i {
-                    self.fifo_data[i].d.next = self.in_data.q.val();
-                    self.fifo_first[i].d.next = self.in_first.q.val();
-                    self.fifo_last[i].d.next = self.in_last.q.val();
-                }
-            }
-            self.wr.d.next = self.wr.q.val() + self.one_ptr.val();
-        }
         self.h_data.next = self.fifo_data[0].q.val();
         self.h_first.next = self.fifo_first[0].q.val();
         self.h_last.next = self.fifo_last[0].q.val();
-        for i in 1..DEPTH {
-            if self.rd.q.val().index() == i {
-                self.h_data.next = self.fifo_data[i].q.val();
-                self.h_first.next = self.fifo_first[i].q.val();
-                self.h_last.next = self.fifo_last[i].q.val();
-            }
-        }
-        self.have.next = self.count.q.val() != self.zero_count.val();
+        self.cw_next.next =
+            (self.cw.q.val() << 4) | bit_cast::<16, 4>(self.h_data.val().get_bits::<4>(0));
+        self.ch_next.next =
+            (self.ch.q.val() << 4) | bit_cast::<16, 4>(self.h_data.val().get_bits::<4>(0));
+        self.have.next = self.have_r.q.val();
         // The frame's position.
-        self.eol.next = self.x.q.val() == self.last_x.q.val();
-        self.eof.next = self.eol.val() & (self.y.q.val() == self.last_y.q.val());
-        self.at_start.next =
-            (self.x.q.val() == self.zero_coord.val()) & (self.y.q.val() == self.zero_coord.val());
+        self.eol.next = self.eol_r.q.val();
+        self.eof.next = self.eol_r.q.val() & self.lasty_r.q.val();
+        self.at_start.next = self.at_start_r.q.val();
         // The size a frame starting now takes.
         if self.avalon.val() {
             self.new_w.next = self.pkt_w.q.val();
@@ -467,19 +478,17 @@ impl Logic for VideoIn {
                         self.pop.next = true;
                         self.nib.d.next = self.nib.q.val() + self.one_nib.val();
                         if self.nib.q.val().get_bit(2) {
-                            self.ch.d.next = (self.ch.q.val() << 4)
-                                | bit_cast::<16, 4>(self.h_data.val().get_bits::<4>(0));
+                            self.ch.d.next = self.ch_next.val();
+                            self.ch_ok.d.next = (self.ch_next.val() >= self.min_side.val())
+                                & (self.ch_next.val() <= self.max_h.val());
                         } else {
-                            self.cw.d.next = (self.cw.q.val() << 4)
-                                | bit_cast::<16, 4>(self.h_data.val().get_bits::<4>(0));
+                            self.cw.d.next = self.cw_next.val();
+                            self.cw_ok.d.next = (self.cw_next.val() >= self.min_side.val())
+                                & (self.cw_next.val() <= self.max_w.val());
                         }
                         if self.nib.q.val() == self.last_nib.val() {
                             // The interlacing nibble: the packet is complete.
-                            if (self.cw.q.val() >= self.min_side.val())
-                                & (self.cw.q.val() <= self.max_w.val())
-                                & (self.ch.q.val() >= self.min_side.val())
-                                & (self.ch.q.val() <= self.max_h.val())
-                            {
+                            if self.cw_ok.q.val() & self.ch_ok.q.val() {
                                 self.pkt_w.d.next = bit_cast::<13, 16>(self.cw.q.val());
                                 self.pkt_h.d.next = bit_cast::<13, 16>(self.ch.q.val());
                             } else {
@@ -516,6 +525,10 @@ impl Logic for VideoIn {
             self.state.d.next = State::Video;
             self.x.d.next = self.zero_coord.val();
             self.y.d.next = self.zero_coord.val();
+            // (Frames are at least 7 x 7: (0, 0) ends no row.)
+            self.eol_r.d.next = false;
+            self.lasty_r.d.next = false;
+            self.at_start_r.d.next = true;
             self.last_x.d.next = bit_cast::<12, 13>(self.new_w.val() - self.one_size.val());
             self.last_y.d.next = bit_cast::<12, 13>(self.new_h.val() - self.one_size.val());
             self.o_width.d.next = self.new_w.val();
@@ -526,17 +539,41 @@ impl Logic for VideoIn {
         // A pixel to the core, and the next position.
         self.o_valid.d.next = self.emit.val();
         self.o_sof.d.next = self.emit.val() & self.at_start.val();
+        self.x_inc.next = self.x.q.val() + self.one_coord.val();
+        self.y_inc.next = self.y.q.val() + self.one_coord.val();
         if self.emit.val() {
             self.o_pixel.d.next = self.emit_pixel.val();
+            self.at_start_r.d.next = false;
             if self.eol.val() {
                 self.x.d.next = self.zero_coord.val();
-                self.y.d.next = self.y.q.val() + self.one_coord.val();
+                self.y.d.next = self.y_inc.val();
+                self.eol_r.d.next = false;
+                self.lasty_r.d.next = self.y_inc.val() == self.last_y.q.val();
             } else {
-                self.x.d.next = self.x.q.val() + self.one_coord.val();
+                self.x.d.next = self.x_inc.val();
+                self.eol_r.d.next = self.x_inc.val() == self.last_x.q.val();
             }
         }
+        // A pop moves every entry one toward the head; the pushed beat goes
+        // into the first entry free after it.
+        self.slot.next = self.count.q.val();
         if self.pop.val() {
-            self.rd.d.next = self.rd.q.val() + self.one_ptr.val();
+            self.slot.next = self.count.q.val() - self.one_count.val();
+            // (0..DEPTH - 1: hdl_gen takes literal bounds.)
+            for i in 0..3 {
+                self.fifo_data[i].d.next = self.fifo_data[i + 1].q.val();
+                self.fifo_first[i].d.next = self.fifo_first[i + 1].q.val();
+                self.fifo_last[i].d.next = self.fifo_last[i + 1].q.val();
+            }
+        }
+        if self.push.val() {
+            for i in 0..DEPTH {
+                if self.slot.val().index() == i {
+                    self.fifo_data[i].d.next = self.in_data.q.val();
+                    self.fifo_first[i].d.next = self.in_first.q.val();
+                    self.fifo_last[i].d.next = self.in_last.q.val();
+                }
+            }
         }
         self.count_next.next = self.count.q.val();
         if self.push.val() & !self.pop.val() {
@@ -546,11 +583,10 @@ impl Logic for VideoIn {
             self.count_next.next = self.count.q.val() - self.one_count.val();
         }
         self.count.d.next = self.count_next.val();
+        self.have_r.d.next = !self.reset.val() & (self.count_next.val() != self.zero_count.val());
         self.ready_r.d.next = !self.reset.val() & (self.count_next.val() <= self.room.val());
         if self.reset.val() {
             self.count.d.next = self.zero_count.val();
-            self.wr.d.next = self.zero_ptr.val();
-            self.rd.d.next = self.zero_ptr.val();
             self.state.d.next = State::Idle;
             self.o_valid.d.next = false;
             self.pkt_w.d.next = self.max_w_size.val();
