@@ -427,6 +427,99 @@ fn zeros_really_reach_the_product_stage() {
     }
 }
 
+/// The inputs of two frames of `img` and a drain of `mode`'s latency.
+fn two_frames(img: &Image, mode: Mode) -> Vec<StreamIn> {
+    let mut inputs = frame_inputs(&[img, img], T, || false);
+    inputs.extend(std::iter::repeat_n(
+        StreamIn {
+            threshold: T,
+            ..Default::default()
+        },
+        harris_hdl::top::latency(Some(mode)) + 1,
+    ));
+    inputs
+}
+
+/// The inputs of the held stages: Product's, Smoothing's, Response's.
+type Seen = (Vec<u64>, Vec<u64>, Vec<u64>);
+
+fn seen(t: &HarrisProposed) -> Seen {
+    let p = &t.product;
+    let s = &t.smoothing;
+    let r = &t.response;
+    (
+        p.ix.iter().chain(&p.iy).map(|v| v.val().to_u64()).collect(),
+        s.xx.iter()
+            .chain(&s.yy)
+            .map(|v| v.val().to_u64())
+            .chain(s.xy.iter().map(|v| v.val().to_u64()))
+            .collect(),
+        vec![r.a.val().to_u64(), r.b.val().to_u64(), r.c.val().to_u64()],
+    )
+}
+
+/// Runs `top` on `inputs` and calls `check` after every clock but the
+/// first with the top and the held stages' inputs now and a clock before.
+fn each_clock(
+    top: HarrisProposed,
+    inputs: &[StreamIn],
+    mut check: impl FnMut(&HarrisProposed, &Seen, &Seen),
+) {
+    let mut driver = Driver::new(top);
+    let mut last: Option<Seen> = None;
+    for inp in inputs {
+        driver.step(inp);
+        let now = seen(driver.uut());
+        if let Some(before) = &last {
+            check(driver.uut(), &now, before);
+        }
+        last = Some(now);
+    }
+}
+
+/// Paper and exact mode's zero holds keep zeros only: on a clock where
+/// Product or Smoothing's window holds, that stage's inputs are zeros now
+/// and were a clock before; where Smoothing's sums hold, they are zeros;
+/// where Response holds, its inputs are zeros (its score is 0). And they hold on most clocks of these frames, which prune most
+/// centres. (That the corners are exact is every other test's business.)
+#[test]
+fn zero_holds_keep_zeros_only() {
+    let img = fixture("camera-160x120.png");
+    for mode in MODES {
+        let inputs = two_frames(&img, mode);
+        let zero = |v: &[u64]| v.iter().all(|&x| x == 0);
+        let mut held = [0usize; 4];
+        each_clock(top(&img, mode), &inputs, |t, now, before| {
+            if t.product.hold.val() {
+                assert!(zero(&now.0) && zero(&before.0), "{mode:?}: Product");
+                held[0] += 1;
+            }
+            if t.smoothing.hold_column.val() {
+                assert!(
+                    zero(&now.1) && zero(&before.1),
+                    "{mode:?}: Smoothing's window"
+                );
+                held[1] += 1;
+            }
+            if t.smoothing.hold_centre.val() {
+                assert!(zero(&now.2), "{mode:?}: Smoothing's sums");
+                held[2] += 1;
+            }
+            if t.response.hold.val() {
+                assert!(zero(&now.2), "{mode:?}: Response");
+                held[3] += 1;
+            }
+        });
+        for h in held {
+            assert!(
+                h > inputs.len() / 3,
+                "{mode:?}: {held:?} of {} clocks",
+                inputs.len()
+            );
+        }
+    }
+}
+
 /// The gated variant's held stages see no input change on a held clock: the
 /// Product inputs (NCDZP's output column) while a column is skipped, the
 /// Smoothing inputs while the window does not shift, the Response inputs
@@ -436,58 +529,28 @@ fn gated_stages_hold_their_inputs_still() {
     let img = fixture("camera-160x120.png");
     let top = HarrisProposed::gated(img.width, img.height).unwrap();
     assert!(top.is_gated());
-    let mut driver = Driver::new(top);
-    let mut inputs = frame_inputs(&[&img, &img], T, || false);
-    inputs.extend(std::iter::repeat_n(
-        StreamIn {
-            threshold: T,
-            ..Default::default()
-        },
-        harris_hdl::top::latency(Some(Mode::Exact)) + 1,
-    ));
-    type Seen = (Vec<u64>, Vec<u64>, Vec<u64>);
-    let seen = |t: &HarrisProposed| -> Seen {
-        let p = &t.product;
-        let s = &t.smoothing;
-        let r = &t.response;
-        (
-            p.ix.iter().chain(&p.iy).map(|v| v.val().to_u64()).collect(),
-            s.xx.iter()
-                .chain(&s.yy)
-                .map(|v| v.val().to_u64())
-                .chain(s.xy.iter().map(|v| v.val().to_u64()))
-                .collect(),
-            vec![r.a.val().to_u64(), r.b.val().to_u64(), r.c.val().to_u64()],
-        )
-    };
-    let mut last: Option<Seen> = None;
+    let inputs = two_frames(&img, Mode::Exact);
     let mut held = [0usize; 3];
-    for inp in &inputs {
-        driver.step(inp);
-        let t = driver.uut();
-        let now = seen(t);
-        if let Some(before) = &last {
-            if t.product.hold.val() {
-                assert_eq!(
-                    now.0, before.0,
-                    "Product inputs changed on a skipped column"
-                );
-                held[0] += 1;
-            }
-            if t.smoothing.hold_column.val() {
-                assert_eq!(
-                    now.1, before.1,
-                    "Smoothing inputs changed on a skipped column"
-                );
-                held[1] += 1;
-            }
-            if t.response.hold.val() {
-                assert_eq!(now.2, before.2, "Response inputs changed at an NC centre");
-                held[2] += 1;
-            }
+    each_clock(top, &inputs, |t, now, before| {
+        if t.product.hold.val() {
+            assert_eq!(
+                now.0, before.0,
+                "Product inputs changed on a skipped column"
+            );
+            held[0] += 1;
         }
-        last = Some(now);
-    }
+        if t.smoothing.hold_column.val() {
+            assert_eq!(
+                now.1, before.1,
+                "Smoothing inputs changed on a skipped column"
+            );
+            held[1] += 1;
+        }
+        if t.response.hold.val() {
+            assert_eq!(now.2, before.2, "Response inputs changed at an NC centre");
+            held[2] += 1;
+        }
+    });
     // Every skipped column of both frames was held, once: the column of
     // each trigger (x >= 2, any row), skipped when the model zeroes it or
     // when its rows lie above the gradient domain (y < 4). Every NC centre

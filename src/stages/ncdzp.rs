@@ -365,6 +365,9 @@ pub struct Ncdzp {
     pub nc_out: Signal<Out, bool>,
     /// The slot's column is pruned (zeros, or held when holding).
     pub skip_out: Signal<Out, bool>,
+    /// The output column is zeros that zero propagation loaded (never when
+    /// holding): the later stages' zero holds start from it.
+    pub zeros_out: Signal<Out, bool>,
     /// NC centres of the last finished frame.
     pub stat_pruned: Signal<Out, Bits<COUNT_BITS>>,
     /// Maximum `q` of the last finished frame.
@@ -444,6 +447,7 @@ impl Ncdzp {
             tag_out: Default::default(),
             nc_out: Default::default(),
             skip_out: Default::default(),
+            zeros_out: Default::default(),
             stat_pruned: Default::default(),
             stat_frame_max: Default::default(),
             stat_prune_threshold: Default::default(),
@@ -734,6 +738,7 @@ impl Logic for Ncdzp {
         self.tag_out.next = self.out_join.tag.val();
         self.nc_out.next = self.ot.q.val().nc;
         self.skip_out.next = self.ot.q.val().skip;
+        self.zeros_out.next = self.ot.q.val().zeros;
         self.stat_pruned.next = self.stat.q.val().pruned;
         self.stat_frame_max.next = self.thr.q.val().m_prev;
         self.stat_prune_threshold.next = bit_cast::<32, 23>(self.stat.q.val().t_done);

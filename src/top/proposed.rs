@@ -77,9 +77,17 @@ pub const STAGES: super::Stages = &[
     member("events", "control", &[]),
 ];
 
+/// The holds' flags, in one register.
+///
 /// GATED: `skip_out` one and two clocks later (the second with the
-/// column's products) and `nc_out` one to four clocks later, in one
-/// register; all 0 on the other proposed tops.
+/// column's products) and `nc_out` one to four clocks later; all 0 on the
+/// other proposed tops.
+///
+/// ZERO HOLDS (paper and exact mode; all 0 on the gated top): `zeros_out`
+/// one and two clocks later (`z2`: Product's output registers hold zeros),
+/// the zero columns shifted into Smoothing's window since its last other
+/// column (`zc`, up to 3: the window is all zeros), Smoothing's sum
+/// registers hold zeros (`sz`).
 #[derive(Clone, Copy, Debug, PartialEq, Default, LogicStruct)]
 struct Holds {
     skip1: bool,
@@ -88,6 +96,10 @@ struct Holds {
     nc2: bool,
     nc3: bool,
     nc4: bool,
+    z1: bool,
+    z2: bool,
+    zc: Bits<2>,
+    sz: bool,
 }
 
 /// The proposed detector, in paper or exact mode (see the module doc).
@@ -154,8 +166,19 @@ pub struct HarrisProposed {
     events: EventFifo,
     /// GATED: the stages hold pruned columns and centres.
     gated: Constant<bool>,
-    /// GATED: the delayed flags of the holds (see [`Holds`]).
+    /// The delayed flags of the holds (see [`Holds`]).
     holds: DFF<Holds>,
+    /// ZERO HOLDS: NCDZP's output column is zeros (not on the gated top).
+    zeros: Signal<Local, bool>,
+    /// ZERO HOLDS: Smoothing's window holds zeros only.
+    window_zero: Signal<Local, bool>,
+    /// ZERO HOLDS: Smoothing's sum registers take zeros in this clock.
+    sums_zero: Signal<Local, bool>,
+    /// Smoothing's window does not shift in this clock.
+    hold_column: Signal<Local, bool>,
+    zc_full: Constant<Bits<2>>,
+    zc_one: Constant<Bits<2>>,
+    zc_zero: Constant<Bits<2>>,
     /// The largest frame the core takes (its row buffers' depth).
     _max_size: (usize, usize),
 }
@@ -202,6 +225,13 @@ impl HarrisProposed {
             events: EventFifo::new(super::latency(Some(mode)) - events::LATENCY),
             gated: Constant::new(false),
             holds: Default::default(),
+            zeros: Default::default(),
+            window_zero: Default::default(),
+            sums_zero: Default::default(),
+            hold_column: Default::default(),
+            zc_full: Constant::new(3.into()),
+            zc_one: Constant::new(1.into()),
+            zc_zero: Constant::new(0.into()),
             _max_size: (width, height),
         })
     }
@@ -339,16 +369,47 @@ impl Logic for HarrisProposed {
         self.product.tag_in.next = self.ncdzp.tag_out.val();
         // GATED: what zero propagation feeds zeros is held instead.
         // (Delays of Product's latency, and of one and two clocks more.)
+        // ZERO HOLDS (paper and exact mode): a register that would take the
+        // zeros it already holds keeps them instead (the same clock enables),
+        // so that zero propagation also stops its clock. Product's factors
+        // hold when NCDZP's output column was zeros a clock before too (they
+        // are zeros), its outputs a clock later (theirs are); Smoothing's
+        // window does not shift a zero column into zeros, its sums keep the
+        // zeros they would take (from a window of zeros, or RPG's clear):
+        // each of these registers keeps the value it would have taken.
+        // Response holds wherever its inputs are zeros, as the gated top
+        // holds at NC centres: its score is 0, as R of zeros is.
+        self.zeros.next = !self.gated.val() & self.ncdzp.zeros_out.val();
         self.holds.d.next.skip1 = self.gated.val() & self.ncdzp.skip_out.val();
         self.holds.d.next.skip2 = self.holds.q.val().skip1;
         self.holds.d.next.nc1 = self.gated.val() & self.ncdzp.nc_out.val();
         self.holds.d.next.nc2 = self.holds.q.val().nc1;
         self.holds.d.next.nc3 = self.holds.q.val().nc2;
         self.holds.d.next.nc4 = self.holds.q.val().nc3;
-        self.product.hold.next = self.gated.val() & self.ncdzp.skip_out.val();
-        self.smoothing.hold_column.next = self.holds.q.val().skip2;
-        self.smoothing.hold_centre.next = self.holds.q.val().nc3;
-        self.response.hold.next = self.holds.q.val().nc4;
+        self.holds.d.next.z1 = self.zeros.val();
+        self.holds.d.next.z2 = self.holds.q.val().z1;
+        self.product.hold.next = (self.gated.val() & self.ncdzp.skip_out.val())
+            | (self.zeros.val() & self.holds.q.val().z1);
+        self.window_zero.next = self.holds.q.val().zc == self.zc_full.val();
+        self.hold_column.next =
+            self.holds.q.val().skip2 | (self.holds.q.val().z2 & self.window_zero.val());
+        self.smoothing.hold_column.next = self.hold_column.val();
+        // (A zero column never shifts into a window of zeros: zc stops at 3.)
+        if self.product.tag_out.val().get_bit(0) & !self.hold_column.val() {
+            self.holds.d.next.zc = self.holds.q.val().zc + self.zc_one.val();
+            if !self.holds.q.val().z2 {
+                self.holds.d.next.zc = self.zc_zero.val();
+            }
+        }
+        // PROPOSED: RPG resets a, b, c of NC centres (Smoothing's sum registers,
+        // by their synchronous clear), unless they hold zeros already.
+        self.rpg.nc_in.next = !self.gated.val() & self.ncdzp.nc_out.val();
+        self.sums_zero.next = self.rpg.clear.val() | self.window_zero.val();
+        self.smoothing.clear_centre.next = self.rpg.clear.val() & !self.holds.q.val().sz;
+        self.smoothing.hold_centre.next =
+            self.holds.q.val().nc3 | (self.holds.q.val().sz & self.sums_zero.val());
+        self.holds.d.next.sz = !self.gated.val() & self.sums_zero.val();
+        self.response.hold.next = self.holds.q.val().nc4 | self.holds.q.val().sz;
         // Gaussian Smoothing.
         for k in 0..3 {
             self.smoothing.xx[k].next = self.product.xx[k].val();
@@ -356,10 +417,6 @@ impl Logic for HarrisProposed {
             self.smoothing.xy[k].next = self.product.xy[k].val();
         }
         self.smoothing.tag_in.next = self.product.tag_out.val();
-        // PROPOSED: RPG resets a, b, c of NC centres (Smoothing's sum registers,
-        // by their synchronous clear).
-        self.rpg.nc_in.next = !self.gated.val() & self.ncdzp.nc_out.val();
-        self.smoothing.clear_centre.next = self.rpg.clear.val();
         // Corner Response and threshold.
         self.response.a.next = self.smoothing.a.val();
         self.response.b.next = self.smoothing.b.val();
