@@ -338,23 +338,35 @@ fn every_instance_has_a_declared_stage_and_every_declared_part_exists() {
 }
 
 #[test]
-fn gated_netlist_holds_where_exact_mode_zeroes() {
+fn gated_and_zero_hold_netlists_hold_their_stages() {
     // The same corners (gate::estimate checks them against the model), and
-    // in the gated netlist the held stages' registers are clocked on fewer
-    // clocks and their data and multipliers move less than exact mode's.
+    // in the gated netlist and exact mode's (its zero holds) the held
+    // stages' registers are clocked on fewer clocks than the conventional
+    // top's, which has no holds, and cost less.
     let img = camera_crop();
     let run = |arch| {
         let d = Design::with_size(arch, img.width, img.height).unwrap();
         gate::estimate(&img, &d, 1_000_000, 65.0).unwrap()
     };
-    let (exact, gated) = (run(Arch::ProposedExact), run(Arch::ProposedGated));
-    assert_eq!(exact.clocks, gated.clocks);
-    for stage in ["product", "smoothing", "response"] {
-        let (e, g) = (&exact.stages[stage], &gated.stages[stage]);
-        assert!(g.clock_pin_toggles < e.clock_pin_toggles, "{stage}");
-        assert!(g.mw < e.mw, "{stage}: {} mW gated, {} exact", g.mw, e.mw);
+    let conventional = run(Arch::Conventional);
+    for arch in [Arch::ProposedExact, Arch::ProposedGated] {
+        let held = run(arch);
+        assert_eq!(held.clocks, conventional.clocks);
+        for stage in ["product", "smoothing", "response"] {
+            let (h, c) = (&held.stages[stage], &conventional.stages[stage]);
+            assert!(
+                h.clock_pin_toggles < c.clock_pin_toggles,
+                "{arch:?} {stage}"
+            );
+            assert!(
+                h.mw < c.mw,
+                "{arch:?} {stage}: {} mW, {} conventional",
+                h.mw,
+                c.mw
+            );
+        }
+        assert!(held.total_mw < conventional.total_mw, "{arch:?}");
     }
-    assert!(gated.total_mw < exact.total_mw);
 }
 
 #[test]

@@ -7,7 +7,9 @@
 //!   two's complement (-65 025 ..= 65 025). Nine [`MulReg`] blocks (DSPs).
 //! - Latency 2: the factors (the DSP blocks' input registers), then the
 //!   output registers. `hold` (the gated architecture) keeps both as they
-//!   are instead, a clock apart: clock enables, low on every other top.
+//!   are instead, a clock apart: clock enables (the gated architecture's
+//!   skipped columns, and the other proposed tops' zero holds, where the
+//!   registers hold zeros and take zeros; low on the conventional top).
 //! - Border rule: none (a product of whatever gradients come in).
 
 use super::arith::MulReg;

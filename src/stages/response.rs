@@ -18,8 +18,9 @@
 //!   carry chain per clock. The score is `score_r` masked by `pass_r`, one
 //!   gate from two registers, so that no compare drives the 32 bits' clear
 //!   or enable (the next stage registers the score).
-//! - `hold` (the gated architecture; low on every other top): the input
-//!   slot's centre is NC, so the factor, product and `R` registers keep
+//! - `hold` (the gated architecture, and the other proposed tops' zero
+//!   holds; low on the conventional top): the input slot's centre is NC or
+//!   its inputs are zeros, so the factor, product and `R` registers keep
 //!   their value (clock enables, a clock apart) and its score is 0, as `R`
 //!   of `a = b = c = 0` would give.
 //! - Border rule: the trigger `(x, y)` of the slot belongs to the centre

@@ -19,7 +19,9 @@
 //!   complement (-65 025 ..= 65 025), at the centre `(x-2, y-2)`. The sums are
 //!   20 bits unsigned (`16 * 65 025 < 2^20`) and 21 bits two's complement.
 //! - Latency 2: the column-sum registers, then the sum registers.
-//! - Holds (the gated architecture; low on every other top): `hold_column`,
+//! - Holds (the gated architecture, and the other proposed tops' zero holds
+//!   where the registers would take the zeros they hold; low on the
+//!   conventional top): `hold_column`,
 //!   the input column is skipped, so the column sums do not shift;
 //!   `hold_centre`, the sums are not wanted, so their registers keep their
 //!   value. Both are clock enables.

@@ -22,6 +22,12 @@
 //! not NC uses three columns none of which is skipped, so its window and its
 //! score are exact mode's; an NC centre's score is 0 in both.
 //!
+//! Zero holds (paper and exact mode, marked `ZERO HOLDS`): the same clock
+//! enables keep the registers that would take the zeros they already hold
+//! (Product's factors and outputs, Smoothing's window and sums) and
+//! Response's registers wherever its inputs are zeros, so zero propagation
+//! stops their clocks too; the corners are unchanged.
+//!
 //! Ports: those of [`super::conventional`]; here `prune_num` sets each
 //! frame's prune threshold `t = (M_prev * prune_num) >> 12`, and the
 //! pruning statistics of each frame are valid with its frame-end record
