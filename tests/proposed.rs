@@ -480,8 +480,10 @@ fn each_clock(
 /// Paper and exact mode's zero holds keep zeros only: on a clock where
 /// Product or Smoothing's window holds, that stage's inputs are zeros now
 /// and were a clock before; where Smoothing's sums hold, they are zeros;
-/// where Response holds, its inputs are zeros (its score is 0). And they hold on most clocks of these frames, which prune most
-/// centres. (That the corners are exact is every other test's business.)
+/// where Response holds, its inputs are zeros (its score is 0). And each
+/// holds on more than a third of the clocks of these frames, which prune
+/// most centres. (That the corners are exact is every other test's
+/// business.)
 #[test]
 fn zero_holds_keep_zeros_only() {
     let img = fixture("camera-160x120.png");
