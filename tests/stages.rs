@@ -264,8 +264,17 @@ fn response_matches_model_threshold_and_centre_mask() {
     }
 }
 
-/// Records the NMS stage's corner event, if any, with the clock it came in.
-fn collect(uut: &nms::Nms, cycle: u64, got: &mut Vec<(usize, usize, u32, u64)>) {
+/// Records the NMS stage's corner event, if any, with the clock it came in,
+/// and checks its zero holds: each register held keeps the value it would
+/// have taken (the compares from the `checked` clock on, once the window
+/// has shifted), counted by register group in `held`.
+fn collect(
+    uut: &nms::Nms,
+    cycle: u64,
+    checked: u64,
+    got: &mut Vec<(usize, usize, u32, u64)>,
+    held: &mut std::collections::BTreeMap<&'static str, usize>,
+) {
     if uut.corner_valid.val() {
         got.push((
             uut.corner_x.val().index(),
@@ -274,21 +283,37 @@ fn collect(uut: &nms::Nms, cycle: u64, got: &mut Vec<(usize, usize, u32, u64)>) 
             cycle,
         ));
     }
+    for (name, same) in uut.zero_holds() {
+        if cycle < checked && matches!(name, "compares" | "score_r") {
+            continue;
+        }
+        assert!(same, "clock {cycle}: the held {name} would have changed");
+        *held.entry(name).or_default() += 1;
+    }
 }
 
+/// Against the model on random planes with ties, a plateau and a sparse
+/// plane (mostly zeros, as scores are), with gaps; the zero holds keep
+/// their registers' values on every clock, and on the sparse plane each
+/// register group holds on more than a third of the clocks.
 #[test]
 fn nms_matches_model_with_ties_gaps_and_two_frames() {
     let (w, h) = (16, 12);
     let mut rng = Rng::new(6);
     let mut uut = nms::Nms::new(w);
     uut.connect_all();
-    for frame in 0..3 {
-        // Few distinct values make plateaus and ties; frame 2 is one 3x2 plateau.
+    let mut cycle = 0u64;
+    // The window's first shift is at most this clock's.
+    let checked = 8;
+    for frame in 0..4 {
+        // Few distinct values make plateaus and ties; frame 2 is one 3x2
+        // plateau, frame 3 sparse.
         let mut plane = vec![0u32; w * h];
         for y in 2..h - 2 {
             for x in 2..w - 2 {
                 plane[y * w + x] = match frame {
                     2 => u32::from((4..7).contains(&x) && (4..6).contains(&y)) * 7,
+                    3 => u32::from(rng.chance(0.05)) * (1 + rng.next_u64() as u32 % 1000),
                     _ => (rng.next_u64() % 4) as u32 * 1_000_000_007 % 4_000_000_000,
                 };
             }
@@ -300,17 +325,20 @@ fn nms_matches_model_with_ties_gaps_and_two_frames() {
         };
         let want = model::suppress(&plane);
         let mut got = Vec::new();
+        let mut held = std::collections::BTreeMap::new();
+        let first = cycle;
         let mut sent: Vec<(u64, usize, usize)> = Vec::new();
-        let mut cycle = 0u64;
         let mut pixel_cycle = std::collections::HashMap::new();
         for y in 0..h {
             for x in 0..w {
                 while rng.chance(0.3) {
                     uut.tag_in.next = tag(false, 0, 0);
-                    uut.score.next = (rng.next_u64() as u32 as u64).into();
+                    let g = rng.next_u64() as u32 % 3 * rng.next_u64() as u32;
+                    uut.score.next = (g as u64).into();
+                    uut.score_zero.next = g == 0;
                     tick!(uut);
                     cycle += 1;
-                    collect(&uut, cycle, &mut got);
+                    collect(&uut, cycle, checked, &mut got, &mut held);
                 }
                 // The score of centre (x-2, y-2) arrives with trigger (x, y);
                 // outside the centre domain the stage sees garbage.
@@ -326,18 +354,19 @@ fn nms_matches_model_with_ties_gaps_and_two_frames() {
                 };
                 uut.tag_in.next = tag(true, x, y);
                 uut.score.next = (v as u64).into();
+                uut.score_zero.next = v == 0;
                 tick!(uut);
                 cycle += 1;
                 pixel_cycle.insert((x, y), cycle);
                 sent.push((cycle, x, y));
-                collect(&uut, cycle, &mut got);
+                collect(&uut, cycle, checked, &mut got, &mut held);
             }
         }
         for _ in 0..nms::LATENCY {
             uut.tag_in.next = tag(false, 0, 0);
             tick!(uut);
             cycle += 1;
-            collect(&uut, cycle, &mut got);
+            collect(&uut, cycle, checked, &mut got, &mut held);
         }
         let corners: Vec<model::Corner> = got
             .iter()
@@ -351,7 +380,19 @@ fn nms_matches_model_with_ties_gaps_and_two_frames() {
                 "latency of ({x}, {y})"
             );
         }
-        if frame == 2 {
+        if frame == 3 {
+            let clocks = (cycle - first) as usize;
+            for name in [
+                "score_d[0]",
+                "score_d[1]",
+                "window row",
+                "compares",
+                "score_r",
+            ] {
+                let n = held.get(name).copied().unwrap_or(0);
+                assert!(n > clocks / 3, "{name} held on {n} of {clocks} clocks");
+            }
+        } else if frame == 2 {
             assert_eq!(
                 want,
                 vec![model::Corner {

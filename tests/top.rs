@@ -253,7 +253,8 @@ fn the_top_level_generates_checked_verilog() {
     // Row buffers are memories as deep as the widest frame, not flip-flop
     // chains, and start empty.
     assert_eq!(v.matches("reg [7:0] mem [0:63];").count(), 4);
-    assert_eq!(v.matches("reg [31:0] mem [0:63];").count(), 2);
+    // The score rows keep each score with its zero flag (see stages::nms).
+    assert_eq!(v.matches("reg [32:0] mem [0:63];").count(), 2);
     assert!(!v.contains("mem[0] ="), "no RAM initialisation");
 }
 

@@ -10,7 +10,7 @@
 //! - Widths: `a*c`, `b*b` 32 bits unsigned, `a+c` 17 bits unsigned,
 //!   `(a+c)^2 >> 4` 30 bits unsigned, `R` 34 bits two's complement (see
 //!   [`crate::params`]). A positive `R` is below 2^32.
-//! - Output: `score` = `S`, 32-bit unsigned.
+//! - Output: `score` = `S`, 32-bit unsigned, and `score_zero` (`S = 0`).
 //! - Latency 4: the factors (the DSP blocks' input registers, with `a+c`),
 //!   the three products, `R` (as its sign and low 32 bits, [`Residual`]),
 //!   then the compare with `T` (a one-bit register, `pass_r`) beside `R`'s
@@ -120,6 +120,9 @@ pub struct Response {
     pub hold: Signal<In, bool>,
     /// `S` of the centre `(x-2, y-2)` of the trigger in `tag_out`.
     pub score: Signal<Out, Score>,
+    /// `score` is 0 (the compare register low), for the zero holds of
+    /// Non-Maximal Suppression.
+    pub score_zero: Signal<Out, bool>,
     /// The tag of the output slot.
     pub tag_out: Signal<Out, Tag>,
     // Unsigned factors enter the signed multipliers zero-extended by a bit.
@@ -161,6 +164,7 @@ impl Default for Response {
             threshold: Default::default(),
             tag_in: Default::default(),
             score: Default::default(),
+            score_zero: Default::default(),
             tag_out: Default::default(),
             mul_ac: Default::default(),
             mul_bb: Default::default(),
@@ -250,6 +254,7 @@ impl Logic for Response {
             & (self.low_r.q.val() > self.frame_t.q_r.val());
         // The mask, from the two registers.
         self.score.next = self.zero.val();
+        self.score_zero.next = !self.pass_r.q.val();
         if self.pass_r.q.val() {
             self.score.next = self.score_r.q.val();
         }

@@ -271,6 +271,7 @@ impl Logic for HarrisConventional {
         self.response.tag_in.next = self.smoothing.tag_out.val();
         // Non-Maximal Suppression.
         self.nms.score.next = self.response.score.val();
+        self.nms.score_zero.next = self.response.score_zero.val();
         self.nms.tag_in.next = self.response.tag_out.val();
         self.events.corner_valid.next = self.nms.corner_valid.val();
         self.events.corner_x.next = self.nms.corner_x.val();
