@@ -259,6 +259,7 @@ fn response_matches_model_threshold_and_centre_mask() {
                 want as u64,
                 "a {a} b {b} c {c} T {t} at ({x}, {y})"
             );
+            assert_eq!(uut.score_zero.val(), want == 0, "score_zero at ({x}, {y})");
             assert_eq!(untag(uut.tag_out.val()), (true, x, y));
         }
     }
