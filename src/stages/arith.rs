@@ -16,15 +16,17 @@ fn mask(n: usize) -> u64 {
     if n >= 64 { u64::MAX } else { (1u64 << n) - 1 }
 }
 
-/// Signed multiplier: `p = (a * b) >> SHIFT`, bits `SHIFT .. SHIFT+P` of
-/// the exact product of the two's complement inputs `a` (`A` bits) and `b`
-/// (`B` bits). Combinational. An unsigned operand is passed zero-extended by
-/// one bit. The shift is wiring, not logic.
+/// Unsigned multiplier: `p = (a * b) >> SHIFT`, bits `SHIFT .. SHIFT+P` of
+/// the exact product of the unsigned inputs `a` (`A` bits) and `b` (`B`
+/// bits). Combinational. The shift is wiring, not logic. (Unsigned, not
+/// two's complement: Verilator evaluates `a * b` of unsigned words as one
+/// machine multiply, and `$signed(a) * $signed(b)` through a helper that
+/// sign-extends both first.)
 #[derive(LogicBlock, Default)]
 pub struct Mul<const A: usize, const B: usize, const P: usize, const SHIFT: usize> {
-    /// First factor, two's complement.
+    /// First factor, unsigned.
     pub a: Signal<In, Bits<A>>,
-    /// Second factor, two's complement.
+    /// Second factor, unsigned.
     pub b: Signal<In, Bits<B>>,
     /// Product bits `SHIFT .. SHIFT+P`.
     pub p: Signal<Out, Bits<P>>,
@@ -34,10 +36,8 @@ impl<const A: usize, const B: usize, const P: usize, const SHIFT: usize> Logic
     for Mul<A, B, P, SHIFT>
 {
     fn update(&mut self) {
-        let a = sign_extend(self.a.val().to_u64(), A);
-        let b = sign_extend(self.b.val().to_u64(), B);
-        let p = ((a * b) >> SHIFT) as u64 & mask(P);
-        self.p.next = p.into();
+        let p = (self.a.val().to_u64() * self.b.val().to_u64()) >> SHIFT;
+        self.p.next = (p & mask(P)).into();
     }
     fn connect(&mut self) {
         assert!(A + B <= 64 && SHIFT + P <= A + B, "multiplier widths");
@@ -45,7 +45,7 @@ impl<const A: usize, const B: usize, const P: usize, const SHIFT: usize> Logic
     }
     fn hdl(&self) -> Verilog {
         Verilog::Custom(format!(
-            "wire signed [{full}:0] product = $signed(a) * $signed(b);\n\
+            "wire [{full}:0] product = a * b;\n\
              always @(*) p = product[{SHIFT} +: {P}];",
             full = A + B - 1
         ))
@@ -59,7 +59,7 @@ pub const DSP_FACTOR_BITS: usize = 18;
 /// Signed multiplier with registered factors: `p = (a_r * b_r) >> SHIFT`,
 /// where `a_r`, `b_r` take `a`, `b` at each rising edge with `en` high and
 /// hold otherwise (latency 1 from `a`, `b` to `p`; `p` combinational from
-/// the registers). Bits as in [`Mul`].
+/// the registers). Bits as in [`Mul`], of two's complement factors.
 ///
 /// The registers are the DSP block's own input registers: Quartus packs
 /// them into the Cyclone V DSP by itself, and with `HARRIS_HDL_ECP5`

@@ -67,7 +67,9 @@ use super::tag::{Coord, Tag, TagFields, TagJoin};
 use super::window::Pixel;
 use super::{Part, Parts};
 use crate::design::Mode;
-use crate::params::{ABSSUM_BITS, COUNT_BITS, FRAC_NUM_BITS, FRAC_SHIFT, PRUNE_T_BITS, Q_BITS};
+use crate::params::{
+    ABSSUM_BITS, COORD_BITS, COUNT_BITS, FRAC_NUM_BITS, FRAC_SHIFT, PRUNE_T_BITS, Q_BITS,
+};
 use rust_hdl::prelude::*;
 
 /// Clocks from a column on `col` to its departure at one pixel per clock.
@@ -382,9 +384,9 @@ pub struct Ncdzp {
     pair: DFF<NcPair>,
     /// Clock 1: the flags of the slot whose column is on `col`.
     s2_f: ClearDff<Flags>,
-    mul_q: Mul<{ ABSSUM_BITS + 1 }, { ABSSUM_BITS + 1 }, Q_BITS, 0>,
+    mul_q: Mul<ABSSUM_BITS, ABSSUM_BITS, Q_BITS, 0>,
     /// `t = (M_prev * num) >> FRAC_SHIFT`: the shift is wiring of the product.
-    mul_t: Mul<{ Q_BITS + 1 }, { FRAC_NUM_BITS + 1 }, Q_BITS, FRAC_SHIFT>,
+    mul_t: Mul<Q_BITS, FRAC_NUM_BITS, Q_BITS, FRAC_SHIFT>,
     /// This clock moves the column buffer: an arrival at x >= 2 or a flush.
     step: Signal<Local, bool>,
     arrival: Signal<Local, bool>,
@@ -418,8 +420,12 @@ pub struct Ncdzp {
     flush_len: Constant<Bits<2>>,
     one: Constant<Coord>,
     c2: Constant<Coord>,
+    c3: Constant<Coord>,
     c4: Constant<Coord>,
-    c_emit: Constant<Coord>,
+    /// The bits of a coordinate above bit 0 (`x >= 2` iff one is set), and
+    /// above bit 1 (`x >= 4`).
+    above0: Constant<Coord>,
+    above1: Constant<Coord>,
     c0: Constant<Coord>,
     one4: Constant<Bits<4>>,
     zero4: Constant<Bits<4>>,
@@ -483,8 +489,10 @@ impl Ncdzp {
             flush_len: Constant::new(if exact { 2 } else { 1 }.into()),
             one: Constant::new(1.into()),
             c2: Constant::new(2.into()),
+            c3: Constant::new(3.into()),
             c4: Constant::new(4.into()),
-            c_emit: Constant::new(if exact { 4 } else { 3 }.into()),
+            above0: Constant::new((((1u64 << COORD_BITS) - 1) & !1).into()),
+            above1: Constant::new((((1u64 << COORD_BITS) - 1) & !3).into()),
             c0: Constant::new(0.into()),
             one4: Constant::new(1.into()),
             zero4: Constant::new(0.into()),
@@ -539,12 +547,15 @@ impl Logic for Ncdzp {
         // The arriving slot's flags: the later clocks need only these.
         self.in_xy.tag.next = self.tag_in.val();
         self.in_f.next.valid = self.tag_in.val().get_bit(0);
-        self.in_f.next.starts =
-            self.tag_in.val().get_bit(0) & (self.in_xy.x.val() >= self.c2.val());
-        self.in_f.next.emits = self.in_xy.x.val() >= self.c_emit.val();
-        self.in_f.next.centre =
-            (self.in_xy.x.val() >= self.c4.val()) & (self.in_xy.y.val() >= self.c4.val());
-        self.in_f.next.top = self.in_xy.y.val() < self.c4.val();
+        // The bounds as bit tests (`x >= 4` iff a bit above bit 1 is set):
+        // synthesis makes a compare with a constant a carry chain.
+        self.in_f.next.starts = self.tag_in.val().get_bit(0)
+            & ((self.in_xy.x.val() & self.above0.val()) != self.c0.val());
+        self.in_f.next.emits = ((self.in_xy.x.val() & self.above1.val()) != self.c0.val())
+            | (!self.exact.val() & ((self.in_xy.x.val() & self.c3.val()) == self.c3.val()));
+        self.in_f.next.centre = ((self.in_xy.x.val() & self.above1.val()) != self.c0.val())
+            & ((self.in_xy.y.val() & self.above1.val()) != self.c0.val());
+        self.in_f.next.top = (self.in_xy.y.val() & self.above1.val()) == self.c0.val();
         self.in_f.next.eol = self.in_xy.eol.val();
         self.in_f.next.eof = self.in_xy.eof.val();
         self.in_f.next.first = self.tag_in.val().get_bit(0)
@@ -557,12 +568,10 @@ impl Logic for Ncdzp {
         self.nc.d.next.x = self.sums.val().x;
         self.nc.d.next.y = self.sums.val().y;
         // Clock 1: a', c' over the last three columns of the row, and q.
-        self.mul_q.a.next = bit_cast::<13, 12>(
-            bit_cast::<12, 11>(self.pair.q.val().px) + bit_cast::<12, 10>(self.nc.q.val().x),
-        );
-        self.mul_q.b.next = bit_cast::<13, 12>(
-            bit_cast::<12, 11>(self.pair.q.val().py) + bit_cast::<12, 10>(self.nc.q.val().y),
-        );
+        self.mul_q.a.next =
+            bit_cast::<12, 11>(self.pair.q.val().px) + bit_cast::<12, 10>(self.nc.q.val().x);
+        self.mul_q.b.next =
+            bit_cast::<12, 11>(self.pair.q.val().py) + bit_cast::<12, 10>(self.nc.q.val().y);
         if self.in_f.val().starts {
             self.pair.d.next.px =
                 bit_cast::<11, 10>(self.pair.q.val().wx) + bit_cast::<11, 10>(self.nc.q.val().x);
@@ -573,7 +582,7 @@ impl Logic for Ncdzp {
         }
         self.nc.d.next.q = self.mul_q.p.val();
         // Clock 2: NC, zero propagation, the held columns, statistics.
-        self.mul_t.a.next = bit_cast::<24, 23>(self.thr.q.val().m_prev);
+        self.mul_t.a.next = self.thr.q.val().m_prev;
         // `num` is taken with each frame's first slot at the decision (as
         // `FrameLatch` does, here in two fields of registers cleared by reset).
         if self.s2_f.q.val().valid {
@@ -586,7 +595,7 @@ impl Logic for Ncdzp {
         // first four rows of each frame, long before the first centre needs
         // it, from the registered `num` (the slot's a clock before: the last
         // load has this frame's).
-        self.mul_t.b.next = bit_cast::<13, 12>(self.thr.q.val().num);
+        self.mul_t.b.next = self.thr.q.val().num;
         if self.s2_f.q.val().valid & self.s2_f.q.val().top {
             self.thr.d.next.t = self.mul_t.p.val();
         }

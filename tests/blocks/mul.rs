@@ -1,4 +1,5 @@
-//! `stages::arith::Mul` and `MulReg`: `p = (a * b) >> SHIFT`, two's complement.
+//! `stages::arith::Mul` and `MulReg`: `p = (a * b) >> SHIFT`, unsigned and
+//! two's complement.
 
 use super::harness::{check, check_with, vectors};
 use harris_hdl::params::*;
@@ -23,8 +24,8 @@ fn mul<const A: usize, const B: usize, const P: usize, const S: usize>(seed: u64
 #[test]
 fn every_combinational_multiplier_of_the_stages() {
     // NCDZP: q and t (the stages' other multipliers are registered: below).
-    mul::<{ ABSSUM_BITS + 1 }, { ABSSUM_BITS + 1 }, Q_BITS, 0>(6);
-    mul::<{ Q_BITS + 1 }, { FRAC_NUM_BITS + 1 }, Q_BITS, FRAC_SHIFT>(7);
+    mul::<ABSSUM_BITS, ABSSUM_BITS, Q_BITS, 0>(6);
+    mul::<Q_BITS, FRAC_NUM_BITS, Q_BITS, FRAC_SHIFT>(7);
 }
 
 /// Drives a [`MulReg`]: factors and clock enable, sampled at the edge.
