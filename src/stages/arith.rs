@@ -18,10 +18,9 @@ fn mask(n: usize) -> u64 {
 
 /// Unsigned multiplier: `p = (a * b) >> SHIFT`, bits `SHIFT .. SHIFT+P` of
 /// the exact product of the unsigned inputs `a` (`A` bits) and `b` (`B`
-/// bits). Combinational. The shift is wiring, not logic. (Unsigned, not
-/// two's complement: Verilator evaluates `a * b` of unsigned words as one
-/// machine multiply, and `$signed(a) * $signed(b)` through a helper that
-/// sign-extends both first.)
+/// bits). Combinational. The shift is wiring, not logic. (Its products,
+/// NCDZP's, are of unsigned values: factors taken as two's complement
+/// would each need a sign bit that is always 0.)
 #[derive(LogicBlock, Default)]
 pub struct Mul<const A: usize, const B: usize, const P: usize, const SHIFT: usize> {
     /// First factor, unsigned.
