@@ -5,7 +5,7 @@
 
 mod common;
 
-use common::{all_fixtures, fixture, twos};
+use common::{fixture, sim_fixtures, twos};
 use harris_hdl::design::{Fraction, Mode, Pruning};
 use harris_hdl::model::proposed;
 use harris_hdl::model::{self, Image};
@@ -243,7 +243,7 @@ fn ncdzp_alone_matches_model_across_frames_and_reset() {
 #[test]
 fn both_proposed_tops_equal_the_model_on_every_fixture() {
     let mut pruned_somewhere = false;
-    for (name, img) in all_fixtures() {
+    for (name, img) in sim_fixtures() {
         for mode in MODES {
             let want = model_frames(&[&img, &img], mode);
             let got =
@@ -345,7 +345,7 @@ fn reset_returns_to_a_cold_start() {
 #[test]
 fn exact_mode_keeps_every_candidate_corner() {
     let mut kept = 0;
-    for (name, img) in all_fixtures() {
+    for (name, img) in sim_fixtures() {
         let conventional = model::detect(&img, T);
         let hw_conv = sim::detect_frames(
             HarrisConventional::new(img.width, img.height).unwrap(),

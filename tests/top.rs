@@ -2,7 +2,7 @@
 
 mod common;
 
-use common::{all_fixtures, fixture};
+use common::{fixture, sim_fixtures};
 use harris_hdl::model::{self, Corner, Image};
 use harris_hdl::params::THRESHOLD_MAX;
 use harris_hdl::sim::{self, Driver, Event, Rng, corners_by_frame, frame_inputs};
@@ -24,7 +24,7 @@ fn stream(img: &Image, inputs: Vec<StreamIn>, frames: usize) -> (Vec<Vec<Corner>
 #[test]
 fn every_fixture_two_frames_equals_model() {
     let mut total = 0;
-    for (name, img) in all_fixtures() {
+    for (name, img) in sim_fixtures() {
         for t in [0, T] {
             let want = model::detect(&img, t);
             let got = sim::detect_frames(top(&img), &[&img, &img], t, |_| {}).unwrap();

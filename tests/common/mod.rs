@@ -26,6 +26,27 @@ pub fn fixture(name: &str) -> Image {
     harris_hdl::io::load_gray(&fixtures_dir().join(name)).expect("fixture")
 }
 
+/// The fixtures a test simulates clock by clock in rust-hdl's native
+/// simulation (tens of thousands of clocks a second): every fixture of at
+/// most 160 x 120, and of the full-HD scene a 96 x 72 crop around the
+/// top left corner of its noise patch, on the shaded background (17
+/// corners at `T = 1000000`). The whole scene is 2 M clocks a frame, too
+/// long to simulate natively in every top and mode; `tests/frame_size.rs`
+/// runs it whole on the model and in Verilator.
+pub fn sim_fixtures() -> Vec<(String, Image)> {
+    all_fixtures()
+        .into_iter()
+        .map(|(name, img)| {
+            if img.width * img.height <= 160 * 120 {
+                (name, img)
+            } else {
+                let crop = Image::from_fn(96, 72, |x, y| img.at(x + 1652, y + 20));
+                (format!("{name} (96 x 72 at (1652, 20))"), crop)
+            }
+        })
+        .collect()
+}
+
 /// Every image in `fixtures/`, by file name.
 pub fn all_fixtures() -> Vec<(String, Image)> {
     let mut names: Vec<String> = std::fs::read_dir(fixtures_dir())
