@@ -36,14 +36,14 @@ pub fn fixture(name: &str) -> Image {
 pub fn sim_fixtures() -> Vec<(String, Image)> {
     all_fixtures()
         .into_iter()
-        .map(|(name, img)| {
-            if img.width * img.height <= 160 * 120 {
-                (name, img)
-            } else {
-                let crop = Image::from_fn(96, 72, |x, y| img.at(x + 1652, y + 20));
-                (format!("{name} (96 x 72 at (1652, 20))"), crop)
-            }
+        .map(|(name, img)| match name.as_str() {
+            "scene-1920x1080.png" => (
+                format!("{name} (96 x 72 at (1652, 20))"),
+                Image::from_fn(96, 72, |x, y| img.at(x + 1652, y + 20)),
+            ),
+            _ => (name, img),
         })
+        .filter(|(_, img)| img.width * img.height <= 160 * 120)
         .collect()
 }
 
