@@ -12,7 +12,7 @@ use harris_hdl::model::{self, Image};
 use harris_hdl::sim::{self, Driver, Rng, frame_inputs, frame_results};
 use harris_hdl::stages::arith::sign_extend;
 use harris_hdl::stages::ncdzp::{Ahead, Grads, Lookahead, Ncdzp};
-use harris_hdl::stages::tag::{ends, tag, tag_ends, untag};
+use harris_hdl::stages::tag::{Tag, ends, tag, tag_ends, untag};
 use harris_hdl::top::{HarrisConventional, HarrisProposed, StreamIn};
 use rust_hdl::prelude::*;
 
@@ -38,10 +38,14 @@ fn hw_frames(results: Vec<model::Frame>) -> Vec<(Vec<model::Corner>, Pruning)> {
         .collect()
 }
 
-/// Streams gradient columns as Gradient Computation would (column `x-1`,
-/// rows `y-3 ..= y-1` with trigger `(x, y)`) for the frames in order, with a
-/// reset before frame `reset_before`, and checks every column NCDZP passes
-/// on and the statistics of every frame against the model.
+/// Streams the lookahead's pixels (column `x-1`, rows `y-3 ..= y-1` with
+/// trigger `(x, y)`) and gradient columns as Gradient Computation computes
+/// them in the proposed tops (from the row-buffer window one or two shifts
+/// older, NCDZP's held columns: the window shifts on each pixel and on
+/// NCDZP's `window_flush`, which this checks on every clock) for the frames
+/// in order, with a reset before frame `reset_before`, and checks every
+/// column NCDZP passes on and the statistics of every frame against the
+/// model.
 fn check_ncdzp(frames: &[&Image], mode: Mode, reset_before: usize, gaps: f64, seed: u64) {
     let mut uut = Ncdzp::new(mode);
     uut.connect_all();
@@ -53,13 +57,42 @@ fn check_ncdzp(frames: &[&Image], mode: Mode, reset_before: usize, gaps: f64, se
     let mut expected = std::collections::VecDeque::new();
     let mut checked = 0;
     // As in the top level: a slot's tag is driven one clock after it is
-    // made, its column on `col` two clocks after, and `sums` are those of the
-    // pixels of the column just made (through the top's `Lookahead`).
+    // made, `sums` are those of the pixels of the column just made (through
+    // the top's `Lookahead`), and the window shifts when a slot is made and
+    // on NCDZP's flush shift (on the clock a row's last slot is on
+    // `tag_in`). Gradient Computation takes the window `held` shifts older,
+    // so the column on `col` two clocks after a shift is that of the pixels
+    // made `held` shifts before (a flush shift alone makes pixels that no
+    // decision reads).
+    let held = 1;
+    let mut shifts = std::collections::VecDeque::new();
+    let mut junk = 0x9e37_79b9_7f4a_7c15u64;
     let none = (tag(false, 0, 0), [0; 11], false);
     let mut pending = [none, none];
     let mut tick = |uut: &mut Ncdzp, t, px: Look, reset: bool| {
+        let ends_row = |t: Tag| untag(t).0 && ends(t).0;
+        let flush = ends_row(pending[1].0);
+        if untag(t).0 || flush {
+            junk ^= junk << 13;
+            junk ^= junk >> 7;
+            junk ^= junk << 17;
+            let made = if untag(t).0 {
+                px
+            } else {
+                std::array::from_fn(|i| (junk >> (i % 8 * 8)) as u8)
+            };
+            shifts.push_back(made);
+            if shifts.len() > held + 1 {
+                shifts.pop_front();
+            }
+        }
+        let view = if shifts.len() > held {
+            shifts[shifts.len() - 1 - held]
+        } else {
+            [0; 11]
+        };
         let [(_, on_col, _), (t_now, _, reset_now)] = pending;
-        pending = [pending[1], (t, px, reset)];
+        pending = [pending[1], (t, view, reset)];
         let g = look_gradients(&on_col).map(|(ix, iy)| {
             (
                 Bits::<9>::from(twos(ix as i64, 9)),
@@ -93,7 +126,11 @@ fn check_ncdzp(frames: &[&Image], mode: Mode, reset_before: usize, gaps: f64, se
         uut.tag_in.next = t_now;
         uut.prune_num.next = u64::from(Fraction::default().num()).into();
         uut.reset.next = reset_now;
-        tick!(*uut);
+        uut.clock.next = Clock { clk: false };
+        assert!(simulate(uut, 1000));
+        assert_eq!(uut.window_flush.val(), flush, "window_flush");
+        uut.clock.next = Clock { clk: true };
+        assert!(simulate(uut, 1000));
     };
     for (n, img) in frames.iter().enumerate() {
         let (w, h) = (img.width, img.height);
@@ -423,6 +460,81 @@ fn zeros_really_reach_the_product_stage() {
         assert!(
             zero_slots > slots / 2,
             "{mode:?}: most columns are zeros ({zero_slots} of {slots})"
+        );
+    }
+}
+
+/// Every column on the Product stage's input is the model's gradient
+/// column or, where the model prunes it, zeros, with the gaps that move the
+/// row-end flush shift of the window against the next row's pixels: a
+/// row's first pixel right after the row before, then a gap (so the flush
+/// shift is that pixel's), and random gaps.
+#[test]
+fn product_inputs_are_the_model_columns_whatever_the_gaps() {
+    let camera = fixture("camera-160x120.png");
+    let img = Image::from_fn(40, 30, |x, y| camera.at(x + 50, y + 40));
+    let (ix, iy) = model::gradients(&img);
+    let w = img.width;
+    for mode in MODES {
+        let frames = proposed::detect_stream(&[&img, &img], T, mode, Fraction::default());
+        let mut rng = Rng::new(5);
+        let (mut made, mut gapped) = (0, false);
+        let mut inputs = frame_inputs(&[&img, &img], T, || {
+            let random = made >= w * img.height;
+            if !gapped && (made % w == 1 || (random && rng.chance(0.3))) {
+                gapped = true;
+                return true;
+            }
+            gapped = false;
+            made += 1;
+            false
+        });
+        inputs.extend(std::iter::repeat_n(
+            StreamIn {
+                threshold: T,
+                ..Default::default()
+            },
+            harris_hdl::top::latency(Some(mode)) + 1,
+        ));
+        let mut driver = Driver::new(top(&img, mode));
+        let (mut frame, mut checked) = (0, 0);
+        for inp in &inputs {
+            driver.step(inp);
+            let (valid, x, y) = untag(driver.uut().product_tag());
+            if !valid {
+                continue;
+            }
+            if y >= 4 {
+                let zero = frames[frame].zeroed.at(x - 1, y - 2);
+                for k in 0..3 {
+                    let got = |s: &Signal<In, harris_hdl::stages::gradient::Grad>| {
+                        sign_extend(s.val().to_u64(), 9) as i32
+                    };
+                    let (gx, gy) = (
+                        got(&driver.uut().product.ix[k]),
+                        got(&driver.uut().product.iy[k]),
+                    );
+                    let want = if zero {
+                        (0, 0)
+                    } else {
+                        (ix.at(x - 1, y - 3 + k), iy.at(x - 1, y - 3 + k))
+                    };
+                    assert_eq!(
+                        (gx, gy),
+                        want,
+                        "{mode:?}: row {k} of the column of ({x}, {y}), frame {frame}"
+                    );
+                }
+                checked += 1;
+            }
+            if (x, y) == (w - 1, img.height - 1) {
+                frame += 1;
+            }
+        }
+        assert_eq!(
+            checked,
+            2 * (w - 2) * (img.height - 4),
+            "{mode:?}: every column"
         );
     }
 }

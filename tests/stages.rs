@@ -27,6 +27,9 @@ fn row_window_holds_the_5x3_neighbourhood_of_each_pixel() {
         .collect();
     let mut next = 0;
     let mut flush = window::LATENCY;
+    // NCDZP's flush shift: the clock a row's last pixel is on the output
+    // (the window moves on, and the next row's windows are unchanged).
+    let mut flush_shifts = 0;
     while flush > 0 {
         if next == order.len() {
             flush -= 1;
@@ -40,8 +43,22 @@ fn row_window_holds_the_5x3_neighbourhood_of_each_pixel() {
         };
         uut.pixel.next = (p as u64).into();
         uut.tag_in.next = t;
+        uut.flush.next = flush_shifts > 0;
+        let before: Vec<u64> = uut.window.iter().map(|p| p.val().to_u64()).collect();
         sent.push(t);
         tick!(uut);
+        if flush_shifts > 0 {
+            flush_shifts -= 1;
+            for r in 0..5 {
+                for c in 0..2 {
+                    assert_eq!(
+                        uut.window[r * 3 + c].val().to_u64(),
+                        before[r * 3 + c + 1],
+                        "a flush shifts the window"
+                    );
+                }
+            }
+        }
         let out = uut.tag_out.val();
         let k = sent.len();
         // Read after the edge: a stage of latency L shows the input of L - 1 clocks ago.
@@ -52,6 +69,9 @@ fn row_window_holds_the_5x3_neighbourhood_of_each_pixel() {
         };
         assert_eq!(out, expected, "tag latency");
         let (v, x, y) = untag(out);
+        if v && x + 1 == w {
+            flush_shifts = 1;
+        }
         if v && x >= 2 && y >= 4 {
             for r in 0..5 {
                 for c in 0..3 {

@@ -18,6 +18,15 @@
 //!   flushed on the next clocks (their right neighbours lie outside the
 //!   centre domain: NC), in the slots of the next row's first two pixels,
 //!   which start no column of any centre: nothing waits for the next row.
+//! - Held columns: the newest held column waits as pixels, before Gradient
+//!   Computation: [`HeldColumns`] gives Gradient Computation the row-buffer
+//!   window one shift older (24 bits held, not 54 bits of gradients), so
+//!   the column on `col` at a step is the one that leaves in paper mode; in
+//!   exact mode one more waits as gradients (`older`). For the row-end
+//!   flush the window shifts once more on the clock after a row's last
+//!   pixel entered it (`window_flush`, [`super::window::RowWindow::flush`]):
+//!   a next row's first pixel on that clock is the same shift, and any
+//!   later one enters after it, so the next row's windows are untouched.
 //! - Holding (the gated architecture, [`Ncdzp::holding`]): a column that
 //!   would be replaced by zeros is not passed on at all: the output
 //!   registers keep the last column passed on, and `skip_out` says so, for
@@ -50,14 +59,13 @@
 //!   need; the column that Gradient Computation's register inputs show in
 //!   the next clock, if that clock's slot is valid; the sums of any other
 //!   clock are never read). So `q` of the centre whose right column is the
-//!   slot's is registered when that column reaches `col`, and the gradient
-//!   column itself waits in no register of its own before the held
-//!   columns: Gradient Computation's output register is its first. The
-//!   absolute values are taken as `d ^ sign`, and the signs added into the
-//!   column sums.
+//!   slot's is registered when the column after it would reach `col` in the
+//!   conventional top. The absolute values are taken as `d ^ sign`, and the
+//!   signs added into the column sums.
 //! - Latency: the held columns (one in paper mode, two in exact mode) and
-//!   the output register: [`latency`] clocks from a column on `col` to its
-//!   departure at one pixel per clock.
+//!   the output register: [`latency`] clocks more than the conventional
+//!   top's from a column's window to its Product stage at one pixel per
+//!   clock (the first held column is the pixel held in [`HeldColumns`]).
 
 use super::arith::Mul;
 use super::gradient::Grad;
@@ -72,7 +80,8 @@ use crate::params::{
 };
 use rust_hdl::prelude::*;
 
-/// Clocks from a column on `col` to its departure at one pixel per clock.
+/// Clocks NCDZP adds between a column's window and the Product stage at one
+/// pixel per clock: its held columns and its output register.
 pub const fn latency(mode: Mode) -> usize {
     1 + if let Mode::Exact = mode { 2 } else { 1 }
 }
@@ -154,19 +163,12 @@ mod ports {
     }
 }
 
-/// A gradient column in one register: `Ix` and `Iy` of its three rows, and
-/// (in the held columns) the NC flag that goes with it.
+/// The NC flags that go with the held columns (newest first): the flag of
+/// the centre each was decided with.
 #[derive(Clone, Copy, Debug, PartialEq, Default, LogicStruct)]
-struct Column {
-    ix0: Grad,
-    ix1: Grad,
-    ix2: Grad,
-    iy0: Grad,
-    iy1: Grad,
-    iy2: Grad,
-    /// The NC flag of the centre it was decided with (the output column's
-    /// is unused: its slot's NC flag is in `OutTag`).
-    nc: bool,
+struct HeldNc {
+    nc0: bool,
+    nc1: bool,
 }
 
 /// The flags of a slot, carried to the decision in place of its tag.
@@ -244,6 +246,85 @@ impl Logic for Lookahead {
             sum(3..6)
         );
         Verilog::Custom(v)
+    }
+}
+
+/// The held pixel column: rows 1 to 3 of the column that left the window.
+#[derive(Clone, Copy, Debug, PartialEq, Default, LogicStruct)]
+struct HeldPixels {
+    a1: Pixel,
+    a2: Pixel,
+    a3: Pixel,
+}
+
+/// The column NCDZP holds as pixels (part of the NCDZP stage, a child of
+/// the top level beside it): the row-buffer window seen one shift older,
+/// for Gradient Computation. So a gradient column that waits for its
+/// decision is computed a pixel later, and waits as the 24 bits of pixels
+/// it needs (rows 1 to 3 of the column that left the window: Gradient
+/// Computation's left column) rather than as 54 bits of gradients. The
+/// register shifts with the window (`shift`, from
+/// [`super::window::RowWindow::shift`]), whose row-end flush shift
+/// ([`Ncdzp::window_flush`]) brings a row's last column to Gradient
+/// Computation after its last pixel.
+///
+/// - Input: the window (`window[r * 3 + c]`, as `RowWindow` gives it).
+/// - Output: `delayed`, the window Gradient Computation takes: columns
+///   `x-3 ..= x-1` of the window's trigger `(x, y)`. Rows 0 and 4 of its
+///   left and right columns are 0: Gradient Computation reads only rows 1
+///   to 3 of those.
+/// - Latency: none of its own; a column reaches Gradient Computation one
+///   shift later than in the conventional top.
+#[derive(LogicBlock)]
+pub struct HeldColumns {
+    /// The clock.
+    pub clock: Signal<In, Clock>,
+    /// The window shifts in this clock.
+    pub shift: Signal<In, bool>,
+    /// The row-buffer window.
+    pub window: [Signal<In, Pixel>; 15],
+    /// The window, one shift older.
+    pub delayed: [Signal<Out, Pixel>; 15],
+    regs: DFF<HeldPixels>,
+    zero: Constant<Pixel>,
+}
+
+impl Default for HeldColumns {
+    fn default() -> Self {
+        Self {
+            clock: Default::default(),
+            shift: Default::default(),
+            window: Default::default(),
+            delayed: Default::default(),
+            regs: Default::default(),
+            zero: Constant::new(0.into()),
+        }
+    }
+}
+
+impl Logic for HeldColumns {
+    #[hdl_gen]
+    fn update(&mut self) {
+        dff_setup!(self, clock, regs);
+        if self.shift.val() {
+            self.regs.d.next.a1 = self.window[3].val();
+            self.regs.d.next.a2 = self.window[6].val();
+            self.regs.d.next.a3 = self.window[9].val();
+        }
+        // Left: the held column; middle and right: the window's two oldest.
+        self.delayed[0].next = self.zero.val();
+        self.delayed[3].next = self.regs.q.val().a1;
+        self.delayed[6].next = self.regs.q.val().a2;
+        self.delayed[9].next = self.regs.q.val().a3;
+        self.delayed[12].next = self.zero.val();
+        for r in 0..5 {
+            self.delayed[r * 3 + 1].next = self.window[r * 3].val();
+        }
+        self.delayed[2].next = self.zero.val();
+        self.delayed[5].next = self.window[4].val();
+        self.delayed[8].next = self.window[7].val();
+        self.delayed[11].next = self.window[10].val();
+        self.delayed[14].next = self.zero.val();
     }
 }
 
@@ -331,7 +412,7 @@ struct Stat {
 
 /// Non-corner detection and zero propagation (see the module doc).
 ///
-/// The registers are a few struct-valued registers (`Column`, `Flags`,
+/// The registers are a few struct-valued registers (`Grads`, `Flags`,
 /// `NcPath`, `NcPair`, `OutTag`, `Ctl`, `Count`, `Thr`, `Stat`), each field
 /// with its own load condition: rust-hdl evaluates every block and signal
 /// in every settle pass, so fewer registers simulate faster natively, and
@@ -343,8 +424,9 @@ pub struct Ncdzp {
     pub clock: Signal<In, Clock>,
     /// Synchronous reset, active high.
     pub reset: Signal<In, bool>,
-    /// The gradient column on Gradient Computation's output registers
-    /// (the column of the slot before `tag_in`'s).
+    /// The gradient column on Gradient Computation's output registers,
+    /// from the window one shift older ([`HeldColumns`]): at a step, the
+    /// column that leaves (paper mode) or the next one (exact mode).
     pub col: Signal<In, Grads>,
     /// The column sums ([`Lookahead`]) of the column on Gradient
     /// Computation's register inputs in the next clock, when that clock's
@@ -376,6 +458,9 @@ pub struct Ncdzp {
     pub stat_frame_max: Signal<Out, Q>,
     /// The `t` that frame used.
     pub stat_prune_threshold: Signal<Out, PruneT>,
+    /// The row-buffer window shifts without a pixel in this clock, so the
+    /// held pixel columns move on for the row-end flush (`RowWindow::flush`).
+    pub window_flush: Signal<Out, bool>,
     /// The arriving slot's tag, and its flags for the later clocks.
     in_xy: TagFields,
     in_f: Signal<Local, Flags>,
@@ -393,10 +478,13 @@ pub struct Ncdzp {
     nc_cur: Signal<Local, bool>,
     emit: Signal<Local, bool>,
     zero: Signal<Local, bool>,
-    /// The held columns, newest first, with their NC flags.
-    buf: [DFF<Column>; 2],
-    /// The output column and its slot's NC flag.
-    out: ClearEnDff<Column>,
+    /// The NC flags of the held columns, newest first (the newest column
+    /// waits as pixels, in [`HeldColumns`]).
+    held: DFF<HeldNc>,
+    /// Exact mode: the older held column.
+    older: DFF<Grads>,
+    /// The output column.
+    out: ClearEnDff<Grads>,
     /// The tag of the last column passed on (the next one's is its
     /// successor in the stream, see the module doc), and flags.
     ot: DFF<OutTag>,
@@ -457,6 +545,7 @@ impl Ncdzp {
             stat_pruned: Default::default(),
             stat_frame_max: Default::default(),
             stat_prune_threshold: Default::default(),
+            window_flush: Default::default(),
             in_xy: Default::default(),
             in_f: Default::default(),
             nc: Default::default(),
@@ -469,7 +558,8 @@ impl Ncdzp {
             nc_cur: Default::default(),
             emit: Default::default(),
             zero: Default::default(),
-            buf: Default::default(),
+            held: Default::default(),
+            older: Default::default(),
             out: Default::default(),
             ot: Default::default(),
             ctl: Default::default(),
@@ -533,17 +623,15 @@ impl Inputs for Ncdzp {
 impl Logic for Ncdzp {
     #[hdl_gen]
     fn update(&mut self) {
-        dff_setup!(self, clock, nc, pair, ot, s2_f, ctl, count, thr, stat);
+        dff_setup!(
+            self, clock, nc, pair, held, older, ot, s2_f, ctl, count, thr, stat
+        );
         // `reset` clears the slots in flight, the flush, the statistics, t.
         self.s2_f.clear.next = self.reset.val();
         self.ctl.clear.next = self.reset.val();
         self.count.clear.next = self.reset.val();
         self.thr.clear.next = self.reset.val();
         self.stat.clear.next = self.reset.val();
-        for i in 0..2 {
-            self.buf[i].clock.next = self.clock.val();
-            self.buf[i].d.next = self.buf[i].q.val();
-        }
         // The arriving slot's flags: the later clocks need only these.
         self.in_xy.tag.next = self.tag_in.val();
         self.in_f.next.valid = self.tag_in.val().get_bit(0);
@@ -613,17 +701,19 @@ impl Logic for Ncdzp {
             self.emit.next = self.s2_f.q.val().emits;
         }
         if self.exact.val() {
-            self.zero.next = self.buf[1].q.val().nc & self.buf[0].q.val().nc & self.nc_cur.val();
+            self.zero.next = self.held.q.val().nc1 & self.held.q.val().nc0 & self.nc_cur.val();
         } else {
-            self.zero.next = self.buf[0].q.val().nc & self.nc_cur.val();
+            self.zero.next = self.held.q.val().nc0 & self.nc_cur.val();
         }
         self.ot.d.next.skip = false;
-        // The column, unless it is zeroed or held.
+        // The column, unless it is zeroed or held: the oldest held column
+        // (in paper mode the one Gradient Computation's output register
+        // shows on a step).
         self.out.clock.next = self.clock.val();
         if self.exact.val() {
-            self.out.d.next = self.buf[1].q.val();
+            self.out.d.next = self.older.q.val();
         } else {
-            self.out.d.next = self.buf[0].q.val();
+            self.out.d.next = self.col.val();
         }
         self.out.en.next = self.emit.val() & !self.zero.val();
         self.out.clear.next = false;
@@ -653,10 +743,10 @@ impl Logic for Ncdzp {
             // The slot's NC flag goes with it, zeroed, held or not.
             if self.exact.val() {
                 self.pass.next = self.ctl.q.val().v1;
-                self.ot.d.next.nc = self.buf[1].q.val().nc;
+                self.ot.d.next.nc = self.held.q.val().nc1;
             } else {
                 self.pass.next = self.ctl.q.val().v0;
-                self.ot.d.next.nc = self.buf[0].q.val().nc;
+                self.ot.d.next.nc = self.held.q.val().nc0;
             }
         }
         self.ctl.d.next.out_v = self.pass.val();
@@ -673,15 +763,12 @@ impl Logic for Ncdzp {
         }
         // Shift the held columns.
         if self.step.val() {
-            self.buf[1].d.next = self.buf[0].q.val();
+            self.held.d.next.nc1 = self.held.q.val().nc0;
             self.ctl.d.next.v1 = self.ctl.q.val().v0;
-            self.buf[0].d.next.ix0 = self.col.val().ix0;
-            self.buf[0].d.next.ix1 = self.col.val().ix1;
-            self.buf[0].d.next.ix2 = self.col.val().ix2;
-            self.buf[0].d.next.iy0 = self.col.val().iy0;
-            self.buf[0].d.next.iy1 = self.col.val().iy1;
-            self.buf[0].d.next.iy2 = self.col.val().iy2;
-            self.buf[0].d.next.nc = self.nc_cur.val();
+            if self.exact.val() {
+                self.older.d.next = self.col.val();
+            }
+            self.held.d.next.nc0 = self.nc_cur.val();
             self.ctl.d.next.v0 = self.arrival.val();
         }
         // The row's last pixel starts the flush.
@@ -738,6 +825,10 @@ impl Logic for Ncdzp {
         self.out_join.y.next = self.ot.q.val().y;
         self.out_join.eol.next = self.ot.q.val().eol;
         self.out_join.eof.next = self.ot.q.val().eof;
+        // The window's flush shift: on the clock after a row's last pixel
+        // entered it (the next row's first pixel, if it comes then, is the
+        // same shift; any later one enters after it).
+        self.window_flush.next = self.in_f.val().valid & self.in_f.val().eol;
         self.ix_out[0].next = self.out.q.val().ix0;
         self.ix_out[1].next = self.out.q.val().ix1;
         self.ix_out[2].next = self.out.q.val().ix2;

@@ -8,9 +8,12 @@
 //!   register, the incoming pixel to buffer 0 one clock after it enters.
 //! - Output: `window[r * 3 + c]`, rows `r = 0..5` are image rows `y-4 ..= y`,
 //!   columns `c = 0..3` are image columns `x-2 ..= x`, of the trigger
-//!   `(x, y)` in `tag_out`. The window shifts by one column per valid pixel
-//!   and holds otherwise. `column_in` is the column that enters it in the
-//!   next clock (NCDZP's lookahead in the proposed tops).
+//!   `(x, y)` in `tag_out`. The window shifts by one column per valid pixel,
+//!   and on a clock with `flush` high (the proposed tops' NCDZP flushes its
+//!   held pixel columns so at a row's end, the column entering then being
+//!   meaningless; the conventional top ties it low), and holds otherwise;
+//!   `shift` says it shifts in this clock. `column_in` is the column that
+//!   enters it in the next clock (NCDZP's lookahead in the proposed tops).
 //! - Latency 3: clocks 1 and 2 read the row buffers (registered read and
 //!   output register), clock 3 shifts the column into the window registers.
 //! - Border rule: none here. Near the left edge the window still holds
@@ -58,6 +61,11 @@ pub struct RowWindow {
     /// column 2) when `tag_out` is valid in the next clock: NCDZP's
     /// lookahead. Otherwise meaningless.
     pub column_in: [Signal<Out, Pixel>; 5],
+    /// Shift the window in this clock without a pixel (NCDZP's row-end
+    /// flush, see the module doc).
+    pub flush: Signal<In, bool>,
+    /// The window shifts in this clock (a valid pixel, or `flush`).
+    pub shift: Signal<Out, bool>,
     rows: [LineRam<Pixel>; 4],
     /// The pixel one and two clocks later (beside its column's read).
     pixel_d: [DFF<Pixel>; 2],
@@ -82,6 +90,8 @@ impl RowWindow {
             window: std::array::from_fn(|_| Default::default()),
             column_in: Default::default(),
             tag_out: Default::default(),
+            flush: Default::default(),
+            shift: Default::default(),
             rows: std::array::from_fn(|_| LineRam::new(max_width)),
             pixel_d: Default::default(),
             win: std::array::from_fn(|_| Default::default()),
@@ -126,7 +136,8 @@ impl Logic for RowWindow {
             self.win[i].clock.next = self.clock.val();
             self.win[i].d.next = self.win[i].q.val();
         }
-        if self.tags.taps[1].val().get_bit(0) {
+        self.shift.next = self.tags.taps[1].val().get_bit(0) | self.flush.val();
+        if self.shift.val() {
             for r in 0..5 {
                 self.win[r * 3].d.next = self.win[r * 3 + 1].q.val();
                 self.win[r * 3 + 1].d.next = self.win[r * 3 + 2].q.val();

@@ -239,6 +239,7 @@ impl Logic for HarrisConventional {
         // Row buffers and window.
         self.window.pixel.next = self.inputs.pixel_q.val();
         self.window.tag_in.next = self.position.tag.val();
+        self.window.flush.next = false;
         // Gradient Computation.
         for i in 0..15 {
             self.gradient.window[i].next = self.window.window[i].val();

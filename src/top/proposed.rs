@@ -3,7 +3,10 @@
 //! The conventional stages, unchanged, with two additions where the paper
 //! puts them (marked `PROPOSED` in `update`); RPG's reset is the
 //! synchronous clear of Smoothing's sum registers, an input the
-//! conventional top ties low:
+//! conventional top ties low, and NCDZP's newest held column is a pixel
+//! column between the row-buffer window and Gradient Computation, with a
+//! flush shift of the window at each row's end (`RowWindow::flush`, which
+//! the conventional top ties low too):
 //!
 //! ```text
 //! pixel ─► InputRegs ─► RowWindow ─► Gradient ─► NCDZP ─► Product ─► Smoothing ─► Response ─► Nms ─► corner events
@@ -35,11 +38,13 @@
 //! `event_frame_max` (23 bits, maximum `q`), `event_prune_threshold` (32
 //! bits, the `t` used).
 //!
-//! Latency: NCDZP adds two clocks (paper) or three (exact) between Gradient
-//! Computation and Product of Gradients: a column waits for the NC flags of
-//! the centres one (paper) or two (exact) pixels to its right, or for the
-//! flush after the row's last pixel; from there on the conventional
-//! latencies apply. Every decision still comes out without any pixel of the
+//! Latency: NCDZP adds two clocks (paper) or three (exact) between a
+//! column's window and Product of Gradients: a column waits for the NC
+//! flags of the centres one (paper) or two (exact) pixels to its right, or
+//! for the flush after the row's last pixel, the first of those clocks as
+//! pixels before Gradient Computation (NCDZP's `HeldColumns`: Gradient
+//! Computation takes the window one shift older); from there on the
+//! conventional latencies apply. Every decision still comes out without any pixel of the
 //! next row or frame.
 
 use super::{impl_stream_top, member};
@@ -49,7 +54,7 @@ use crate::stages::{
     boundary::{InputRegs, Num},
     events::{self, EventFifo, FrameMax, Pruned},
     gradient::{self, Gradient},
-    ncdzp::{self, Lookahead, Ncdzp},
+    ncdzp::{self, HeldColumns, Lookahead, Ncdzp},
     nms::{self, Nms},
     position::{self, PositionCounter},
     product::{self, Product},
@@ -72,6 +77,7 @@ pub const STAGES: super::Stages = &[
     member("window", "row buffers and window", window::PARTS),
     member("gradient", "gradient", gradient::PARTS),
     member("lookahead", "ncdzp", &[]),
+    member("held", "ncdzp", &[]),
     member("ncdzp", "ncdzp", ncdzp::PARTS),
     member("product", "product", product::PARTS),
     member("smoothing", "smoothing", smoothing::PARTS),
@@ -158,6 +164,8 @@ pub struct HarrisProposed {
     gradient: Gradient,
     /// NCDZP's column sums (part of the NCDZP stage).
     lookahead: Quiet<Lookahead>,
+    /// NCDZP's held column, as pixels (part of the NCDZP stage).
+    held: HeldColumns,
     /// Public for probing (tests, activity counts).
     pub ncdzp: Quiet<Ncdzp>,
     /// Public for probing (tests, activity counts).
@@ -221,6 +229,7 @@ impl HarrisProposed {
             window: RowWindow::new(width),
             gradient: Default::default(),
             lookahead: Default::default(),
+            held: Default::default(),
             ncdzp: Quiet::new(Ncdzp::new(mode)),
             product: Default::default(),
             smoothing: Default::default(),
@@ -338,9 +347,16 @@ impl Logic for HarrisProposed {
         // Row buffers and window.
         self.window.pixel.next = self.inputs.pixel_q.val();
         self.window.tag_in.next = self.position.tag.val();
-        // Gradient Computation.
+        // PROPOSED: Gradient Computation takes the window one shift older,
+        // from NCDZP's held pixel column, so a column waits for its decision
+        // as pixels; NCDZP's row-end flush shifts the window (its tags are
+        // Gradient Computation's input tags).
+        self.held.clock.next = self.clock.val();
+        self.held.shift.next = self.window.shift.val();
+        self.window.flush.next = self.ncdzp.window_flush.val();
         for i in 0..15 {
-            self.gradient.window[i].next = self.window.window[i].val();
+            self.held.window[i].next = self.window.window[i].val();
+            self.gradient.window[i].next = self.held.delayed[i].val();
         }
         self.gradient.tag_in.next = self.window.tag_out.val();
         // PROPOSED: NCDZP between Gradient Computation and Product of Gradients.
