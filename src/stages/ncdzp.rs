@@ -19,7 +19,7 @@
 //!   centre domain: NC), in the slots of the next row's first two pixels,
 //!   which start no column of any centre: nothing waits for the next row.
 //! - Held columns: the newest held column waits as pixels, before Gradient
-//!   Computation: [`HeldColumns`] gives Gradient Computation the row-buffer
+//!   Computation: [`HeldColumn`] gives Gradient Computation the row-buffer
 //!   window one shift older (24 bits held, not 54 bits of gradients), so
 //!   the column on `col` at a step is the one that leaves in paper mode; in
 //!   exact mode one more waits as gradients (`older`). For the row-end
@@ -65,7 +65,7 @@
 //! - Latency: the held columns (one in paper mode, two in exact mode) and
 //!   the output register: [`latency`] clocks more than the conventional
 //!   top's from a column's window to its Product stage at one pixel per
-//!   clock (the first held column is the pixel held in [`HeldColumns`]).
+//!   clock (the first held column is the pixel held in [`HeldColumn`]).
 
 use super::arith::Mul;
 use super::gradient::Grad;
@@ -276,7 +276,7 @@ struct HeldPixels {
 /// - Latency: none of its own; a column reaches Gradient Computation one
 ///   shift later than in the conventional top.
 #[derive(LogicBlock)]
-pub struct HeldColumns {
+pub struct HeldColumn {
     /// The clock.
     pub clock: Signal<In, Clock>,
     /// The window shifts in this clock.
@@ -289,7 +289,7 @@ pub struct HeldColumns {
     zero: Constant<Pixel>,
 }
 
-impl Default for HeldColumns {
+impl Default for HeldColumn {
     fn default() -> Self {
         Self {
             clock: Default::default(),
@@ -302,7 +302,7 @@ impl Default for HeldColumns {
     }
 }
 
-impl Logic for HeldColumns {
+impl Logic for HeldColumn {
     #[hdl_gen]
     fn update(&mut self) {
         dff_setup!(self, clock, regs);
@@ -412,7 +412,7 @@ struct Stat {
 
 /// Non-corner detection and zero propagation (see the module doc).
 ///
-/// The registers are a few struct-valued registers (`Grads`, `Flags`,
+/// The registers are a few struct-valued registers (`Grads`, `HeldNc`, `Flags`,
 /// `NcPath`, `NcPair`, `OutTag`, `Ctl`, `Count`, `Thr`, `Stat`), each field
 /// with its own load condition: rust-hdl evaluates every block and signal
 /// in every settle pass, so fewer registers simulate faster natively, and
@@ -425,7 +425,7 @@ pub struct Ncdzp {
     /// Synchronous reset, active high.
     pub reset: Signal<In, bool>,
     /// The gradient column on Gradient Computation's output registers,
-    /// from the window one shift older ([`HeldColumns`]): at a step, the
+    /// from the window one shift older ([`HeldColumn`]): at a step, the
     /// column that leaves (paper mode) or the next one (exact mode).
     pub col: Signal<In, Grads>,
     /// The column sums ([`Lookahead`]) of the column on Gradient
@@ -479,7 +479,7 @@ pub struct Ncdzp {
     emit: Signal<Local, bool>,
     zero: Signal<Local, bool>,
     /// The NC flags of the held columns, newest first (the newest column
-    /// waits as pixels, in [`HeldColumns`]).
+    /// waits as pixels, in [`HeldColumn`]).
     held: DFF<HeldNc>,
     /// Exact mode: the older held column.
     older: DFF<Grads>,

@@ -8,11 +8,11 @@
 //!   register, the incoming pixel to buffer 0 one clock after it enters.
 //! - Output: `window[r * 3 + c]`, rows `r = 0..5` are image rows `y-4 ..= y`,
 //!   columns `c = 0..3` are image columns `x-2 ..= x`, of the trigger
-//!   `(x, y)` in `tag_out`. The window shifts by one column per valid pixel,
-//!   and on a clock with `flush` high (the proposed tops' NCDZP flushes its
-//!   held pixel columns so at a row's end, the column entering then being
-//!   meaningless; the conventional top ties it low), and holds otherwise;
-//!   `shift` says it shifts in this clock. `column_in` is the column that
+//!   `(x, y)` in `tag_out`. The window shifts by one column per valid pixel
+//!   and on a clock with `flush` high (the proposed tops' row-end flush of
+//!   NCDZP's held pixel column: the column that enters then is meaningless
+//!   and older than the next row's first pixel; the conventional top ties
+//!   it low), and holds otherwise; `shift` says it shifts in this clock. `column_in` is the column that
 //!   enters it in the next clock (NCDZP's lookahead in the proposed tops).
 //! - Latency 3: clocks 1 and 2 read the row buffers (registered read and
 //!   output register), clock 3 shifts the column into the window registers.

@@ -42,7 +42,7 @@
 //! column's window and Product of Gradients: a column waits for the NC
 //! flags of the centres one (paper) or two (exact) pixels to its right, or
 //! for the flush after the row's last pixel, the first of those clocks as
-//! pixels before Gradient Computation (NCDZP's `HeldColumns`: Gradient
+//! pixels before Gradient Computation (NCDZP's `HeldColumn`: Gradient
 //! Computation takes the window one shift older); from there on the
 //! conventional latencies apply. Every decision still comes out without any pixel of the
 //! next row or frame.
@@ -54,7 +54,7 @@ use crate::stages::{
     boundary::{InputRegs, Num},
     events::{self, EventFifo, FrameMax, Pruned},
     gradient::{self, Gradient},
-    ncdzp::{self, HeldColumns, Lookahead, Ncdzp},
+    ncdzp::{self, HeldColumn, Lookahead, Ncdzp},
     nms::{self, Nms},
     position::{self, PositionCounter},
     product::{self, Product},
@@ -165,7 +165,7 @@ pub struct HarrisProposed {
     /// NCDZP's column sums (part of the NCDZP stage).
     lookahead: Quiet<Lookahead>,
     /// NCDZP's held column, as pixels (part of the NCDZP stage).
-    held: HeldColumns,
+    held: HeldColumn,
     /// Public for probing (tests, activity counts).
     pub ncdzp: Quiet<Ncdzp>,
     /// Public for probing (tests, activity counts).
