@@ -40,8 +40,8 @@ fn hw_frames(results: Vec<model::Frame>) -> Vec<(Vec<model::Corner>, Pruning)> {
 
 /// Streams the lookahead's pixels (column `x-1`, rows `y-3 ..= y-1` with
 /// trigger `(x, y)`) and gradient columns as Gradient Computation computes
-/// them in the proposed tops (from the row-buffer window one or two shifts
-/// older, NCDZP's held columns: the window shifts on each pixel and on
+/// them in the proposed tops (from the row-buffer window one shift older,
+/// NCDZP's held pixel column: the window shifts on each pixel and on
 /// NCDZP's `window_flush`, which this checks on every clock) for the frames
 /// in order, with a reset before frame `reset_before`, and checks every
 /// column NCDZP passes on and the statistics of every frame against the
