@@ -178,8 +178,8 @@ fn native_toggles_equal_verilators() {
 
 #[test]
 fn fanout_weighting_of_a_known_netlist() {
-    // A top `t` with I/O buffers and one stage `product` holding a LUT, a
-    // flip-flop and a multiplier, as yosys writes them in JSON.
+    // A top `t` with I/O buffers and one stage `product` holding a LUT,
+    // flip-flops, a multiplier and port buffers, as yosys writes them in JSON.
     let netlist: serde_json::Value = serde_json::from_str(
         r#"{"modules": {
           "t": {
@@ -203,11 +203,16 @@ fn fanout_weighting_of_a_known_netlist() {
                      "connections": {"DATAIN": [7], "CLK": [4], "ENA": [11], "Q": [12]}},
               "mul": {"type": "MISTRAL_MUL9X9",
                       "port_directions": {"A": "input", "B": "input", "Y": "output"},
-                      "connections": {"A": [5, 6], "B": [7, "0"], "Y": [8, 9]}}
+                      "connections": {"A": [5, 6], "B": [7, "0"], "Y": [8, 9]}},
+              "in_buf": {"type": "MISTRAL_IB", "port_directions": {"PAD": "input", "O": "output"},
+                     "connections": {"PAD": [13], "O": [5]}},
+              "out_buf": {"type": "MISTRAL_OB", "port_directions": {"I": "input", "PAD": "output"},
+                     "connections": {"I": [8], "PAD": [14]}}
             },
             "netnames": {"clock": {"bits": [4]}, "x$0": {"bits": [5, 6]}, "n_1": {"bits": [7]},
                          "alias": {"bits": [7]}, "y": {"bits": [8, 9]},
-                         "en": {"bits": [11]}, "q2": {"bits": [12]}}
+                         "en": {"bits": [11]}, "q2": {"bits": [12]},
+                         "x_port": {"bits": [13]}, "y_port": {"bits": [14]}}
           }
         }}"#,
     )
@@ -224,6 +229,10 @@ fn fanout_weighting_of_a_known_netlist() {
         point("TOP.t.product", "y[1]", 1),
         point("TOP.t.product", "en", 5),
         point("TOP.t.product", "q2", 2),
+        // The stage's own port buffers (yosys adds them when it
+        // synthesises the stage apart): the same nets as `x$0[0]`, `y[0]`.
+        point("TOP.t.product", "x_port", 4),
+        point("TOP.t.product", "y_port", 2),
         // The flop the flow adds for the enable `en`: 3 enabled clocks.
         point("TOP.t.product", "hh_on_0", 3),
     ]
@@ -239,7 +248,8 @@ fn fanout_weighting_of_a_known_netlist() {
     )
     .unwrap();
     let p = &s["product"];
-    // Driven nets: the LUT's 3, the flip-flops' 4 and 2, the product's 2 + 1.
+    // Driven nets: the LUT's 3, the flip-flops' 4 and 2, the product's 2 + 1;
+    // the stage's port buffers add nothing (a stage boundary is no wire).
     assert_eq!(p.net_toggles, 12);
     // Logic load pins: LUT A (4) and B (6), the flip-flops' data (3 + 3),
     // the second one's enable (5); a constant enable never toggles.
@@ -250,7 +260,7 @@ fn fanout_weighting_of_a_known_netlist() {
     // Multiplier inputs: A is x (4 + 6), B the LUT output (3) and a constant.
     assert_eq!(p.dsp_pin_toggles, 13);
     assert_eq!((p.ram_pin_toggles, p.cells), (0, 4));
-    // The input buffer drives the design's input net; I/O is not a cell.
+    // The top's input buffer drives the design's input net; I/O is not a cell.
     assert_eq!((s["ports"].net_toggles, s["ports"].cells), (9, 0));
     let e = 12.0 * E_WIRE + 47.0 * E_PIN + 13.0 * E_DSP_PIN;
     // 10 clocks at 50 MHz = 0.2 us.

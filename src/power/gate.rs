@@ -47,7 +47,14 @@
 //! | M10K address, data or enable pin, per toggle | 30 fJ | decoders and bit lines (as in the RTL estimate) |
 //! | MLAB pin, per toggle | 3 fJ | an MLAB is a LAB of LUTs used as memory: its pins are logic load pins |
 //!
-//! I/O buffers are not counted (nor does the RTL estimate count I/O).
+//! I/O buffers are not counted (nor does the RTL estimate count I/O). Nor
+//! are the port buffers that yosys adds to each stage it synthesises apart:
+//! Quartus compiles the design flat, so a net that crosses a stage
+//! boundary is one net, its driver and routing counted once, in the stage
+//! that drives it, and its load pins in the stages they are in. (Until
+//! 2026-12-22 each crossing also counted the input buffer's output net, 5
+//! fJ a toggle more, which weighed most on blocks with wide inputs such as
+//! NCDZP's [`crate::stages::ncdzp::HeldColumn`] and its lookahead.)
 //! Quartus's Power Analyzer knows the real routing and the clock tree: this
 //! is closer to it than the RTL estimate, since each LUT and carry chain
 //! yosys made is counted with its real fanout, and it remains an estimate.
@@ -449,7 +456,13 @@ pub fn weigh(
                 continue;
             };
             if matches!(kind, "IB" | "OB" | "IO") {
-                // I/O buffers: their output net is the design's input.
+                // I/O buffers. The top's: their output net is the design's
+                // input. A stage's own (yosys adds them to a stage it
+                // synthesises apart): no wire, its nets counted where they
+                // are driven and loaded (see the module doc).
+                if *module != top {
+                    continue;
+                }
                 if let Some(o) = cell["connections"]["O"].as_array() {
                     for bit in o.iter().filter_map(Value::as_i64) {
                         s.net_toggles += count.get(&bit).copied().unwrap_or(0);
