@@ -131,11 +131,13 @@ pub fn run(args: &EvalArgs) -> Result<()> {
         )?;
     }
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
-    let power_steps = match level {
+    // Progress steps: one per estimate (an architecture at a level).
+    let levels = match level {
         None => 0,
-        Some(harris_hdl::power::Level::Both) => 6,
-        Some(_) => 3,
+        Some(harris_hdl::power::Level::Both) => 2,
+        Some(_) => 1,
     };
+    let power_steps = Arch::ALL.len() * levels;
     let sweep_steps = args.prune_fractions.len() * (1 + power_steps);
     let register_steps = if args.register_build {
         Arch::ALL.len()
@@ -204,22 +206,30 @@ pub fn run(args: &EvalArgs) -> Result<()> {
             let r = ev::evaluate(&set, policies[0], args.epsilon, f, threads);
             bar.inc(1);
             let mut point = ev::SweepPoint::new(&r, f);
-            if let Some(level) = level {
-                let img = &set.images[0];
-                let designs = DesignArgs {
-                    prune_fraction: f,
-                    ..args.design
-                }
-                .designs(&Arch::ALL, img.width, img.height)?;
-                let settings = power::Settings {
-                    level,
-                    clock_mhz: args.clock_mhz,
-                    engine: args.power_engine,
-                    vcd: None,
+            if let (Some(level), Some((_, main))) = (level, power.last()) {
+                // At `--prune-fraction`'s own fraction, Table IV's estimates
+                // of this set. (Even the conventional top is measured again
+                // at another: its registered `prune_num` input differs.)
+                let p = if f == fraction {
+                    bar.inc(power_steps as u64);
+                    main.clone()
+                } else {
+                    let img = &set.images[0];
+                    let designs = DesignArgs {
+                        prune_fraction: f,
+                        ..args.design
+                    }
+                    .designs(&Arch::ALL, img.width, img.height)?;
+                    let settings = power::Settings {
+                        level,
+                        clock_mhz: args.clock_mhz,
+                        engine: args.power_engine,
+                        vcd: None,
+                    };
+                    let t = ev::threshold_for(img, policies[0]);
+                    power::compare(img, &designs, t, settings, |_| bar.inc(1))
+                        .map_err(|e| anyhow::anyhow!("set {name}: {e:#}"))?
                 };
-                let t = ev::threshold_for(img, policies[0]);
-                let p = power::compare(img, &designs, t, settings, |_| bar.inc(1))
-                    .map_err(|e| anyhow::anyhow!("set {name}: {e:#}"))?;
                 let gate = level != power::Level::Rtl;
                 let saving = |a: &power::ArchPower| {
                     if gate {
