@@ -262,6 +262,31 @@ fn fanout_weighting_of_a_known_netlist() {
     assert_eq!((p.ram_pin_toggles, p.cells), (0, 4));
     // The top's input buffer drives the design's input net; I/O is not a cell.
     assert_eq!((s["ports"].net_toggles, s["ports"].cells), (9, 0));
+    // Where it goes, in femtojoules: each net's driver (5) and load pins (3,
+    // or 60 at the multiplier), each register's clock pins under its output.
+    let by: Vec<(&str, u64)> = p.signals.iter().map(|s| (s.name.as_str(), s.fj)).collect();
+    assert_eq!(
+        by,
+        [
+            ("product: x$0", 12 + 18 + 20 + 600),
+            ("product: n_1", 15 + 9 + 9 + 180), // the shorter of its two names
+            ("product: x$0 (clock)", 60),
+            ("product: q2 (clock)", 18),
+            ("product: en", 15),
+            ("product: y", 15),
+            ("product: q2", 10),
+        ]
+    );
+    assert_eq!(
+        by.iter().map(|s| s.1).sum::<u64>(),
+        12 * 5 + 47 * 3 + 13 * 60
+    );
+    let ports: Vec<(&str, u64)> = s["ports"]
+        .signals
+        .iter()
+        .map(|s| (s.name.as_str(), s.fj))
+        .collect();
+    assert_eq!(ports, [("top: n_1", 45)]);
     let e = 12.0 * E_WIRE + 47.0 * E_PIN + 13.0 * E_DSP_PIN;
     // 10 clocks at 50 MHz = 0.2 us.
     assert!((p.mw - e / 0.2e-6 * 1e3).abs() < 1e-12);
@@ -280,9 +305,29 @@ fn gate_level_netlist_of_each_top() {
     ] {
         let zero = Image::from_fn(busy.width, busy.height, |_, _| 0);
         let d = Design::with_size(arch, busy.width, busy.height).unwrap();
-        let b = gate::estimate(&busy, &d, 1_000_000, 65.0).unwrap();
-        let z = gate::estimate(&zero, &d, 1_000_000, 65.0).unwrap();
+        let b = gate::estimate(&busy, &d, 1_000_000, 65.0, true).unwrap();
+        let z = gate::estimate(&zero, &d, 1_000_000, 65.0, false).unwrap();
         assert_eq!(b.clocks, z.clocks);
+        // The breakdown by signal accounts for each stage's energy exactly,
+        // and names the registers of the exported Verilog.
+        for (stage, s) in &b.stages {
+            let fj = gate::FJ_WIRE * s.net_toggles
+                + gate::FJ_PIN * (s.pin_toggles + s.clock_pin_toggles)
+                + gate::FJ_DSP_PIN * s.dsp_pin_toggles
+                + gate::FJ_RAM_PIN * s.ram_pin_toggles;
+            assert_eq!(
+                s.signals.iter().map(|p| p.fj).sum::<u64>(),
+                fj,
+                "{arch:?} {stage}"
+            );
+            assert!(z.stages[stage].signals.is_empty());
+        }
+        let product = &b.stages["product"].signals;
+        assert!(product.windows(2).all(|w| w[0].fj >= w[1].fj));
+        assert!(
+            product.iter().any(|p| p.name.ends_with(".q (clock)")),
+            "{product:?}"
+        );
         for stage in ["gradient", "product", "smoothing", "response"] {
             assert!(
                 b.stages[stage].net_toggles > z.stages[stage].net_toggles,
@@ -356,7 +401,7 @@ fn gated_and_zero_hold_netlists_hold_their_stages() {
     let img = camera_crop();
     let run = |arch| {
         let d = Design::with_size(arch, img.width, img.height).unwrap();
-        gate::estimate(&img, &d, 1_000_000, 65.0).unwrap()
+        gate::estimate(&img, &d, 1_000_000, 65.0, false).unwrap()
     };
     let conventional = run(Arch::Conventional);
     for arch in [Arch::ProposedExact, Arch::ProposedGated] {
@@ -399,7 +444,7 @@ fn register_build_netlist_finds_the_models_corners_without_block_ram() {
         Fraction::default(),
     );
     assert!(!second.corners.is_empty() && second.pruning.pruned > 0);
-    let r = gate::estimate(&img, &d, 1_000_000, 65.0).unwrap();
+    let r = gate::estimate(&img, &d, 1_000_000, 65.0, false).unwrap();
     for stage in ["row buffers and window", "nms"] {
         let s = &r.stages[stage];
         assert_eq!(s.ram_pin_toggles, 0, "{stage}");

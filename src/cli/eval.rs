@@ -172,6 +172,7 @@ pub fn run(args: &EvalArgs) -> Result<()> {
                 clock_mhz: args.clock_mhz,
                 engine: args.power_engine,
                 vcd: None,
+                breakdown: false,
             };
             let p = power::compare(img, &designs, t, settings, |what| {
                 if started {
@@ -225,6 +226,7 @@ pub fn run(args: &EvalArgs) -> Result<()> {
                         clock_mhz: args.clock_mhz,
                         engine: args.power_engine,
                         vcd: None,
+                        breakdown: false,
                     };
                     let t = ev::threshold_for(img, policies[0]);
                     power::compare(img, &designs, t, settings, |_| bar.inc(1))

@@ -43,6 +43,12 @@ pub struct PowerArgs {
     /// Replace the VCD file if it exists.
     #[arg(long)]
     pub force: bool,
+    /// Also say where each stage's gate-level power goes, by signal (the
+    /// registers and nets of the exported Verilog, and the clock pins of
+    /// each register): those above 1 % of their stage, or every one with
+    /// --json.
+    #[arg(long)]
+    pub breakdown: bool,
     #[command(flatten)]
     pub design: DesignArgs,
 }
@@ -51,6 +57,9 @@ pub struct PowerArgs {
 pub fn run(args: &PowerArgs) -> Result<()> {
     if let Some(v) = &args.vcd {
         io::Outputs::new([args.image.as_path()]).check("--vcd", v, args.force)?;
+    }
+    if args.breakdown && args.level == Level::Rtl {
+        bail!("--breakdown needs the gate-level estimate (--level gate or both)");
     }
     if args.vcd.is_some() && (args.engine != PowerEngine::Verilator || args.level == Level::Gate) {
         bail!(
@@ -72,6 +81,7 @@ pub fn run(args: &PowerArgs) -> Result<()> {
         clock_mhz: args.clock_mhz,
         engine: args.engine,
         vcd: args.vcd.as_deref(),
+        breakdown: args.breakdown,
     };
     let results = pw::compare(&img, &designs, args.threshold, settings, |what| {
         if !first {
@@ -90,6 +100,9 @@ pub fn run(args: &PowerArgs) -> Result<()> {
         img.width, img.height, args.clock_mhz, args.threshold
     );
     print!("{}", pw::markdown(&results));
+    if args.breakdown {
+        print!("\n{}", pw::breakdown_markdown(&results, 0.01));
+    }
     println!(
         "\nEstimates from switching activity and the coefficients documented in src/power; Quartus's Power Analyzer adds real routing, the clock tree and I/O."
     );

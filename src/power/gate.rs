@@ -7,9 +7,10 @@
 //! (`area::synth_apart`; the logic inside a stage is flattened and
 //! optimised as usual, nothing across its boundary), so that a stage the
 //! tops share is the same netlist in each and a change in one stage moves
-//! no other stage's figure; every internal net renamed to a short name,
-//! then `write_json` (the netlist, to compute fanout) and
-//! `write_verilog` (to simulate). Verilator compiles the netlist with the
+//! no other stage's figure; then `write_json` (the netlist, to compute
+//! fanout) and `write_verilog` (to simulate), with yosys's net names, so
+//! that `power --breakdown` can say which register or net of the exported
+//! Verilog each toggle belongs to ([`SignalPower`]). Verilator compiles the netlist with the
 //! cell models of `<yosys>/share/yosys/intel_alm/common` and this crate's
 //! own memory models (`synth/cells/ram_sim.v`: M10K, since yosys's does not
 //! elaborate in Verilator 5.006, and MLAB), with toggle coverage on the
@@ -70,14 +71,22 @@ use std::hash::{Hash, Hasher};
 use std::path::PathBuf;
 use std::process::Command;
 
-/// Energy per net toggle, driver and routing, joules.
-pub const E_WIRE: f64 = 5e-15;
-/// Energy per toggle at a logic or clock load pin, joules.
-pub const E_PIN: f64 = 3e-15;
-/// Energy per toggle at a multiplier input pin, joules.
-pub const E_DSP_PIN: f64 = 60e-15;
-/// Energy per toggle at an M10K address, data or enable pin, joules.
-pub const E_RAM_PIN: f64 = 30e-15;
+/// Energy per net toggle, driver and routing, femtojoules.
+pub const FJ_WIRE: u64 = 5;
+/// Energy per toggle at a logic or clock load pin, femtojoules.
+pub const FJ_PIN: u64 = 3;
+/// Energy per toggle at a multiplier input pin, femtojoules.
+pub const FJ_DSP_PIN: u64 = 60;
+/// Energy per toggle at an M10K address, data or enable pin, femtojoules.
+pub const FJ_RAM_PIN: u64 = 30;
+/// [`FJ_WIRE`] in joules.
+pub const E_WIRE: f64 = FJ_WIRE as f64 * 1e-15;
+/// [`FJ_PIN`] in joules.
+pub const E_PIN: f64 = FJ_PIN as f64 * 1e-15;
+/// [`FJ_DSP_PIN`] in joules.
+pub const E_DSP_PIN: f64 = FJ_DSP_PIN as f64 * 1e-15;
+/// [`FJ_RAM_PIN`] in joules.
+pub const E_RAM_PIN: f64 = FJ_RAM_PIN as f64 * 1e-15;
 
 const RAM_MODEL: &str = include_str!("../../synth/cells/ram_sim.v");
 const HARNESS: &str = include_str!("../../synth/harness.cpp");
@@ -99,6 +108,27 @@ pub struct GateStage {
     pub dsp_pin_toggles: u64,
     /// Toggles at M10K address, data and enable pins.
     pub ram_pin_toggles: u64,
+    /// Estimated dynamic power, milliwatts.
+    pub mw: f64,
+    /// Where it goes, by signal, most first (`power --breakdown`; empty
+    /// otherwise).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub signals: Vec<SignalPower>,
+}
+
+/// The energy charged to one signal of a stage: its nets' toggles (driver
+/// and routing) and the load pins they reach, or (`name (clock)`) the clock
+/// pins of the registers it is the output of.
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+pub struct SignalPower {
+    /// `instance: signal`, the instance a child of the top level and the
+    /// signal named as yosys names it in the instance's netlist (bit
+    /// indices dropped): a register or net of the exported Verilog, `name
+    /// (logic)` for logic yosys made for it, `(unnamed logic)` for the rest.
+    pub name: String,
+    /// Energy over the measured frame, femtojoules (the coefficients are
+    /// whole femtojoules, so a stage's signals add up to its energy exactly).
+    pub fj: u64,
     /// Estimated dynamic power, milliwatts.
     pub mw: f64,
 }
@@ -161,7 +191,7 @@ pub fn build(design: &Design) -> Result<(PathBuf, PathBuf)> {
         RAM_MODEL,
         tool_version("yosys")?,
         tool_version("verilator")?,
-        "gate-4",
+        "gate-5",
     )
         .hash(&mut h);
     let name = format!("{top}-{width}x{height}-gate-{:016x}", h.finish());
@@ -175,8 +205,7 @@ pub fn build(design: &Design) -> Result<(PathBuf, PathBuf)> {
             dir,
             top,
             &stages,
-            "rename -hide w:* i:* %d o:* %d; rename -enumerate -pattern n_%; \
-             write_json {part}.json; write_verilog -noattr {part}.v",
+            "write_json {part}.json; write_verilog -noattr {part}.v",
         )?;
         let mut modules = serde_json::Map::new();
         let mut netlist = String::new();
@@ -313,7 +342,15 @@ fn gate_clocks(dir: &std::path::Path) -> Result<()> {
 /// Runs `img` as two identical frames through the netlist of `arch`,
 /// checks the corners against the model and estimates the second frame's
 /// power.
-pub fn estimate(img: &Image, design: &Design, t: u32, clock_mhz: f64) -> Result<GateReport> {
+/// With `breakdown`, each stage also says where its power goes
+/// ([`GateStage::signals`]).
+pub fn estimate(
+    img: &Image,
+    design: &Design,
+    t: u32,
+    clock_mhz: f64,
+    breakdown: bool,
+) -> Result<GateReport> {
     super::check_clock(clock_mhz)?;
     let arch = design.arch();
     let (binary, json) = build(design)?;
@@ -332,7 +369,10 @@ pub fn estimate(img: &Image, design: &Design, t: u32, clock_mhz: f64) -> Result<
     .with_context(|| format!("{} is not JSON", json.display()))?;
     let top = design.module_name();
     let points = super::parse_coverage(&cov.text);
-    let stages = weigh(arch, &netlist, top, &points, cov.measured, clock_mhz)?;
+    let mut stages = weigh(arch, &netlist, top, &points, cov.measured, clock_mhz)?;
+    if !breakdown {
+        stages.values_mut().for_each(|s| s.signals.clear());
+    }
     Ok(GateReport {
         arch: arch.name(),
         width: img.width,
@@ -363,6 +403,48 @@ fn unescape(name: &str) -> String {
         i += 1;
     }
     out
+}
+
+/// A readable name for each net bit of a netlist module ([`SignalPower`]):
+/// of the names yosys gives the bit, a name of the exported Verilog (a
+/// register's `.q` first, then the shortest), else one yosys made from a
+/// signal the logic feeds (`name_MISTRAL_...`, shown as `name (logic)`);
+/// bits with only yosys's own `$` names have none.
+fn labels(module: &Value) -> HashMap<i64, String> {
+    let rank = |name: &str| {
+        let class = if name.starts_with('$') {
+            2
+        } else if name.contains("_MISTRAL") {
+            1
+        } else {
+            0
+        };
+        (class, !name.ends_with(".q"), name.len(), name.to_string())
+    };
+    let mut best: HashMap<i64, (u8, bool, usize, String)> = HashMap::new();
+    for (name, net) in module["netnames"].as_object().into_iter().flatten() {
+        let r = rank(name);
+        for bit in net["bits"]
+            .as_array()
+            .into_iter()
+            .flatten()
+            .filter_map(Value::as_i64)
+        {
+            match best.get(&bit) {
+                Some(b) if *b <= r => {}
+                _ => {
+                    best.insert(bit, r.clone());
+                }
+            }
+        }
+    }
+    best.into_iter()
+        .filter_map(|(bit, (class, _, _, name))| match class {
+            0 => Some((bit, name)),
+            1 => Some((bit, format!("{} (logic)", &name[..name.find("_MISTRAL")?]))),
+            _ => None,
+        })
+        .collect()
 }
 
 /// The energy of each stage: toggles of the coverage `points` (Verilator's
@@ -436,6 +518,8 @@ pub fn weigh(
     }
     let seconds = clocks as f64 / (clock_mhz * 1e6);
     let mut out: BTreeMap<&'static str, GateStage> = BTreeMap::new();
+    // Femtojoules by stage and signal.
+    let mut signals: BTreeMap<&'static str, BTreeMap<String, u64>> = BTreeMap::new();
     for (path, module) in &instances {
         let below: Vec<&str> = path
             .strip_prefix(&format!("TOP.{top}"))
@@ -443,13 +527,30 @@ pub fn weigh(
             .split('.')
             .filter(|s| !s.is_empty())
             .collect();
-        let s = out.entry(super::classify(arch, &below)?.0).or_default();
+        let stage = super::classify(arch, &below)?.0;
+        let s = out.entry(stage).or_default();
         let empty = HashMap::new();
         let count = toggles.get(path.as_str()).unwrap_or(&empty);
         let Some(cells) = modules[*module]["cells"].as_object() else {
             continue;
         };
         let enable = enables(&modules[*module]);
+        let label = labels(&modules[*module]);
+        let inst = if below.is_empty() {
+            "top".to_string()
+        } else {
+            below.join(".")
+        };
+        let name_of = |bit: Option<i64>| {
+            let l = bit.and_then(|b| label.get(&b));
+            format!("{inst}: {}", l.map_or("(unnamed logic)", String::as_str))
+        };
+        let by = signals.entry(stage).or_default();
+        let mut charge = |name: String, fj: u64| {
+            if fj > 0 {
+                *by.entry(name).or_default() += fj;
+            }
+        };
         for cell in cells.values() {
             let ty = cell["type"].as_str().unwrap_or("");
             let Some(kind) = ty.strip_prefix("MISTRAL_") else {
@@ -465,7 +566,9 @@ pub fn weigh(
                 }
                 if let Some(o) = cell["connections"]["O"].as_array() {
                     for bit in o.iter().filter_map(Value::as_i64) {
-                        s.net_toggles += count.get(&bit).copied().unwrap_or(0);
+                        let t = count.get(&bit).copied().unwrap_or(0);
+                        s.net_toggles += t;
+                        charge(name_of(Some(bit)), FJ_WIRE * t);
                     }
                 }
                 continue;
@@ -476,45 +579,80 @@ pub fn weigh(
                 continue;
             };
             for (port, bits) in conns {
-                let n: u64 = bits
+                let dir = dirs[port.as_str()].as_str();
+                for bit in bits
                     .as_array()
                     .into_iter()
                     .flatten()
                     .filter_map(Value::as_i64)
-                    .map(|b| count.get(&b).copied().unwrap_or(0))
-                    .sum();
-                match dirs[port.as_str()].as_str() {
-                    Some("output") => s.net_toggles += n,
-                    // A register's clock runs only while it is enabled.
-                    Some("input") if kind == "FF" && port == "CLK" => {
-                        let ena = cell["connections"]["ENA"][0].as_i64();
-                        s.clock_pin_toggles += match ena.and_then(|e| enable.get(&e)) {
-                            Some((k, _)) => {
-                                2 * clocked
-                                    .get(&(path.as_str(), &*k.to_string()))
-                                    .copied()
-                                    .unwrap_or(0)
-                            }
-                            None => n,
+                {
+                    let t = count.get(&bit).copied().unwrap_or(0);
+                    let name = name_of(Some(bit));
+                    match dir {
+                        Some("output") => {
+                            s.net_toggles += t;
+                            charge(name, FJ_WIRE * t);
                         }
+                        // A register's clock runs only while it is enabled.
+                        Some("input") if kind == "FF" && port == "CLK" => {
+                            let ena = cell["connections"]["ENA"][0].as_i64();
+                            let c = match ena.and_then(|e| enable.get(&e)) {
+                                Some((k, _)) => {
+                                    2 * clocked
+                                        .get(&(path.as_str(), &*k.to_string()))
+                                        .copied()
+                                        .unwrap_or(0)
+                                }
+                                None => t,
+                            };
+                            s.clock_pin_toggles += c;
+                            let q = cell["connections"]["Q"][0].as_i64();
+                            let q = name_of(q);
+                            let q = q.strip_suffix(" (logic)").unwrap_or(&q);
+                            charge(format!("{q} (clock)"), FJ_PIN * c);
+                        }
+                        Some("input") if matches!(port.as_str(), "CLK" | "CLK1") => {
+                            s.clock_pin_toggles += t;
+                            charge(name, FJ_PIN * t);
+                        }
+                        Some("input") if kind.starts_with("MUL") => {
+                            s.dsp_pin_toggles += t;
+                            charge(name, FJ_DSP_PIN * t);
+                        }
+                        Some("input") if kind == "M10K" => {
+                            s.ram_pin_toggles += t;
+                            charge(name, FJ_RAM_PIN * t);
+                        }
+                        Some("input") => {
+                            s.pin_toggles += t;
+                            charge(name, FJ_PIN * t);
+                        }
+                        _ => {}
                     }
-                    Some("input") if matches!(port.as_str(), "CLK" | "CLK1") => {
-                        s.clock_pin_toggles += n
-                    }
-                    Some("input") if kind.starts_with("MUL") => s.dsp_pin_toggles += n,
-                    Some("input") if kind == "M10K" => s.ram_pin_toggles += n,
-                    Some("input") => s.pin_toggles += n,
-                    _ => {}
                 }
             }
         }
     }
-    for s in out.values_mut() {
+    let mw = |fj: u64| fj as f64 * 1e-15 / seconds * 1e3;
+    for (stage, s) in out.iter_mut() {
         let joules = E_WIRE * s.net_toggles as f64
             + E_PIN * (s.pin_toggles + s.clock_pin_toggles) as f64
             + E_DSP_PIN * s.dsp_pin_toggles as f64
             + E_RAM_PIN * s.ram_pin_toggles as f64;
         s.mw = joules / seconds * 1e3;
+        if let Some(by) = signals.remove(stage) {
+            s.signals = by
+                .into_iter()
+                .filter(|&(_, fj)| fj > 0)
+                .map(|(name, fj)| SignalPower {
+                    name,
+                    fj,
+                    mw: mw(fj),
+                })
+                .collect();
+            s.signals
+                .sort_by(|a, b| b.fj.cmp(&a.fj).then_with(|| a.name.cmp(&b.name)));
+        }
     }
     Ok(out)
 }

@@ -363,6 +363,8 @@ pub struct Settings<'a> {
     pub engine: Engine,
     /// A VCD of the RTL estimate's measured frame.
     pub vcd: Option<&'a std::path::Path>,
+    /// The gate-level estimate by signal too ([`gate::GateStage::signals`]).
+    pub breakdown: bool,
 }
 
 /// Estimates the power of each of `designs` on `img` (two identical
@@ -390,7 +392,7 @@ pub fn compare(
         };
         let gate = if s.level != Level::Rtl {
             step(&format!("{} gate level", arch.name()));
-            Some(gate::estimate(img, design, t, s.clock_mhz)?)
+            Some(gate::estimate(img, design, t, s.clock_mhz, s.breakdown)?)
         } else {
             None
         };
@@ -419,6 +421,45 @@ pub fn compare(
         }
     }
     Ok(out)
+}
+
+/// Markdown tables of where each stage's gate-level power goes
+/// ([`gate::GateStage::signals`], `power --breakdown`): per architecture
+/// and stage, the signals with at least `min_share` of the stage's
+/// energy, the rest in one row.
+pub fn breakdown_markdown(results: &[ArchPower], min_share: f64) -> String {
+    use std::fmt::Write;
+    let mut s = String::new();
+    for g in results.iter().filter_map(|r| r.gate.as_ref()) {
+        let _ = writeln!(
+            s,
+            "Where the gate-level power of {} goes, by signal (at least {} % of its stage):\n",
+            g.arch,
+            100.0 * min_share
+        );
+        s += "| stage | signal | mW | share of stage |\n|---|---|---:|---:|\n";
+        for (stage, st) in &g.stages {
+            let total: u64 = st.signals.iter().map(|p| p.fj).sum();
+            let (mut rest_fj, mut rest_mw, mut rest_n) = (0, 0.0, 0);
+            for p in &st.signals {
+                if (p.fj as f64) < min_share * total as f64 {
+                    (rest_fj, rest_mw, rest_n) = (rest_fj + p.fj, rest_mw + p.mw, rest_n + 1);
+                    continue;
+                }
+                let share = 100.0 * p.fj as f64 / total as f64;
+                let _ = writeln!(s, "| {stage} | {} | {:.4} | {share:.1} % |", p.name, p.mw);
+            }
+            if rest_n > 0 {
+                let share = 100.0 * rest_fj as f64 / total as f64;
+                let _ = writeln!(
+                    s,
+                    "| {stage} | {rest_n} other signals | {rest_mw:.4} | {share:.1} % |"
+                );
+            }
+        }
+        s += "\n";
+    }
+    s
 }
 
 /// Markdown tables of [`compare`]'s results: per-stage toggles and power
