@@ -212,7 +212,8 @@ fn fanout_weighting_of_a_known_netlist() {
             "netnames": {"clock": {"bits": [4]}, "x$0": {"bits": [5, 6]}, "n_1": {"bits": [7]},
                          "alias": {"bits": [7]}, "y": {"bits": [8, 9]},
                          "en": {"bits": [11]}, "q2": {"bits": [12]},
-                         "x_port": {"bits": [13]}, "y_port": {"bits": [14]}}
+                         "x_port": {"bits": [13]}, "y_port": {"bits": [14]},
+                         "padded": {"bits": ["0", 12]}}
           }
         }}"#,
     )
@@ -228,6 +229,9 @@ fn fanout_weighting_of_a_known_netlist() {
         point("TOP.t.product", "y[0]", 2),
         point("TOP.t.product", "y[1]", 1),
         point("TOP.t.product", "en", 5),
+        // `q2` again, as bit 1 of a net whose bit 0 is a constant.
+        point("TOP.t.product", "padded[0]", 0),
+        point("TOP.t.product", "padded[1]", 2),
         point("TOP.t.product", "q2", 2),
         // The stage's own port buffers (yosys adds them when it
         // synthesises the stage apart): the same nets as `x$0[0]`, `y[0]`.

@@ -8,9 +8,11 @@
 //! optimised as usual, nothing across its boundary), so that a stage the
 //! tops share is the same netlist in each and a change in one stage moves
 //! no other stage's figure; then `write_json` (the netlist, to compute
-//! fanout) and `write_verilog` (to simulate), with yosys's net names, so
-//! that `power --breakdown` can say which register or net of the exported
-//! Verilog each toggle belongs to ([`SignalPower`]). Verilator compiles the netlist with the
+//! fanout) and `write_verilog` (to simulate), with yosys's net names (the
+//! longest shortened, `shorten_names`, since Verilator's coverage would
+//! hash them), so that `power --breakdown` can say which register or net of
+//! the exported Verilog each toggle belongs to ([`SignalPower`]). A named
+//! net without a toggle count stops the estimate. Verilator compiles the netlist with the
 //! cell models of `<yosys>/share/yosys/intel_alm/common` and this crate's
 //! own memory models (`synth/cells/ram_sim.v`: M10K, since yosys's does not
 //! elaborate in Verilator 5.006, and MLAB), with toggle coverage on the
@@ -191,7 +193,7 @@ pub fn build(design: &Design) -> Result<(PathBuf, PathBuf)> {
         RAM_MODEL,
         tool_version("yosys")?,
         tool_version("verilator")?,
-        "gate-5",
+        "gate-6",
     )
         .hash(&mut h);
     let name = format!("{top}-{width}x{height}-gate-{:016x}", h.finish());
@@ -212,9 +214,13 @@ pub fn build(design: &Design) -> Result<(PathBuf, PathBuf)> {
         for stem in &stems {
             let part: Value =
                 serde_json::from_str(&std::fs::read_to_string(dir.join(format!("{stem}.json")))?)?;
-            let Some(Value::Object(ms)) = part.get("modules").cloned() else {
+            let Some(Value::Object(mut ms)) = part.get("modules").cloned() else {
                 bail!("yosys wrote no modules into {stem}.json");
             };
+            let verilog = shorten_names(
+                &mut ms,
+                &std::fs::read_to_string(dir.join(format!("{stem}.v")))?,
+            );
             // A part's own module, not the black box of it in the top's run
             // (the stages' runs come first).
             for (name, m) in ms {
@@ -224,7 +230,7 @@ pub fn build(design: &Design) -> Result<(PathBuf, PathBuf)> {
                     modules.entry(name).or_insert(m);
                 }
             }
-            netlist += &std::fs::read_to_string(dir.join(format!("{stem}.v")))?;
+            netlist += &verilog;
         }
         std::fs::write(
             dir.join("net.json"),
@@ -258,6 +264,96 @@ pub fn build(design: &Design) -> Result<(PathBuf, PathBuf)> {
         Ok(())
     })?;
     Ok((dir.join("obj").join("sim"), dir.join("net.json")))
+}
+
+/// Names longer than this are shortened ([`shorten_names`]).
+const LONG_NAME: usize = 96;
+
+/// Renames each net of the netlist modules `modules` (yosys JSON) whose
+/// name is longer than [`LONG_NAME`] characters, in the JSON and in the
+/// Verilog `verilog` of the same netlist (returned): Verilator hashes
+/// identifiers longer than about 120 characters (`..._Vhsh...`), so the
+/// toggle coverage of such a net could not be found again. yosys makes such
+/// names from the ports a net feeds (`sums_MISTRAL_OB_PAD_7_I_MISTRAL_...`);
+/// the short name keeps the part before the first `_MISTRAL`, for
+/// [`labels`].
+fn shorten_names(modules: &mut serde_json::Map<String, Value>, verilog: &str) -> String {
+    let mut renames: HashMap<String, HashMap<String, String>> = HashMap::new();
+    for (module, m) in modules.iter_mut() {
+        let Some(Value::Object(nets)) = m.get_mut("netnames") else {
+            continue;
+        };
+        let long: Vec<String> = nets
+            .keys()
+            .filter(|k| k.len() > LONG_NAME)
+            .cloned()
+            .collect();
+        let mut map = HashMap::new();
+        let mut k = 0;
+        for name in long {
+            let stem = &name[..name.find("_MISTRAL").unwrap_or(32)];
+            let short = loop {
+                let s = format!("{stem}_MISTRAL_s{k}");
+                k += 1;
+                if !nets.contains_key(&s) {
+                    break s;
+                }
+            };
+            if let Some(net) = nets.remove(&name) {
+                nets.insert(short.clone(), net);
+            }
+            map.insert(name, short);
+        }
+        if !map.is_empty() {
+            renames.insert(module.clone(), map);
+        }
+    }
+    let mut out = String::with_capacity(verilog.len());
+    let mut map = None;
+    for line in verilog.lines() {
+        if let Some(rest) = line.strip_prefix("module ") {
+            let name = rest.trim_start_matches('\\');
+            map = renames.get(&name[..name.find(['(', ' ']).unwrap_or(name.len())]);
+        }
+        let Some(map) = map else {
+            out += line;
+            out.push('\n');
+            continue;
+        };
+        // Whole identifiers: plain ones, and escaped ones (`\` to the next
+        // white space); a new name is written escaped, then a space.
+        let b = line.as_bytes();
+        let mut i = 0;
+        while i < b.len() {
+            let ident = |c: u8| c.is_ascii_alphanumeric() || c == b'_' || c == b'$';
+            let (start, end) = if b[i] == b'\\' {
+                let end = line[i..]
+                    .find(char::is_whitespace)
+                    .map_or(b.len(), |e| i + e);
+                (i + 1, end)
+            } else if (b[i].is_ascii_alphabetic() || b[i] == b'_') && (i == 0 || !ident(b[i - 1])) {
+                let end = line[i..]
+                    .find(|c: char| !ident(c as u8))
+                    .map_or(b.len(), |e| i + e);
+                (i, end)
+            } else {
+                out.push(b[i] as char);
+                i += 1;
+                continue;
+            };
+            match map.get(&line[start..end]) {
+                Some(short) => {
+                    out += "\\";
+                    out += short;
+                    out.push(' ');
+                }
+                None => out += &line[i..end],
+            }
+            i = end;
+        }
+        out.push('\n');
+    }
+    out
 }
 
 /// The clock enables of a netlist module: each distinct `ENA` net of its
@@ -483,16 +579,18 @@ pub fn weigh(
         let mut map = HashMap::new();
         if let Some(nets) = modules[*module]["netnames"].as_object() {
             for (name, net) in nets {
-                let bits: Vec<i64> = net["bits"]
-                    .as_array()
-                    .map(|b| b.iter().filter_map(Value::as_i64).collect())
-                    .unwrap_or_default();
+                // A bit's index counts the constant bits ("0", "1") before it.
+                let bits = net["bits"].as_array().map_or(&[][..], Vec::as_slice);
                 let offset = net["offset"].as_i64().unwrap_or(0);
-                if bits.len() == 1 {
-                    map.insert(name.clone(), bits[0]);
+                if let [bit] = bits
+                    && let Some(bit) = bit.as_i64()
+                {
+                    map.insert(name.clone(), bit);
                 }
-                for (i, &bit) in bits.iter().enumerate() {
-                    map.insert(format!("{name}[{}]", i as i64 + offset), bit);
+                for (i, bit) in bits.iter().enumerate() {
+                    if let Some(bit) = bit.as_i64() {
+                        map.insert(format!("{name}[{}]", i as i64 + offset), bit);
+                    }
                 }
             }
         }
@@ -545,6 +643,7 @@ pub fn weigh(
             let l = bit.and_then(|b| label.get(&b));
             format!("{inst}: {}", l.map_or("(unnamed logic)", String::as_str))
         };
+        let named: std::collections::HashSet<i64> = names[*module].values().copied().collect();
         let by = signals.entry(stage).or_default();
         let mut charge = |name: String, fj: u64| {
             if fj > 0 {
@@ -590,6 +689,11 @@ pub fn weigh(
                     let name = name_of(Some(bit));
                     match dir {
                         Some("output") => {
+                            // A named net must have a toggle count (else the
+                            // coverage lost its name and the figure is short).
+                            if named.contains(&bit) && !count.contains_key(&bit) {
+                                bail!("the coverage of {path} has no toggle count for {name}");
+                            }
                             s.net_toggles += t;
                             charge(name, FJ_WIRE * t);
                         }
@@ -655,4 +759,52 @@ pub fn weigh(
         }
     }
     Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn long_names_are_shortened_in_the_json_and_the_verilog() {
+        let long = format!("sum_MISTRAL_{}", "ALUT6_Q_D_".repeat(10));
+        let dotted = format!("a.q_MISTRAL_{}", "FF_Q_ENA_".repeat(11));
+        let mut modules: serde_json::Map<String, Value> = serde_json::from_str(&format!(
+            r#"{{"m": {{"netnames": {{"{long}": {{"bits": [2]}}, "{dotted}": {{"bits": [3, 4]}},
+                "short": {{"bits": [5]}}}}}},
+                "other": {{"netnames": {{"{long}": {{"bits": [2]}}}}}}}}"#
+        ))
+        .unwrap();
+        let verilog = format!(
+            "module m(short);\n  wire {long};\n  wire [1:0] \\{dotted} ;\n  \
+             assign {long} = \\{dotted} [1];\n  assign short = {long};\nendmodule\n\
+             module n();\n  wire {long};\nendmodule\n"
+        );
+        let out = shorten_names(&mut modules, &verilog);
+        let names: Vec<&String> = modules["m"]["netnames"]
+            .as_object()
+            .unwrap()
+            .keys()
+            .collect();
+        assert_eq!(names.len(), 3);
+        assert!(names.iter().all(|n| n.len() <= LONG_NAME), "{names:?}");
+        assert!(names.iter().any(|n| n.starts_with("sum_MISTRAL_s")));
+        assert!(names.iter().any(|n| n.starts_with("a.q_MISTRAL_s")));
+        let m = &out[..out.find("module n").unwrap()];
+        assert!(!m.contains(&long) && !m.contains(&dotted), "{m}");
+        assert!(m.contains("assign short = \\sum_MISTRAL_s"), "{m}");
+        assert!(
+            m.contains("\\a.q_MISTRAL_s1  [1]") || m.contains("\\a.q_MISTRAL_s0  [1]"),
+            "{m}"
+        );
+        // Another module's names are its own: `n` is not in the JSON.
+        assert!(out[out.find("module n").unwrap()..].contains(&long));
+        assert!(
+            modules["other"]["netnames"]
+                .as_object()
+                .unwrap()
+                .keys()
+                .all(|n| n.len() <= LONG_NAME)
+        );
+    }
 }
