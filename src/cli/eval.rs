@@ -149,6 +149,13 @@ pub fn run(args: &EvalArgs) -> Result<()> {
         "eval {bar:30} {pos}/{len} {msg} [{elapsed}]",
     );
     let fraction = args.design.prune_fraction;
+    let settings = level.map(|level| power::Settings {
+        level,
+        clock_mhz: args.clock_mhz,
+        engine: args.power_engine,
+        vcd: None,
+        breakdown: false,
+    });
     let mut results = Vec::new();
     let mut sets = Vec::new();
     let mut power = Vec::new();
@@ -162,18 +169,11 @@ pub fn run(args: &EvalArgs) -> Result<()> {
             results.push(ev::evaluate(&set, p, args.epsilon, fraction, threads));
             bar.inc(1);
         }
-        if let Some(level) = level {
+        if let Some(settings) = settings {
             let img = &set.images[0];
             let t = ev::threshold_for(img, policies[0]);
             let mut started = false;
             let designs = args.design.designs(&Arch::ALL, img.width, img.height)?;
-            let settings = power::Settings {
-                level,
-                clock_mhz: args.clock_mhz,
-                engine: args.power_engine,
-                vcd: None,
-                breakdown: false,
-            };
             let p = power::compare(img, &designs, t, settings, |what| {
                 if started {
                     bar.inc(1);
@@ -207,7 +207,7 @@ pub fn run(args: &EvalArgs) -> Result<()> {
             let r = ev::evaluate(&set, policies[0], args.epsilon, f, threads);
             bar.inc(1);
             let mut point = ev::SweepPoint::new(&r, f);
-            if let (Some(level), Some((_, main))) = (level, power.last()) {
+            if let (Some(settings), Some((_, main))) = (settings, power.last()) {
                 // At `--prune-fraction`'s own fraction, Table IV's estimates
                 // of this set. (Even the conventional top is measured again
                 // at another: its registered `prune_num` input differs.)
@@ -221,18 +221,11 @@ pub fn run(args: &EvalArgs) -> Result<()> {
                         ..args.design
                     }
                     .designs(&Arch::ALL, img.width, img.height)?;
-                    let settings = power::Settings {
-                        level,
-                        clock_mhz: args.clock_mhz,
-                        engine: args.power_engine,
-                        vcd: None,
-                        breakdown: false,
-                    };
                     let t = ev::threshold_for(img, policies[0]);
                     power::compare(img, &designs, t, settings, |_| bar.inc(1))
                         .map_err(|e| anyhow::anyhow!("set {name}: {e:#}"))?
                 };
-                let gate = level != power::Level::Rtl;
+                let gate = settings.level != power::Level::Rtl;
                 let saving = |a: &power::ArchPower| {
                     if gate {
                         a.gate_reduction_percent
