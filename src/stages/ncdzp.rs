@@ -48,9 +48,9 @@
 //!   count 24.
 //! - Output: the column with its tag (its trigger, as from Gradient
 //!   Computation), `nc_out` (the NC flag of that slot's centre, for RPG) and
-//!   the frame statistics `stat_*`, set at each frame's last centre. A
-//!   slot without a column has its tag's valid bit low; its other bits are
-//!   the last column's.
+//!   the frame statistics `stat_*`, set a clock after each frame's last
+//!   centre. A slot without a column has its tag's valid bit low; its other
+//!   bits are the last column's.
 //! - Lookahead: the stage runs a clock ahead of the column on `col`. Its
 //!   slots are Gradient Computation's input slots (`tag_in`, the column on
 //!   `col` in the next clock), and the NC path takes its column sums from
@@ -370,9 +370,10 @@ struct OutTag {
 
 /// The output slot's valid bit, "a column has been passed on since
 /// `reset`", the flush steps still to make, the held columns' "a pixel's
-/// (not a flush step's)" bits, newest first, and "the slot at the decision
-/// is inside a frame" (`num` was taken at its first slot); `reset` clears
-/// them.
+/// (not a flush step's)" bits, newest first, "the slot at the decision
+/// is inside a frame" (`num` was taken at its first slot) and "the last
+/// clock decided a frame's last centre" (its statistics land now); `reset`
+/// clears them.
 #[derive(Clone, Copy, Debug, PartialEq, Default, LogicStruct)]
 struct Ctl {
     out_v: bool,
@@ -381,6 +382,7 @@ struct Ctl {
     v0: bool,
     v1: bool,
     in_frame: bool,
+    stat_load: bool,
 }
 
 /// The frame statistics in progress: maximum `q` of this frame and the
@@ -497,7 +499,6 @@ pub struct Ncdzp {
     count: ClearDff<Count>,
     thr: ClearDff<Thr>,
     stat: ClearDff<Stat>,
-    m_next: Signal<Local, Q>,
     lo_next: Signal<Local, Bits<4>>,
     hi_next: Signal<Local, Bits<{ COUNT_BITS - 4 }>>,
     lo_carry: Signal<Local, bool>,
@@ -570,7 +571,6 @@ impl Ncdzp {
             count: Default::default(),
             thr: Default::default(),
             stat: Default::default(),
-            m_next: Default::default(),
             lo_next: Default::default(),
             hi_next: Default::default(),
             lo_carry: Default::default(),
@@ -780,10 +780,6 @@ impl Logic for Ncdzp {
             self.ot.d.next.row_eof = self.s2_f.q.val().eof;
         }
         // Frame statistics: maximum q and pruned count over the centres.
-        self.m_next.next = self.count.q.val().m_cur;
-        if self.nc.q.val().q > self.count.q.val().m_cur {
-            self.m_next.next = self.nc.q.val().q;
-        }
         self.lo_carry.next = self.count.q.val().count_lo == self.ones4.val();
         self.lo_next.next = self.count.q.val().count_lo;
         self.hi_next.next = self.count.q.val().count_hi;
@@ -795,17 +791,17 @@ impl Logic for Ncdzp {
         }
         if self.s2_f.q.val().first {
             // The frame's first centre restarts both.
-            self.m_next.next = self.nc.q.val().q;
             self.hi_next.next = self.zero_hi.val();
             self.lo_next.next = self.zero4.val();
             if self.nc_cur.val() {
                 self.lo_next.next = self.one4.val();
             }
         }
+        self.ctl.d.next.stat_load = false;
         if self.arrival.val() & self.s2_f.q.val().centre {
             // Each loads only when it changes (or at the frame's first centre).
             if self.s2_f.q.val().first | (self.nc.q.val().q > self.count.q.val().m_cur) {
-                self.count.d.next.m_cur = self.m_next.val();
+                self.count.d.next.m_cur = self.nc.q.val().q;
             }
             if self.s2_f.q.val().first | self.nc_cur.val() {
                 self.count.d.next.count_lo = self.lo_next.val();
@@ -813,12 +809,16 @@ impl Logic for Ncdzp {
             if self.s2_f.q.val().first | (self.nc_cur.val() & self.lo_carry.val()) {
                 self.count.d.next.count_hi = self.hi_next.val();
             }
-            if self.s2_f.q.val().eof {
-                self.thr.d.next.m_prev = self.m_next.val();
-                self.stat.d.next.pruned = (bit_cast::<24, 20>(self.hi_next.val()) << 4)
-                    | bit_cast::<24, 4>(self.lo_next.val());
-                self.stat.d.next.t_done = self.thr.q.val().t;
-            }
+            self.ctl.d.next.stat_load = self.s2_f.q.val().eof;
+        }
+        // A clock after the frame's last centre, its statistics are the
+        // running ones (so no multiplexer chooses `M_prev`); `t` is still
+        // the frame's, since it loads only in the first four rows.
+        if self.ctl.q.val().stat_load {
+            self.thr.d.next.m_prev = self.count.q.val().m_cur;
+            self.stat.d.next.pruned = (bit_cast::<24, 20>(self.count.q.val().count_hi) << 4)
+                | bit_cast::<24, 4>(self.count.q.val().count_lo);
+            self.stat.d.next.t_done = self.thr.q.val().t;
         }
         self.out_join.valid.next = self.ctl.q.val().out_v;
         self.out_join.x.next = self.ot.q.val().x;
