@@ -184,8 +184,6 @@ struct Flags {
     top: bool,
     eol: bool,
     eof: bool,
-    /// The frame's first centre `(4, 4)`.
-    first: bool,
 }
 
 /// The lookahead column's sums `sum |Ix|`, `sum |Iy|` over its three rows,
@@ -499,8 +497,9 @@ pub struct Ncdzp {
     count: ClearDff<Count>,
     thr: ClearDff<Thr>,
     stat: ClearDff<Stat>,
-    lo_next: Signal<Local, Bits<4>>,
-    hi_next: Signal<Local, Bits<{ COUNT_BITS - 4 }>>,
+    /// The arriving slot is the frame's first centre's, `(4, 4)`: the
+    /// statistics in progress clear (`count`), a clock before it decides.
+    first: Signal<Local, bool>,
     lo_carry: Signal<Local, bool>,
     /// Exact mode (read by the top level for its latency).
     pub(crate) exact: Constant<bool>,
@@ -517,10 +516,8 @@ pub struct Ncdzp {
     above1: Constant<Coord>,
     c0: Constant<Coord>,
     one4: Constant<Bits<4>>,
-    zero4: Constant<Bits<4>>,
     ones4: Constant<Bits<4>>,
     one_hi: Constant<Bits<{ COUNT_BITS - 4 }>>,
-    zero_hi: Constant<Bits<{ COUNT_BITS - 4 }>>,
     one2: Constant<Bits<2>>,
     zero2: Constant<Bits<2>>,
 }
@@ -571,8 +568,7 @@ impl Ncdzp {
             count: Default::default(),
             thr: Default::default(),
             stat: Default::default(),
-            lo_next: Default::default(),
-            hi_next: Default::default(),
+            first: Default::default(),
             lo_carry: Default::default(),
             exact: Constant::new(exact),
             hold: Constant::new(false),
@@ -585,10 +581,8 @@ impl Ncdzp {
             above1: Constant::new((((1u64 << COORD_BITS) - 1) & !3).into()),
             c0: Constant::new(0.into()),
             one4: Constant::new(1.into()),
-            zero4: Constant::new(0.into()),
             ones4: Constant::new(15.into()),
             one_hi: Constant::new(1.into()),
-            zero_hi: Constant::new(0.into()),
             one2: Constant::new(1.into()),
             zero2: Constant::new(0.into()),
         }
@@ -629,7 +623,6 @@ impl Logic for Ncdzp {
         // `reset` clears the slots in flight, the flush, the statistics, t.
         self.s2_f.clear.next = self.reset.val();
         self.ctl.clear.next = self.reset.val();
-        self.count.clear.next = self.reset.val();
         self.thr.clear.next = self.reset.val();
         self.stat.clear.next = self.reset.val();
         // The arriving slot's flags: the later clocks need only these.
@@ -646,10 +639,12 @@ impl Logic for Ncdzp {
         self.in_f.next.top = (self.in_xy.y.val() & self.above1.val()) == self.c0.val();
         self.in_f.next.eol = self.in_xy.eol.val();
         self.in_f.next.eof = self.in_xy.eof.val();
-        self.in_f.next.first = self.tag_in.val().get_bit(0)
+        self.first.next = self.tag_in.val().get_bit(0)
             & (self.in_xy.x.val() == self.c4.val())
             & (self.in_xy.y.val() == self.c4.val())
             & !self.in_xy.eol.val();
+        // The statistics restart on the clock before the frame's first centre.
+        self.count.clear.next = self.reset.val() | self.first.val();
         // (Read after it is written.)
         self.s2_f.d.next = self.in_f.val();
         // The sums of the next clock's slot (its q is of the centre (x-2, y-2)).
@@ -779,35 +774,21 @@ impl Logic for Ncdzp {
             self.ctl.d.next.flush = self.flush_len.val();
             self.ot.d.next.row_eof = self.s2_f.q.val().eof;
         }
-        // Frame statistics: maximum q and pruned count over the centres.
+        // Frame statistics: maximum q and pruned count over the centres,
+        // cleared on the clock before the frame's first centre (so its own
+        // values need no multiplexer: `q > 0`, or `q` is 0 as the maximum).
         self.lo_carry.next = self.count.q.val().count_lo == self.ones4.val();
-        self.lo_next.next = self.count.q.val().count_lo;
-        self.hi_next.next = self.count.q.val().count_hi;
-        if self.nc_cur.val() {
-            self.lo_next.next = self.count.q.val().count_lo + self.one4.val();
-            if self.lo_carry.val() {
-                self.hi_next.next = self.count.q.val().count_hi + self.one_hi.val();
-            }
-        }
-        if self.s2_f.q.val().first {
-            // The frame's first centre restarts both.
-            self.hi_next.next = self.zero_hi.val();
-            self.lo_next.next = self.zero4.val();
-            if self.nc_cur.val() {
-                self.lo_next.next = self.one4.val();
-            }
-        }
         self.ctl.d.next.stat_load = false;
         if self.arrival.val() & self.s2_f.q.val().centre {
-            // Each loads only when it changes (or at the frame's first centre).
-            if self.s2_f.q.val().first | (self.nc.q.val().q > self.count.q.val().m_cur) {
+            // Each loads only when it changes.
+            if self.nc.q.val().q > self.count.q.val().m_cur {
                 self.count.d.next.m_cur = self.nc.q.val().q;
             }
-            if self.s2_f.q.val().first | self.nc_cur.val() {
-                self.count.d.next.count_lo = self.lo_next.val();
+            if self.nc_cur.val() {
+                self.count.d.next.count_lo = self.count.q.val().count_lo + self.one4.val();
             }
-            if self.s2_f.q.val().first | (self.nc_cur.val() & self.lo_carry.val()) {
-                self.count.d.next.count_hi = self.hi_next.val();
+            if self.nc_cur.val() & self.lo_carry.val() {
+                self.count.d.next.count_hi = self.count.q.val().count_hi + self.one_hi.val();
             }
             self.ctl.d.next.stat_load = self.s2_f.q.val().eof;
         }
