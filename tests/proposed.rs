@@ -9,7 +9,7 @@ use common::{fixture, sim_fixtures, twos};
 use harris_hdl::design::{Fraction, Mode, Pruning};
 use harris_hdl::model::proposed;
 use harris_hdl::model::{self, Image};
-use harris_hdl::sim::{self, Driver, Rng, frame_inputs, frame_results};
+use harris_hdl::sim::{self, Driver, Event, Rng, frame_inputs, frame_results};
 use harris_hdl::stages::arith::sign_extend;
 use harris_hdl::stages::ncdzp::{Ahead, Grads, Lookahead, Ncdzp};
 use harris_hdl::stages::tag::{Tag, ends, tag, tag_ends, untag};
@@ -376,6 +376,49 @@ fn reset_returns_to_a_cold_start() {
         assert_eq!(got[..2], warm[..]);
         assert_eq!(got[2], warm[0], "after reset M_prev = 0 again");
         assert_ne!(got[2].1.prune_threshold, got[1].1.prune_threshold);
+    }
+}
+
+#[test]
+fn a_frame_cut_short_by_sof_leaves_the_next_one_exact() {
+    // A frame, the same frame cut short past its first centres, then a
+    // clean one whose `sof` resynchronises: the cut frame reports nothing
+    // and leaves `M_prev` alone, its held columns do not leak into the
+    // clean frame, whose corners have their own positions and whose
+    // pruned count and maximum start again at its own first centre.
+    let img = fixture("camera-160x120.png");
+    for mode in MODES {
+        let latency = harris_hdl::top::latency(Some(mode));
+        let mut inputs = frame_inputs(&[&img], T, || false);
+        let mut cut = frame_inputs(&[&img], T, || false);
+        cut.truncate(img.pixels.len() / 2 + 5);
+        inputs.extend(cut);
+        inputs.extend(frame_inputs(&[&img], T, || false));
+        let mut driver = Driver::new(top(&img, mode));
+        let events = sim::run(&mut driver, inputs, 2, latency + 1, |_| {});
+        let want = model_frames(&[&img, &img], mode);
+        let done: Vec<Pruning> = events
+            .iter()
+            .filter_map(|e| match e {
+                Event::FrameDone { pruning, .. } => *pruning,
+                Event::Corner { .. } => None,
+            })
+            .collect();
+        assert_eq!(done, vec![want[0].1, want[1].1], "{mode:?}");
+        // Between the two frame ends: the cut frame's decisions made before
+        // the cut (the model's first ones: it uses the same M_prev), then
+        // the clean frame's, every one at its own position.
+        let results = frame_results(&events);
+        assert_eq!(results[0].corners, want[0].0, "{mode:?}");
+        let (between, corners) = (&results[1].corners, &want[1].0);
+        let cut = between.len().saturating_sub(corners.len());
+        assert!(
+            cut > 0 && cut < corners.len(),
+            "{mode:?}: {cut} decided before the cut"
+        );
+        assert_eq!(between[..cut], corners[..cut], "{mode:?}: before the cut");
+        assert_eq!(between[cut..], corners[..], "{mode:?}: the clean frame");
+        assert!(want[1].1.pruned > 0, "{mode:?}");
     }
 }
 

@@ -27,6 +27,11 @@
 //!   pixel entered it (`window_flush`, [`super::window::RowWindow::flush`]):
 //!   a next row's first pixel on that clock is the same shift, and any
 //!   later one enters after it, so the next row's windows are untouched.
+//! - A frame cut short (`sof` resynchronised the position inside a frame,
+//!   so a slot at `(0, 0)` comes without its predecessor's end): its held
+//!   columns and any flush are dropped at that slot, the next column passed
+//!   on is `(2, 0)`'s, and it reports no statistics (`M_prev` stays the last
+//!   finished frame's).
 //! - Holding (the gated architecture, [`Ncdzp::holding`]): a column that
 //!   would be replaced by zeros is not passed on at all: the output
 //!   registers keep the last column passed on, and `skip_out` says so, for
@@ -184,6 +189,9 @@ struct Flags {
     top: bool,
     eol: bool,
     eof: bool,
+    /// `(0, 0)`: a frame starts (after its predecessor's end, or cutting
+    /// it short when `sof` resynchronised the position).
+    start: bool,
 }
 
 /// The lookahead column's sums `sum |Ix|`, `sum |Iy|` over its three rows,
@@ -369,7 +377,7 @@ struct OutTag {
 /// The output slot's valid bit, "a column has been passed on since
 /// `reset`", the flush steps still to make, the held columns' "a pixel's
 /// (not a flush step's)" bits, newest first, "the slot at the decision
-/// is inside a frame" (`num` was taken at its first slot) and "the last
+/// is inside a frame" (a frame start there cuts it short) and "the last
 /// clock decided a frame's last centre" (its statistics land now); `reset`
 /// clears them.
 #[derive(Clone, Copy, Debug, PartialEq, Default, LogicStruct)]
@@ -639,6 +647,8 @@ impl Logic for Ncdzp {
         self.in_f.next.top = (self.in_xy.y.val() & self.above1.val()) == self.c0.val();
         self.in_f.next.eol = self.in_xy.eol.val();
         self.in_f.next.eof = self.in_xy.eof.val();
+        self.in_f.next.start =
+            (self.in_xy.x.val() == self.c0.val()) & (self.in_xy.y.val() == self.c0.val());
         self.first.next = self.tag_in.val().get_bit(0)
             & (self.in_xy.x.val() == self.c4.val())
             & (self.in_xy.y.val() == self.c4.val())
@@ -669,7 +679,7 @@ impl Logic for Ncdzp {
         // `num` is taken with each frame's first slot at the decision (as
         // `FrameLatch` does, here in two fields of registers cleared by reset).
         if self.s2_f.q.val().valid {
-            if !self.ctl.q.val().in_frame {
+            if self.s2_f.q.val().start {
                 self.thr.d.next.num = self.prune_num.val();
             }
             self.ctl.d.next.in_frame = !self.s2_f.q.val().eof;
@@ -773,6 +783,15 @@ impl Logic for Ncdzp {
         if self.arrival.val() & self.s2_f.q.val().eol {
             self.ctl.d.next.flush = self.flush_len.val();
             self.ot.d.next.row_eof = self.s2_f.q.val().eof;
+        }
+        // A frame that starts inside another (`sof` cut it short): the cut
+        // frame's held columns and its row's flush are dropped, and the next
+        // column passed on is the new frame's first, `(2, 0)`.
+        if self.s2_f.q.val().valid & self.s2_f.q.val().start & self.ctl.q.val().in_frame {
+            self.ctl.d.next.flush = self.zero2.val();
+            self.ctl.d.next.v0 = false;
+            self.ctl.d.next.v1 = false;
+            self.ctl.d.next.started = false;
         }
         // Frame statistics: maximum q and pruned count over the centres,
         // cleared on the clock before the frame's first centre (so its own
