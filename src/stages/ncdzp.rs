@@ -6,7 +6,8 @@
 //!   `q = a' * c'`; NC iff `q <= t` or the centre is outside the centre domain
 //!   (`x < 4` or `y < 4`), with `t = (M_prev * num) >> 12` from the previous
 //!   frame's maximum `q` (0 after `reset`), which one comparator and register
-//!   keep and hand on at the frame's last centre, and `num` from the
+//!   keep (cleared a clock before the frame's first centre) and hand on a
+//!   clock after its last, and `num` from the
 //!   `prune_num` input, taken with the frame's first slot at the decision
 //!   (as [`super::reg::FrameLatch`] takes a setting).
 //! - Zero propagation: each gradient column (three pairs, 9-bit two's
