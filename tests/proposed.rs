@@ -9,7 +9,7 @@ use common::{fixture, sim_fixtures, twos};
 use harris_hdl::design::{Fraction, Mode, Pruning};
 use harris_hdl::model::proposed;
 use harris_hdl::model::{self, Image};
-use harris_hdl::sim::{self, Driver, Event, Rng, frame_inputs, frame_results};
+use harris_hdl::sim::{self, Driver, Rng, frame_inputs, frame_results};
 use harris_hdl::stages::arith::sign_extend;
 use harris_hdl::stages::ncdzp::{Ahead, Grads, Lookahead, Ncdzp};
 use harris_hdl::stages::tag::{Tag, ends, tag, tag_ends, untag};
@@ -397,20 +397,14 @@ fn a_frame_cut_short_by_sof_leaves_the_next_one_exact() {
         let mut driver = Driver::new(top(&img, mode));
         let events = sim::run(&mut driver, inputs, 2, latency + 1, |_| {});
         let want = model_frames(&[&img, &img], mode);
-        let done: Vec<Pruning> = events
-            .iter()
-            .filter_map(|e| match e {
-                Event::FrameDone { pruning, .. } => *pruning,
-                Event::Corner { .. } => None,
-            })
-            .collect();
-        assert_eq!(done, vec![want[0].1, want[1].1], "{mode:?}");
+        let got = hw_frames(frame_results(&events));
+        assert_eq!(got.len(), 2, "{mode:?}: the cut frame reports nothing");
+        assert_eq!(got[0], want[0], "{mode:?}");
+        assert_eq!(got[1].1, want[1].1, "{mode:?}");
         // Between the two frame ends: the cut frame's decisions made before
         // the cut (the model's first ones: it uses the same M_prev), then
         // the clean frame's, every one at its own position.
-        let results = frame_results(&events);
-        assert_eq!(results[0].corners, want[0].0, "{mode:?}");
-        let (between, corners) = (&results[1].corners, &want[1].0);
+        let (between, corners) = (&got[1].0, &want[1].0);
         let cut = between.len().saturating_sub(corners.len());
         assert!(
             cut > 0 && cut < corners.len(),
