@@ -1,6 +1,7 @@
 //! Run-time frame size: frames of different sizes stream back to back
-//! through one core built for a larger maximum, exact against the model on
-//! the native simulation and in Verilator, with random gaps.
+//! through one core built for a larger maximum, and a frame cut short by
+//! `sof`, exact against the model on the native simulation and in
+//! Verilator, with random gaps.
 
 mod common;
 
@@ -132,6 +133,67 @@ fn threshold_and_fraction_are_taken_with_each_frame_and_held() {
                 p.prune_threshold,
                 ((u64::from(got[2].pruning.unwrap().frame_max) * 4095) >> 12) as u32
             );
+        }
+    }
+}
+
+#[test]
+fn a_frame_cut_short_by_sof_leaves_the_next_one_exact() {
+    // A frame, the same frame cut short past its first centres, then a
+    // clean one whose `sof` resynchronises, each with a fraction of its
+    // own: the cut frame reports nothing and leaves `M_prev` alone, its
+    // held columns do not leak into the clean frame, whose corners have
+    // their own positions and whose statistics start again at its own
+    // first centre, with its own fraction. Natively and in Verilator.
+    let img = fixture("camera-160x120.png");
+    let set = |num| FrameSettings {
+        threshold: T,
+        fraction: Fraction::new(num).unwrap(),
+    };
+    let (first, cut, clean) = (set(205), set(100), set(300));
+    let mut inputs = sim::frame_inputs_with(&[(&img, first), (&img, cut)], || false);
+    inputs.truncate(img.pixels.len() * 3 / 2 + 5);
+    inputs.extend(sim::frame_inputs_with(&[(&img, clean)], || false));
+    for arch in Arch::ALL {
+        let design = Design::with_size(arch, img.width, img.height).unwrap();
+        let want = fast::stream_with(&[(&img, first), (&img, clean)], design.mode());
+        // The cut frame's decisions before the cut are the model's first
+        // ones of that frame, with its own fraction.
+        let uncut = fast::stream_with(&[(&img, first), (&img, cut)], design.mode());
+        if design.mode().is_some() {
+            assert_ne!(uncut[1].pruning, want[1].pruning, "the fractions differ");
+        }
+        let mut driver = Driver::new(Top::new(&design));
+        let events = sim::run(
+            &mut driver,
+            inputs.iter().copied(),
+            2,
+            design.drain_clocks(),
+            |_| {},
+        );
+        let binary = harris_hdl::verilator::build(&design).unwrap();
+        let verilator = harris_hdl::verilator::run(&binary, &design, &inputs, T).unwrap();
+        let engines = [
+            ("rtl", sim::frame_results(&events)),
+            ("verilator", verilator.frames),
+        ];
+        for (engine, got) in engines {
+            let what = format!("{}, {engine}", arch.name());
+            assert_eq!(got.len(), 2, "{what}: the cut frame reports nothing");
+            assert_eq!(got[0], want[0], "{what}");
+            assert_eq!(got[1].pruning, want[1].pruning, "{what}");
+            let (between, corners) = (&got[1].corners, &want[1].corners);
+            let n = between.len().saturating_sub(corners.len());
+            assert!(
+                n > 0 && n < uncut[1].corners.len(),
+                "{what}: {n} decided before the cut"
+            );
+            assert_eq!(
+                between[..n],
+                uncut[1].corners[..n],
+                "{what}: before the cut"
+            );
+            assert_eq!(between[n..], corners[..], "{what}: the clean frame");
         }
     }
 }

@@ -380,43 +380,6 @@ fn reset_returns_to_a_cold_start() {
 }
 
 #[test]
-fn a_frame_cut_short_by_sof_leaves_the_next_one_exact() {
-    // A frame, the same frame cut short past its first centres, then a
-    // clean one whose `sof` resynchronises: the cut frame reports nothing
-    // and leaves `M_prev` alone, its held columns do not leak into the
-    // clean frame, whose corners have their own positions and whose
-    // pruned count and maximum start again at its own first centre.
-    let img = fixture("camera-160x120.png");
-    for mode in MODES {
-        let latency = harris_hdl::top::latency(Some(mode));
-        let mut inputs = frame_inputs(&[&img], T, || false);
-        let mut cut = frame_inputs(&[&img], T, || false);
-        cut.truncate(img.pixels.len() / 2 + 5);
-        inputs.extend(cut);
-        inputs.extend(frame_inputs(&[&img], T, || false));
-        let mut driver = Driver::new(top(&img, mode));
-        let events = sim::run(&mut driver, inputs, 2, latency + 1, |_| {});
-        let want = model_frames(&[&img, &img], mode);
-        let got = hw_frames(frame_results(&events));
-        assert_eq!(got.len(), 2, "{mode:?}: the cut frame reports nothing");
-        assert_eq!(got[0], want[0], "{mode:?}");
-        assert_eq!(got[1].1, want[1].1, "{mode:?}");
-        // Between the two frame ends: the cut frame's decisions made before
-        // the cut (the model's first ones: it uses the same M_prev), then
-        // the clean frame's, every one at its own position.
-        let (between, corners) = (&got[1].0, &want[1].0);
-        let cut = between.len().saturating_sub(corners.len());
-        assert!(
-            cut > 0 && cut < corners.len(),
-            "{mode:?}: {cut} decided before the cut"
-        );
-        assert_eq!(between[..cut], corners[..cut], "{mode:?}: before the cut");
-        assert_eq!(between[cut..], corners[..], "{mode:?}: the clean frame");
-        assert!(want[1].1.pruned > 0, "{mode:?}");
-    }
-}
-
-#[test]
 fn exact_mode_keeps_every_candidate_corner() {
     let mut kept = 0;
     for (name, img) in sim_fixtures() {
