@@ -5,9 +5,11 @@
 # model's, one clock later on each cut path), and prints each seed's Fmax
 # and the critical path.
 #   scripts/nc_timing_probe.sh [ARCH] [WxH] [SEEDS]   (proposed 1920x1080 "1 2")
-# Cuts, cumulative: `la_in` registers the lookahead's pixels, `mul_q`
-# registers q's factors in the DSP block (MULT18X18D input registers),
-# `la_split` also registers the lookahead's differences. Needs the flow of
+# Cuts, cumulative: `la_split` registers the lookahead's differences (from
+# the row buffers' output registers), `mul_q` registers q's factors in the
+# DSP block (MULT18X18D input registers), `mul_t` registers
+# t's multiply (factors and product), `mul_q_out` q's product in the DSP's
+# output register, `compare` the result of `q <= t`. Needs the flow of
 # `harris-hdl timing` (run it once to install its tools).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -32,11 +34,6 @@ base = open(src).read()
 def module(s, name):
     a = s.index(f"module {name}(")
     return s[a:s.index("endmodule", a) + len("endmodule")]
-def la_in(s):
-    s = s.replace("    reg  [87:0] lookahead$ahead;",
-                  "    reg  [87:0] lookahead$ahead;\n    reg  [87:0] la_c;\n"
-                  "    always @(posedge clock) lookahead$ahead <= la_c;", 1)
-    return re.sub(r"lookahead\$ahead\[\((64'h[0-9a-f]+)\)\+:\(8\)\] = ", r"la_c[(\1)+:(8)] = ", s)
 def mul_q(s):
     name = [m for m in re.findall(r"^module (\S+\$ncdzp\$mul_q)\(", s, re.M)][0]
     pins = []
@@ -59,14 +56,30 @@ def la_split(s):
     new = re.sub(r"wire \[8:0\] (d\d) = (.*);", r"reg [8:0] \1; always @(posedge clock) \1 <= \2;", new)
     s = s.replace(old, new)
     return s.replace("        .sums(lookahead$sums)\n", "        .sums(lookahead$sums),\n        .clock(clock)\n", 1)
+def mul_q_out(s):
+    return s.replace('MULT18X18D #(.REG_INPUTA_CLK("CLK0"), .REG_INPUTB_CLK("CLK0"), .GSR("DISABLED"))',
+                     'MULT18X18D #(.REG_INPUTA_CLK("CLK0"), .REG_INPUTB_CLK("CLK0"), .REG_OUTPUT_CLK("CLK0"), .GSR("DISABLED"))', 1)
+def mul_t(s):
+    name = [m for m in re.findall(r"^module (\S+\$ncdzp\$mul_t)\(", s, re.M)][0]
+    new = (f"module {name}(a,b,p,clock);\ninput wire [22:0] a; input wire [11:0] b;\n"
+           "output reg [22:0] p; input wire clock;\nreg [22:0] a_r; reg [11:0] b_r;\n"
+           "always @(posedge clock) begin a_r <= a; b_r <= b; p <= (a_r * b_r) >> 12; end\nendmodule")
+    s = s.replace(module(s, name), new)
+    return s.replace("        .p(mul_t$p)\n", "        .p(mul_t$p),\n        .clock(clock)\n", 1)
+def compare(s):
+    cmp = "(nc$q[(64'h14)+:(23)] <= thr$q[(64'h23)+:(23)])"
+    assert cmp in s
+    s = s.replace(cmp, "cmp_r", 1)
+    return s.replace("    reg  [11:0] mul_q$a;", "    reg cmp_r;\n    always @(posedge clock) cmp_r <= " + cmp + ";\n    reg  [11:0] mul_q$a;", 1)
 steps = [("as exported", base)]
-for name, f in [("la_in", la_in), ("+ mul_q", mul_q), ("+ la_split", la_split)]:
+for name, f in [("la_split", la_split), ("+ mul_q", mul_q), ("+ mul_t", mul_t),
+                ("+ mul_q_out", mul_q_out), ("+ compare", compare)]:
     steps.append((name, f(steps[-1][1])))
 for i, (name, v) in enumerate(steps):
     open(f"{out}/v{i}.v", "w").write(v)
     open(f"{out}/v{i}.name", "w").write(name)
 PY
-for i in 0 1 2 3; do
+for i in $(seq 0 5); do
     d=$dir/run$i
     mkdir -p "$d"
     cp "$dir/v$i.v" "$d/top.v"

@@ -25,6 +25,11 @@ fn open_flow_routes_every_seed_and_packs_bitstreams() {
     let text = common::harris_stdout(&args);
     assert_eq!(text.trim_end().lines().count(), 1, "{text}");
     let v: serde_json::Value = serde_json::from_str(&text).unwrap();
+    assert_eq!(
+        v["tools"],
+        serde_json::json!(harris_hdl::timing::PACKAGES),
+        "the pinned tools"
+    );
     let r = &v["results"].as_array().unwrap()[..];
     assert_eq!(r.len(), 1);
     let r = &r[0];
