@@ -7,8 +7,8 @@
 #   scripts/nc_timing_probe.sh [ARCH] [WxH] [SEEDS]   (proposed 1920x1080 "1 2")
 # Cuts, cumulative: `la_split` registers the lookahead's differences (from
 # the row buffers' output registers), `mul_q` registers q's factors in the
-# DSP block (MULT18X18D input registers), `mul_t` registers
-# t's multiply (factors and product), `mul_q_out` q's product in the DSP's
+# DSP block (MULT18X18D input registers), `mul_t` makes
+# t's multiply two registered 12-bit partial products and their sum, `mul_q_out` q's product in the DSP's
 # output register, `compare` the result of `q <= t`. Needs the flow of
 # `harris-hdl timing` (run it once to install its tools).
 set -euo pipefail
@@ -63,7 +63,9 @@ def mul_t(s):
     name = [m for m in re.findall(r"^module (\S+\$ncdzp\$mul_t)\(", s, re.M)][0]
     new = (f"module {name}(a,b,p,clock);\ninput wire [22:0] a; input wire [11:0] b;\n"
            "output reg [22:0] p; input wire clock;\nreg [22:0] a_r; reg [11:0] b_r;\n"
-           "always @(posedge clock) begin a_r <= a; b_r <= b; p <= (a_r * b_r) >> 12; end\nendmodule")
+           "reg [23:0] lo; reg [22:0] hi;\n"
+           "always @(posedge clock) begin a_r <= a; b_r <= b; lo <= a_r[11:0] * b_r; hi <= a_r[22:12] * b_r;\n"
+           "p <= (lo + {hi, 12'b0}) >> 12; end\nendmodule")
     s = s.replace(module(s, name), new)
     return s.replace("        .p(mul_t$p)\n", "        .p(mul_t$p),\n        .clock(clock)\n", 1)
 def compare(s):
