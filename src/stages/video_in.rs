@@ -151,8 +151,17 @@ pub struct VideoIn {
     /// is there" reads one register, not a compare of the count).
     have_r: DFF<bool>,
     count_next: Signal<Local, Count>,
-    /// The entry a pushed beat goes into.
+    /// The entry a pushed beat goes into without a pop, and with one: both
+    /// decided from the count alone, so the late `pop` only chooses.
     slot: Signal<Local, Count>,
+    slot_pop: Signal<Local, Count>,
+    /// `have_r` and `ready_r` of each next count (kept, one more, one less),
+    /// from the count alone.
+    have_keep: Signal<Local, bool>,
+    have_less: Signal<Local, bool>,
+    ready_keep: Signal<Local, bool>,
+    ready_more: Signal<Local, bool>,
+    ready_less: Signal<Local, bool>,
     push: Signal<Local, bool>,
     pop: Signal<Local, bool>,
     have: Signal<Local, bool>,
@@ -267,6 +276,12 @@ impl VideoIn {
             have_r: Default::default(),
             count_next: Default::default(),
             slot: Default::default(),
+            slot_pop: Default::default(),
+            have_keep: Default::default(),
+            have_less: Default::default(),
+            ready_keep: Default::default(),
+            ready_more: Default::default(),
+            ready_less: Default::default(),
             push: Default::default(),
             pop: Default::default(),
             have: Default::default(),
@@ -557,8 +572,8 @@ impl Logic for VideoIn {
         // A pop moves every entry one toward the head; the pushed beat goes
         // into the first entry free after it.
         self.slot.next = self.count.q.val();
+        self.slot_pop.next = self.count.q.val() - self.one_count.val();
         if self.pop.val() {
-            self.slot.next = self.count.q.val() - self.one_count.val();
             // (0..DEPTH - 1: hdl_gen takes literal bounds.)
             for i in 0..3 {
                 self.fifo_data[i].d.next = self.fifo_data[i + 1].q.val();
@@ -568,7 +583,9 @@ impl Logic for VideoIn {
         }
         if self.push.val() {
             for i in 0..DEPTH {
-                if self.slot.val().index() == i {
+                if (!self.pop.val() & (self.slot.val().index() == i))
+                    | (self.pop.val() & (self.slot_pop.val().index() == i))
+                {
                     self.fifo_data[i].d.next = self.in_data.q.val();
                     self.fifo_first[i].d.next = self.in_first.q.val();
                     self.fifo_last[i].d.next = self.in_last.q.val();
@@ -583,8 +600,26 @@ impl Logic for VideoIn {
             self.count_next.next = self.count.q.val() - self.one_count.val();
         }
         self.count.d.next = self.count_next.val();
-        self.have_r.d.next = !self.reset.val() & (self.count_next.val() != self.zero_count.val());
-        self.ready_r.d.next = !self.reset.val() & (self.count_next.val() <= self.room.val());
+        self.have_keep.next = self.count.q.val() != self.zero_count.val();
+        self.have_less.next = self.count.q.val() != self.one_count.val();
+        self.ready_keep.next = self.count.q.val() <= self.room.val();
+        self.ready_more.next = self.count.q.val() < self.room.val();
+        self.ready_less.next = self.count.q.val() <= self.room.val() + self.one_count.val();
+        // `count_next != 0` and `count_next <= room`, chosen by the push and pop.
+        self.have_r.d.next = false;
+        self.ready_r.d.next = false;
+        if !self.reset.val() {
+            if self.push.val() & !self.pop.val() {
+                self.have_r.d.next = true;
+                self.ready_r.d.next = self.ready_more.val();
+            } else if !self.push.val() & self.pop.val() {
+                self.have_r.d.next = self.have_less.val();
+                self.ready_r.d.next = self.ready_less.val();
+            } else {
+                self.have_r.d.next = self.have_keep.val();
+                self.ready_r.d.next = self.ready_keep.val();
+            }
+        }
         if self.reset.val() {
             self.count.d.next = self.zero_count.val();
             self.state.d.next = State::Idle;
