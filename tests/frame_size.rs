@@ -15,23 +15,37 @@ use harris_hdl::top::{StreamIn, Top};
 
 const T: u32 = 1_000_000;
 
-/// `inputs` through `design` natively and in Verilator; both must give the
-/// model's frames of `frames`.
-fn exact(design: &Design, frames: &[&Image], inputs: &[StreamIn], what: &str) -> Vec<Frame> {
-    let want = fast::stream(frames, T, design.pruning());
+/// The frames `inputs` give through `design` natively ("rtl") and in
+/// Verilator (`frames`: the frame ends the native run waits for).
+fn both_engines(
+    design: &Design,
+    inputs: &[StreamIn],
+    frames: usize,
+) -> [(&'static str, Vec<Frame>); 2] {
     let mut driver = Driver::new(Top::new(design));
     let events = sim::run(
         &mut driver,
         inputs.iter().copied(),
-        frames.len(),
+        frames,
         design.drain_clocks(),
         |_| {},
     );
-    let arch = design.arch().name();
-    assert_eq!(sim::frame_results(&events), want, "{what}: {arch}, rtl");
     let binary = harris_hdl::verilator::build(design).unwrap();
     let got = harris_hdl::verilator::run(&binary, design, inputs, T).unwrap();
-    assert_eq!(got.frames, want, "{what}: {arch}, verilator");
+    [
+        ("rtl", sim::frame_results(&events)),
+        ("verilator", got.frames),
+    ]
+}
+
+/// `inputs` through `design` natively and in Verilator; both must give the
+/// model's frames of `frames`.
+fn exact(design: &Design, frames: &[&Image], inputs: &[StreamIn], what: &str) -> Vec<Frame> {
+    let want = fast::stream(frames, T, design.pruning());
+    let arch = design.arch().name();
+    for (engine, got) in both_engines(design, inputs, frames.len()) {
+        assert_eq!(got, want, "{what}: {arch}, {engine}");
+    }
     want
 }
 
@@ -163,21 +177,7 @@ fn a_frame_cut_short_by_sof_leaves_the_next_one_exact() {
         if design.mode().is_some() {
             assert_ne!(uncut[1].pruning, want[1].pruning, "the fractions differ");
         }
-        let mut driver = Driver::new(Top::new(&design));
-        let events = sim::run(
-            &mut driver,
-            inputs.iter().copied(),
-            2,
-            design.drain_clocks(),
-            |_| {},
-        );
-        let binary = harris_hdl::verilator::build(&design).unwrap();
-        let verilator = harris_hdl::verilator::run(&binary, &design, &inputs, T).unwrap();
-        let engines = [
-            ("rtl", sim::frame_results(&events)),
-            ("verilator", verilator.frames),
-        ];
-        for (engine, got) in engines {
+        for (engine, got) in both_engines(&design, &inputs, 2) {
             let what = format!("{}, {engine}", arch.name());
             assert_eq!(got.len(), 2, "{what}: the cut frame reports nothing");
             assert_eq!(got[0], want[0], "{what}");
