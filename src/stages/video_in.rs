@@ -156,8 +156,7 @@ pub struct VideoIn {
     slot: Signal<Local, Count>,
     slot_pop: Signal<Local, Count>,
     /// `have_r` and `ready_r` of each next count (kept, one more, one less),
-    /// from the count alone.
-    have_keep: Signal<Local, bool>,
+    /// from the count alone (a kept count keeps `have_r`).
     have_less: Signal<Local, bool>,
     ready_keep: Signal<Local, bool>,
     ready_more: Signal<Local, bool>,
@@ -277,7 +276,6 @@ impl VideoIn {
             count_next: Default::default(),
             slot: Default::default(),
             slot_pop: Default::default(),
-            have_keep: Default::default(),
             have_less: Default::default(),
             ready_keep: Default::default(),
             ready_more: Default::default(),
@@ -600,7 +598,6 @@ impl Logic for VideoIn {
             self.count_next.next = self.count.q.val() - self.one_count.val();
         }
         self.count.d.next = self.count_next.val();
-        self.have_keep.next = self.count.q.val() != self.zero_count.val();
         self.have_less.next = self.count.q.val() != self.one_count.val();
         self.ready_keep.next = self.count.q.val() <= self.room.val();
         self.ready_more.next = self.count.q.val() < self.room.val();
@@ -616,7 +613,7 @@ impl Logic for VideoIn {
                 self.have_r.d.next = self.have_less.val();
                 self.ready_r.d.next = self.ready_less.val();
             } else {
-                self.have_r.d.next = self.have_keep.val();
+                self.have_r.d.next = self.have_r.q.val();
                 self.ready_r.d.next = self.ready_keep.val();
             }
         }
