@@ -17,6 +17,14 @@ use std::process::Command;
 /// The clock nextpnr is asked to meet (1080p60 at one pixel per clock).
 pub const TARGET_MHZ: f64 = 150.0;
 
+/// nextpnr's heap placer weighs a connection's timing criticality by this
+/// (`--placer-heap-timingweight`; its own default is 10). A sweep of the
+/// conventional tops at 1920 x 1080 (seeds 1 to 3; the README's timing
+/// section) took their medians from 157.63 / 147.15 / 151.63 MHz (raw,
+/// Avalon, AXI) to 162.10 / 158.03 / 156.96 MHz at 40; 60 and 80 did no
+/// better.
+pub const PLACER_TIMING_WEIGHT: u32 = 40;
+
 /// The packages the flow installs, pinned: placement, and so Fmax, moves
 /// with the tools' versions, so every figure is of these.
 pub const PACKAGES: [&str; 2] = [
@@ -160,6 +168,10 @@ pub fn route(tools: &Tools, netlist: &Path, seed: u64, config: bool) -> Result<R
     cmd.current_dir(dir)
         .args(["--85k", "--package", "CABGA381", "--speed", "6"])
         .args(["--freq", &TARGET_MHZ.to_string()])
+        .args([
+            "--placer-heap-timingweight",
+            &PLACER_TIMING_WEIGHT.to_string(),
+        ])
         .args(["--lpf-allow-unconstrained", "--timing-allow-fail", "-q"])
         .args(["--seed", &seed.to_string()])
         .arg("--json")

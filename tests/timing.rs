@@ -30,6 +30,11 @@ fn open_flow_routes_every_seed_and_packs_bitstreams() {
         serde_json::json!(harris_hdl::timing::PACKAGES),
         "the pinned tools"
     );
+    assert_eq!(
+        v["placer_timing_weight"],
+        harris_hdl::timing::PLACER_TIMING_WEIGHT,
+        "the placer's setting"
+    );
     let r = &v["results"].as_array().unwrap()[..];
     assert_eq!(r.len(), 1);
     let r = &r[0];

@@ -75,15 +75,20 @@ pub fn run(args: &TimingArgs) -> Result<()> {
     if args.json {
         println!(
             "{}",
-            serde_json::json!({ "tools": timing::PACKAGES, "results": results })
+            serde_json::json!({
+                "tools": timing::PACKAGES,
+                "placer_timing_weight": timing::PLACER_TIMING_WEIGHT,
+                "results": results
+            })
         );
         return Ok(());
     }
     println!(
-        "ECP5 LFE5U-85F speed 6 ({} synth_ecp5, {} at {TARGET_MHZ} MHz), \
-         frames up to {w} x {h}, {} interface:",
+        "ECP5 LFE5U-85F speed 6 ({} synth_ecp5, {} at {TARGET_MHZ} MHz, \
+         placer timing weight {}), frames up to {w} x {h}, {} interface:",
         timing::PACKAGES[0],
         timing::PACKAGES[1],
+        timing::PLACER_TIMING_WEIGHT,
         args.tops.interface.name()
     );
     let seed_cols: Vec<String> = seeds.iter().map(|s| format!("seed {s}")).collect();
