@@ -51,6 +51,79 @@ impl<const A: usize, const B: usize, const P: usize, const SHIFT: usize> Logic
     }
 }
 
+/// Unsigned multiplier with a registered product: `p` takes bits `SHIFT ..
+/// SHIFT+P` of `a * b` at each rising edge with `en` high and holds
+/// otherwise (latency 1; 0 until the first load). For a product whose
+/// factors change seldom (NCDZP's `t`), the register takes the multiply off
+/// the path into its reader.
+///
+/// Quartus packs the register into the Cyclone V DSP block's output
+/// register. With `HARRIS_HDL_ECP5` defined (the ECP5 flow of `harris-hdl
+/// timing`) the Verilog registers instead the two partial products of `a`'s
+/// low `A - A/2` and high `A/2` bits, each small enough for one MULT18X18D,
+/// and `p` is their sum: the same value on every clock, without the adder
+/// that joins two DSP blocks on the path into the register.
+#[derive(LogicBlock, Default)]
+pub struct MulPipe<const A: usize, const B: usize, const P: usize, const SHIFT: usize> {
+    /// The clock.
+    pub clock: Signal<In, Clock>,
+    /// Load the product in this clock (a clock enable).
+    pub en: Signal<In, bool>,
+    /// First factor, unsigned.
+    pub a: Signal<In, Bits<A>>,
+    /// Second factor, unsigned.
+    pub b: Signal<In, Bits<B>>,
+    /// Product bits `SHIFT .. SHIFT+P` of the factors at the last load.
+    pub p: Signal<Out, Bits<P>>,
+    p_r: Signal<Local, Bits<P>>,
+}
+
+impl<const A: usize, const B: usize, const P: usize, const SHIFT: usize> Logic
+    for MulPipe<A, B, P, SHIFT>
+{
+    fn update(&mut self) {
+        if self.clock.pos_edge() && self.en.val() {
+            let p = (self.a.val().to_u64() * self.b.val().to_u64()) >> SHIFT;
+            self.p_r.next = (p & mask(P)).into();
+        }
+        self.p.next = self.p_r.val();
+    }
+    fn connect(&mut self) {
+        assert!(
+            A + B <= 64
+                && SHIFT + P <= A + B
+                && A - A / 2 <= DSP_FACTOR_BITS
+                && B <= DSP_FACTOR_BITS,
+            "pipelined multiplier widths"
+        );
+        self.p.connect();
+        self.p_r.connect();
+    }
+    fn hdl(&self) -> Verilog {
+        Verilog::Custom(format!(
+            "`ifdef HARRIS_HDL_ECP5\n\
+             reg [{lo_top}:0] lo; reg [{hi_top}:0] hi;\n\
+             initial begin lo = 0; hi = 0; end\n\
+             always @(posedge clock) if (en) begin lo <= a[{split_top}:0] * b; hi <= a[{a_top}:{split}] * b; end\n\
+             wire [{full}:0] product = lo + ({{{{{pad}{{1'b0}}}}, hi}} << {split});\n\
+             always @(*) p = product[{SHIFT} +: {P}];\n\
+             `else\n\
+             initial p_r = 0;\n\
+             wire [{full}:0] product = a * b;\n\
+             always @(posedge clock) if (en) p_r <= product[{SHIFT} +: {P}];\n\
+             always @(*) p = p_r;\n\
+             `endif",
+            full = A + B - 1,
+            a_top = A - 1,
+            split = A - A / 2,
+            split_top = A - A / 2 - 1,
+            lo_top = A - A / 2 + B - 1,
+            hi_top = A / 2 + B - 1,
+            pad = A - A / 2,
+        ))
+    }
+}
+
 /// The largest two's complement factor of a DSP block's input register on
 /// the ECP5 flow (MULT18X18D).
 pub const DSP_FACTOR_BITS: usize = 18;

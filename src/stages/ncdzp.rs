@@ -9,7 +9,9 @@
 //!   keep (cleared a clock before the frame's first centre) and hand on a
 //!   clock after its last, and `num` from the
 //!   `prune_num` input, taken with the frame's first slot at the decision
-//!   (as [`super::reg::FrameLatch`] takes a setting).
+//!   (as [`super::reg::FrameLatch`] takes a setting). `t` is loaded on the
+//!   slots of a frame's first four rows, from a registered product
+//!   ([`super::arith::MulPipe`]: no multiply on the path into `t`).
 //! - Zero propagation: each gradient column (three pairs, 9-bit two's
 //!   complement) is passed on after the NC flags of the centres using it are
 //!   known, replaced by zeros when `NC(left) & NC(here)` (paper mode) or
@@ -73,7 +75,7 @@
 //!   top's from a column's window to its Product stage at one pixel per
 //!   clock (the first held column is the pixel held in [`HeldColumn`]).
 
-use super::arith::Mul;
+use super::arith::{Mul, MulPipe};
 use super::gradient::Grad;
 use super::quiet::{Inputs, pending};
 use super::reg::{ClearDff, ClearEnDff};
@@ -479,8 +481,9 @@ pub struct Ncdzp {
     /// Clock 1: the flags of the slot whose column is on `col`.
     s2_f: ClearDff<Flags>,
     mul_q: Mul<ABSSUM_BITS, ABSSUM_BITS, Q_BITS, 0>,
-    /// `t = (M_prev * num) >> FRAC_SHIFT`: the shift is wiring of the product.
-    mul_t: Mul<Q_BITS, FRAC_NUM_BITS, Q_BITS, FRAC_SHIFT>,
+    /// `t = (M_prev * num) >> FRAC_SHIFT`: the shift is wiring of the product,
+    /// which is registered (loaded on the clocks that load `t`).
+    mul_t: MulPipe<Q_BITS, FRAC_NUM_BITS, Q_BITS, FRAC_SHIFT>,
     /// This clock moves the column buffer: an arrival at x >= 2 or a flush.
     step: Signal<Local, bool>,
     arrival: Signal<Local, bool>,
@@ -687,9 +690,13 @@ impl Logic for Ncdzp {
         }
         // t changes only when a frame ends; it is loaded on every slot of the
         // first four rows of each frame, long before the first centre needs
-        // it, from the registered `num` (the slot's a clock before: the last
-        // load has this frame's).
+        // it, from the product registered at the slot before, of the
+        // registered `num` (its frame's from the frame's first slot on: a
+        // frame's first four rows hold at least four slots, and the last
+        // loads have this frame's).
         self.mul_t.b.next = self.thr.q.val().num;
+        self.mul_t.clock.next = self.clock.val();
+        self.mul_t.en.next = self.s2_f.q.val().valid & self.s2_f.q.val().top;
         if self.s2_f.q.val().valid & self.s2_f.q.val().top {
             self.thr.d.next.t = self.mul_t.p.val();
         }

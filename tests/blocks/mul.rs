@@ -1,9 +1,9 @@
-//! `stages::arith::Mul` and `MulReg`: `p = (a * b) >> SHIFT`, unsigned and
-//! two's complement.
+//! `stages::arith::Mul`, `MulPipe` and `MulReg`: `p = (a * b) >> SHIFT`,
+//! unsigned and two's complement.
 
 use super::harness::{check, check_with, vectors};
 use harris_hdl::params::*;
-use harris_hdl::stages::arith::{Mul, MulReg};
+use harris_hdl::stages::arith::{Mul, MulPipe, MulReg};
 use rust_hdl::prelude::*;
 
 fn mul<const A: usize, const B: usize, const P: usize, const S: usize>(seed: u64) {
@@ -23,9 +23,8 @@ fn mul<const A: usize, const B: usize, const P: usize, const S: usize>(seed: u64
 
 #[test]
 fn every_combinational_multiplier_of_the_stages() {
-    // NCDZP: q and t (the stages' other multipliers are registered: below).
+    // NCDZP's q (the stages' other multipliers are registered: below).
     mul::<ABSSUM_BITS, ABSSUM_BITS, Q_BITS, 0>(6);
-    mul::<Q_BITS, FRAC_NUM_BITS, Q_BITS, FRAC_SHIFT>(7);
 }
 
 /// Drives a [`MulReg`]: factors and clock enable, sampled at the edge.
@@ -77,4 +76,39 @@ fn every_registered_multiplier_as_the_ecp5_dsp_primitive() {
     // registers, against the primitive's behavioural model.
     let model = concat!(env!("CARGO_MANIFEST_DIR"), "/synth/cells/mult18x18d_sim.v");
     every_registered_multiplier(&["-DHARRIS_HDL_ECP5", model]);
+}
+
+/// Drives a [`MulPipe`]: factors and load enable, sampled at the edge.
+fn pipe_check<const A: usize, const B: usize, const P: usize, const S: usize>(
+    seed: u64,
+    iverilog: &[&str],
+) {
+    let mut v = vectors(&[A, B], 400, seed);
+    // The load enable: low on every third vector, so that the product holds.
+    for (i, x) in v.iter_mut().enumerate() {
+        x.push(u64::from(i % 3 != 2));
+    }
+    check_with(
+        iverilog,
+        0,
+        MulPipe::<A, B, P, S>::default(),
+        &["a", "b", "en"],
+        &["p"],
+        Some(|u, high| u.clock.next = Clock { clk: high }),
+        &v,
+        |u, v| {
+            u.a.next = v[0].into();
+            u.b.next = v[1].into();
+            u.en.next = v[2] == 1;
+        },
+        |u| vec![u.p.val().to_u64()],
+    );
+}
+
+#[test]
+fn the_pipelined_multiplier_of_ncdzps_threshold() {
+    // `t = (M_prev * num) >> 12`, as Quartus and as the ECP5 flow build it
+    // (two registered partial products there).
+    pipe_check::<Q_BITS, FRAC_NUM_BITS, Q_BITS, FRAC_SHIFT>(16, &[]);
+    pipe_check::<Q_BITS, FRAC_NUM_BITS, Q_BITS, FRAC_SHIFT>(17, &["-DHARRIS_HDL_ECP5"]);
 }
