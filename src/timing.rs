@@ -17,8 +17,9 @@ use std::process::Command;
 /// The clock nextpnr is asked to meet (1080p60 at one pixel per clock).
 pub const TARGET_MHZ: f64 = 150.0;
 
-/// nextpnr's heap placer weighs a connection's timing criticality by this
-/// (`--placer-heap-timingweight`; its own default is 10). A sweep of the
+/// The default weight of a connection's timing criticality in nextpnr's
+/// heap placer (`--placer-heap-timingweight`; nextpnr's own default is 10;
+/// `harris-hdl timing --placer-timing-weight N` sets another). A sweep of the
 /// conventional tops at 1920 x 1080 (seeds 1 to 3; the README's timing
 /// section) took their medians from 157.63 / 147.15 / 151.63 MHz (raw,
 /// Avalon, AXI) to 162.10 / 158.03 / 156.96 MHz at 40; 60 and 80 did no
@@ -159,7 +160,13 @@ pub struct Route {
 /// routed design's textual configuration (for `ecppack`). The tools run in
 /// a WebAssembly sandbox that sees only their working folder: every path
 /// they get is relative to the netlist's folder.
-pub fn route(tools: &Tools, netlist: &Path, seed: u64, config: bool) -> Result<Route> {
+pub fn route(
+    tools: &Tools,
+    netlist: &Path,
+    seed: u64,
+    placer_weight: u32,
+    config: bool,
+) -> Result<Route> {
     let dir = netlist.parent().unwrap_or(Path::new("."));
     let json = netlist.file_name().context("a netlist file")?;
     let log = format!("nextpnr-seed{seed}.log");
@@ -168,10 +175,7 @@ pub fn route(tools: &Tools, netlist: &Path, seed: u64, config: bool) -> Result<R
     cmd.current_dir(dir)
         .args(["--85k", "--package", "CABGA381", "--speed", "6"])
         .args(["--freq", &TARGET_MHZ.to_string()])
-        .args([
-            "--placer-heap-timingweight",
-            &PLACER_TIMING_WEIGHT.to_string(),
-        ])
+        .args(["--placer-heap-timingweight", &placer_weight.to_string()])
         .args(["--lpf-allow-unconstrained", "--timing-allow-fail", "-q"])
         .args(["--seed", &seed.to_string()])
         .arg("--json")
@@ -288,6 +292,7 @@ pub fn time(
     tools: &Tools,
     design: &Design,
     seeds: &[u64],
+    placer_weight: u32,
     bitstreams: Option<&Path>,
     progress: &(dyn Fn() + Sync),
 ) -> Result<Timing> {
@@ -296,7 +301,15 @@ pub fn time(
         std::process::id(),
         stem(design)
     ));
-    let result = time_in(tools, design, seeds, bitstreams, progress, &dir);
+    let result = time_in(
+        tools,
+        design,
+        seeds,
+        placer_weight,
+        bitstreams,
+        progress,
+        &dir,
+    );
     let _ = std::fs::remove_dir_all(&dir);
     result
 }
@@ -305,6 +318,7 @@ fn time_in(
     tools: &Tools,
     design: &Design,
     seeds: &[u64],
+    placer_weight: u32,
     bitstreams: Option<&Path>,
     progress: &(dyn Fn() + Sync),
     dir: &Path,
@@ -320,7 +334,7 @@ fn time_in(
                 .map(|&seed| {
                     let netlist = &netlist;
                     s.spawn(move || {
-                        let r = route(tools, netlist, seed, bitstreams.is_some());
+                        let r = route(tools, netlist, seed, placer_weight, bitstreams.is_some());
                         progress();
                         r
                     })

@@ -17,6 +17,10 @@ pub struct TimingArgs {
     /// Placement seeds to route, 1 ..= N (the median is the figure to quote).
     #[arg(long, value_name = "N", default_value_t = 3, value_parser = clap::value_parser!(u64).range(1..=99))]
     pub seeds: u64,
+    /// The weight of timing in nextpnr's heap placer
+    /// (`--placer-heap-timingweight`; nextpnr's own default is 10).
+    #[arg(long, value_name = "N", default_value_t = timing::PLACER_TIMING_WEIGHT, value_parser = clap::value_parser!(u32).range(1..=10000))]
+    pub placer_timing_weight: u32,
     /// Also pack each routed design into an ECP5 bitstream (ecppack) in
     /// this folder, as `<top>-<WxH>-seed<N>.bit`.
     #[arg(long, value_name = "DIR")]
@@ -67,6 +71,7 @@ pub fn run(args: &TimingArgs) -> Result<()> {
             &tools,
             d,
             &seeds,
+            args.placer_timing_weight,
             args.bitstream.as_deref(),
             &tick,
         )?);
@@ -77,7 +82,7 @@ pub fn run(args: &TimingArgs) -> Result<()> {
             "{}",
             serde_json::json!({
                 "tools": timing::PACKAGES,
-                "placer_timing_weight": timing::PLACER_TIMING_WEIGHT,
+                "placer_timing_weight": args.placer_timing_weight,
                 "results": results
             })
         );
@@ -88,7 +93,7 @@ pub fn run(args: &TimingArgs) -> Result<()> {
          placer timing weight {}), frames up to {w} x {h}, {} interface:",
         timing::PACKAGES[0],
         timing::PACKAGES[1],
-        timing::PLACER_TIMING_WEIGHT,
+        args.placer_timing_weight,
         args.tops.interface.name()
     );
     let seed_cols: Vec<String> = seeds.iter().map(|s| format!("seed {s}")).collect();
