@@ -27,31 +27,40 @@ fn every_combinational_multiplier_of_the_stages() {
     mul::<ABSSUM_BITS, ABSSUM_BITS, Q_BITS, 0>(6);
 }
 
-/// Drives a [`MulReg`]: factors and clock enable, sampled at the edge.
+/// Drives a clocked multiplier (`MulReg`, `MulPipe`: the same ports `a`,
+/// `b`, `en`, `clock`, `p`) on random factors, its clock enable low on
+/// every third vector so that the registers hold, with `iverilog`'s extra
+/// arguments.
+macro_rules! clocked_check {
+    ($block:ty, $a:expr, $b:expr, $seed:expr, $iverilog:expr) => {{
+        let mut v = vectors(&[$a, $b], 400, $seed);
+        for (i, x) in v.iter_mut().enumerate() {
+            x.push(u64::from(i % 3 != 2));
+        }
+        check_with(
+            $iverilog,
+            0,
+            <$block>::default(),
+            &["a", "b", "en"],
+            &["p"],
+            Some(|u: &mut $block, high| u.clock.next = Clock { clk: high }),
+            &v,
+            |u, v| {
+                u.a.next = v[0].into();
+                u.b.next = v[1].into();
+                u.en.next = v[2] == 1;
+            },
+            |u| vec![u.p.val().to_u64()],
+        )
+    }};
+}
+
+/// A [`MulReg`] on random factors.
 fn reg_check<const A: usize, const B: usize, const P: usize, const S: usize>(
     seed: u64,
     iverilog: &[&str],
 ) {
-    let mut v = vectors(&[A, B], 400, seed);
-    // The clock enable: low on every third vector, so that the registers hold.
-    for (i, x) in v.iter_mut().enumerate() {
-        x.push(u64::from(i % 3 != 2));
-    }
-    check_with(
-        iverilog,
-        0,
-        MulReg::<A, B, P, S>::default(),
-        &["a", "b", "en"],
-        &["p"],
-        Some(|u, high| u.clock.next = Clock { clk: high }),
-        &v,
-        |u, v| {
-            u.a.next = v[0].into();
-            u.b.next = v[1].into();
-            u.en.next = v[2] == 1;
-        },
-        |u| vec![u.p.val().to_u64()],
-    );
+    clocked_check!(MulReg<A, B, P, S>, A, B, seed, iverilog);
 }
 
 /// The registered multipliers of the stages, each checked with `iverilog`'s extra arguments.
@@ -78,37 +87,11 @@ fn every_registered_multiplier_as_the_ecp5_dsp_primitive() {
     every_registered_multiplier(&["-DHARRIS_HDL_ECP5", model]);
 }
 
-/// Drives a [`MulPipe`]: factors and load enable, sampled at the edge.
-fn pipe_check<const A: usize, const B: usize, const P: usize, const S: usize>(
-    seed: u64,
-    iverilog: &[&str],
-) {
-    let mut v = vectors(&[A, B], 400, seed);
-    // The load enable: low on every third vector, so that the product holds.
-    for (i, x) in v.iter_mut().enumerate() {
-        x.push(u64::from(i % 3 != 2));
-    }
-    check_with(
-        iverilog,
-        0,
-        MulPipe::<A, B, P, S>::default(),
-        &["a", "b", "en"],
-        &["p"],
-        Some(|u, high| u.clock.next = Clock { clk: high }),
-        &v,
-        |u, v| {
-            u.a.next = v[0].into();
-            u.b.next = v[1].into();
-            u.en.next = v[2] == 1;
-        },
-        |u| vec![u.p.val().to_u64()],
-    );
-}
-
 #[test]
 fn the_pipelined_multiplier_of_ncdzps_threshold() {
     // `t = (M_prev * num) >> 12`, as Quartus and as the ECP5 flow build it
     // (two registered partial products there).
-    pipe_check::<Q_BITS, FRAC_NUM_BITS, Q_BITS, FRAC_SHIFT>(16, &[]);
-    pipe_check::<Q_BITS, FRAC_NUM_BITS, Q_BITS, FRAC_SHIFT>(17, &["-DHARRIS_HDL_ECP5"]);
+    type T = MulPipe<Q_BITS, FRAC_NUM_BITS, Q_BITS, FRAC_SHIFT>;
+    clocked_check!(T, Q_BITS, FRAC_NUM_BITS, 16, &[]);
+    clocked_check!(T, Q_BITS, FRAC_NUM_BITS, 17, &["-DHARRIS_HDL_ECP5"]);
 }
