@@ -7,10 +7,11 @@
 #   scripts/nc_timing_probe.sh [ARCH] [WxH] [SEEDS]   (proposed 1920x1080 "1 2")
 # Cuts, cumulative: `la_split` registers the lookahead's differences (from
 # the row buffers' output registers), `mul_q` registers q's factors in the
-# DSP block (MULT18X18D input registers), `mul_t` makes
-# t's multiply two registered 12-bit partial products and their sum, `mul_q_out` q's product in the DSP's
-# output register, `compare` the result of `q <= t`. Needs the flow of
-# `harris-hdl timing` (run it once to install its tools).
+# DSP block (MULT18X18D input registers), `mul_q_out` q's product in the
+# DSP's output register, `compare` the result of `q <= t`. (t's multiply,
+# a cut of this probe until 7898a50, is registered in the design since:
+# `arith::MulPipe`.) Needs the flow of `harris-hdl timing` (run it once to
+# install its tools), and routes with its placer timing weight.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 arch=${1:-proposed}
@@ -59,29 +60,20 @@ def la_split(s):
 def mul_q_out(s):
     return s.replace('MULT18X18D #(.REG_INPUTA_CLK("CLK0"), .REG_INPUTB_CLK("CLK0"), .GSR("DISABLED"))',
                      'MULT18X18D #(.REG_INPUTA_CLK("CLK0"), .REG_INPUTB_CLK("CLK0"), .REG_OUTPUT_CLK("CLK0"), .GSR("DISABLED"))', 1)
-def mul_t(s):
-    name = [m for m in re.findall(r"^module (\S+\$ncdzp\$mul_t)\(", s, re.M)][0]
-    new = (f"module {name}(a,b,p,clock);\ninput wire [22:0] a; input wire [11:0] b;\n"
-           "output reg [22:0] p; input wire clock;\nreg [22:0] a_r; reg [11:0] b_r;\n"
-           "reg [23:0] lo; reg [22:0] hi;\n"
-           "always @(posedge clock) begin a_r <= a; b_r <= b; lo <= a_r[11:0] * b_r; hi <= a_r[22:12] * b_r;\n"
-           "p <= (lo + {hi, 12'b0}) >> 12; end\nendmodule")
-    s = s.replace(module(s, name), new)
-    return s.replace("        .p(mul_t$p)\n", "        .p(mul_t$p),\n        .clock(clock)\n", 1)
 def compare(s):
     cmp = "(nc$q[(64'h14)+:(23)] <= thr$q[(64'h23)+:(23)])"
     assert cmp in s
     s = s.replace(cmp, "cmp_r", 1)
     return s.replace("    reg  [11:0] mul_q$a;", "    reg cmp_r;\n    always @(posedge clock) cmp_r <= " + cmp + ";\n    reg  [11:0] mul_q$a;", 1)
 steps = [("as exported", base)]
-for name, f in [("la_split", la_split), ("+ mul_q", mul_q), ("+ mul_t", mul_t),
+for name, f in [("la_split", la_split), ("+ mul_q", mul_q),
                 ("+ mul_q_out", mul_q_out), ("+ compare", compare)]:
     steps.append((name, f(steps[-1][1])))
 for i, (name, v) in enumerate(steps):
     open(f"{out}/v{i}.v", "w").write(v)
     open(f"{out}/v{i}.name", "w").write(name)
 PY
-for i in $(seq 0 5); do
+for i in $(seq 0 4); do
     d=$dir/run$i
     mkdir -p "$d"
     cp "$dir/v$i.v" "$d/top.v"
