@@ -22,8 +22,8 @@ pub const TARGET_MHZ: f64 = 150.0;
 /// `harris-hdl timing --placer-timing-weight N` sets another). A sweep of the
 /// conventional tops at 1920 x 1080 (seeds 1 to 3; the README's timing
 /// section) took their medians from 157.63 / 147.15 / 151.63 MHz (raw,
-/// Avalon, AXI) to 162.10 / 158.03 / 156.96 MHz at 40; 60 and 80 did no
-/// better.
+/// Avalon, AXI) to 162.10 / 158.03 / 156.96 MHz at 40; at 60 and 80 the
+/// lowest of the three was lower.
 pub const PLACER_TIMING_WEIGHT: u32 = 40;
 
 /// The packages the flow installs, pinned: placement, and so Fmax, moves

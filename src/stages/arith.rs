@@ -57,7 +57,7 @@ impl<const A: usize, const B: usize, const P: usize, const SHIFT: usize> Logic
 /// factors change seldom (NCDZP's `t`), the register takes the multiply off
 /// the path into its reader.
 ///
-/// Quartus packs the register into the Cyclone V DSP block's output
+/// Quartus can pack the register into the Cyclone V DSP block's output
 /// register. With `HARRIS_HDL_ECP5` defined (the ECP5 flow of `harris-hdl
 /// timing`) the Verilog registers instead the two partial products of `a`'s
 /// low `A - A/2` and high `A/2` bits, each small enough for one MULT18X18D,
