@@ -57,7 +57,7 @@ use crate::stages::{
     nms::{self, Nms},
     position::{self, PositionCounter},
     product::{self, Product},
-    reg::ClearDff,
+    reg::{ClearDff, ClearEnDff},
     response::{self, Response, Score},
     smoothing::{self, Smoothing},
     tag::{Coord, Size},
@@ -134,7 +134,9 @@ pub struct HarrisConventional {
     /// Frame end: the `t` used (0 here).
     pub event_prune_threshold: Signal<Out, Score>,
     inputs: InputRegs,
-    frame_t: DFF<Score>,
+    /// The frame's threshold, loaded with its first pixel (a clock enable,
+    /// so the register is clocked once a frame).
+    frame_t: ClearEnDff<Score>,
     position: PositionCounter,
     window: RowWindow,
     gradient: Gradient,
@@ -200,7 +202,7 @@ impl HarrisConventional {
 impl Logic for HarrisConventional {
     #[hdl_gen]
     fn update(&mut self) {
-        dff_setup!(self, clock, done, frame_t);
+        dff_setup!(self, clock, done);
         // Every input port is registered first (see stages::boundary).
         self.inputs.clock.next = self.clock.val();
         self.inputs.reset.next = self.reset.val();
@@ -233,9 +235,10 @@ impl Logic for HarrisConventional {
         self.position.width.next = self.inputs.width_q.val();
         self.position.height.next = self.inputs.height_q.val();
         // The frame's threshold, taken with its first pixel like its size.
-        if self.position.start.val() {
-            self.frame_t.d.next = self.inputs.threshold_q.val();
-        }
+        self.frame_t.clock.next = self.clock.val();
+        self.frame_t.d.next = self.inputs.threshold_q.val();
+        self.frame_t.en.next = self.position.start.val();
+        self.frame_t.clear.next = false;
         // Row buffers and window.
         self.window.pixel.next = self.inputs.pixel_q.val();
         self.window.tag_in.next = self.position.tag.val();

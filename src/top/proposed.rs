@@ -59,7 +59,7 @@ use crate::stages::{
     position::{self, PositionCounter},
     product::{self, Product},
     quiet::Quiet,
-    reg::ClearDff,
+    reg::{ClearDff, ClearEnDff},
     response::{self, Response, Score},
     rpg::{self, Rpg},
     smoothing::{self, Smoothing},
@@ -157,8 +157,10 @@ pub struct HarrisProposed {
     /// Frame end: the `t` the frame used.
     pub event_prune_threshold: Signal<Out, Score>,
     inputs: InputRegs,
-    frame_t: DFF<Score>,
-    frame_num: DFF<Num>,
+    /// The frame's settings, loaded with its first pixel (clock enables,
+    /// so the registers are clocked once a frame).
+    frame_t: ClearEnDff<Score>,
+    frame_num: ClearEnDff<Num>,
     position: PositionCounter,
     window: RowWindow,
     gradient: Gradient,
@@ -304,7 +306,7 @@ const _: () = assert!(product::LATENCY == 2 && smoothing::LATENCY == 2);
 impl Logic for HarrisProposed {
     #[hdl_gen]
     fn update(&mut self) {
-        dff_setup!(self, clock, done, frame_t, frame_num, holds);
+        dff_setup!(self, clock, done, holds);
         // Every input port is registered first (see stages::boundary).
         self.inputs.clock.next = self.clock.val();
         self.inputs.reset.next = self.reset.val();
@@ -340,10 +342,14 @@ impl Logic for HarrisProposed {
         self.position.width.next = self.inputs.width_q.val();
         self.position.height.next = self.inputs.height_q.val();
         // The frame's settings, taken with its first pixel like its size.
-        if self.position.start.val() {
-            self.frame_t.d.next = self.inputs.threshold_q.val();
-            self.frame_num.d.next = self.inputs.prune_num_q.val();
-        }
+        self.frame_t.clock.next = self.clock.val();
+        self.frame_t.d.next = self.inputs.threshold_q.val();
+        self.frame_t.en.next = self.position.start.val();
+        self.frame_t.clear.next = false;
+        self.frame_num.clock.next = self.clock.val();
+        self.frame_num.d.next = self.inputs.prune_num_q.val();
+        self.frame_num.en.next = self.position.start.val();
+        self.frame_num.clear.next = false;
         // Row buffers and window.
         self.window.pixel.next = self.inputs.pixel_q.val();
         self.window.tag_in.next = self.position.tag.val();
