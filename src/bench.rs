@@ -46,11 +46,13 @@ impl BenchResult {
     }
 }
 
-/// Of the runs of each top over several rounds (a round runs every top
-/// once, so a busy spell of a shared machine falls on all of them alike),
-/// the fastest: another process can only slow a run down, so the fastest
-/// is the closest to the machine's own speed. With the conventional top
-/// among them, each result gets its ratio to it.
+/// The fastest run of each top over several rounds, each round's runs in
+/// the tops' order. A round runs every top once, so a busy spell of a
+/// shared machine falls on all of them alike (`harris-hdl bench` starts
+/// each round one top later, so that no top always runs after the same
+/// one); another process can only slow a run down, so the fastest is the
+/// closest to the machine's own speed. With the conventional top among
+/// them, each result gets its ratio to it.
 pub fn fastest(runs: Vec<Vec<BenchResult>>) -> Vec<BenchResult> {
     let rounds = runs.len();
     let mut best: Vec<BenchResult> = Vec::new();

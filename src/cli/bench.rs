@@ -22,8 +22,10 @@ pub struct BenchArgs {
     /// Frames per run [default: 50 model, 1 rtl, 10 verilator].
     #[arg(long, value_parser = clap::value_parser!(u32).range(1..=100000))]
     pub frames: Option<u32>,
-    /// Rounds: each runs every top once, and each top's fastest run is
-    /// reported (a shared machine's other jobs only slow runs down).
+    /// Rounds: each runs every top once, each round starting one top later
+    /// (so that no top always runs after the same one), and each top's
+    /// fastest run is reported (a shared machine's other jobs only slow
+    /// runs down).
     #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..=100))]
     pub rounds: u32,
     /// Threshold T.
@@ -67,7 +69,9 @@ pub fn run(args: &BenchArgs) -> Result<()> {
     let mut runs = Vec::new();
     for round in 0..args.rounds {
         let mut results = Vec::new();
-        for design in &designs {
+        for k in 0..designs.len() {
+            let i = (round as usize + k) % designs.len();
+            let design = &designs[i];
             let clocks = (w * h * frames) as u64;
             let bar = if args.engine == Engine::Rtl {
                 let of = if args.rounds > 1 {
@@ -82,17 +86,20 @@ pub fn run(args: &BenchArgs) -> Result<()> {
             } else {
                 ProgressBar::hidden()
             };
-            results.push(harris_hdl::bench::bench(
+            let r = harris_hdl::bench::bench(
                 args.engine,
                 design,
                 &img,
                 frames,
                 args.threshold,
                 &mut |c| bar.set_position(c.min(clocks)),
-            )?);
+            )?;
+            results.push((i, r));
             bar.finish_and_clear();
         }
-        runs.push(results);
+        // In the tops' own order, as `fastest` takes each round.
+        results.sort_by_key(|(i, _)| *i);
+        runs.push(results.into_iter().map(|(_, r)| r).collect());
     }
     for r in harris_hdl::bench::fastest(runs) {
         if args.json {
