@@ -11,8 +11,8 @@ use harris_hdl::model::proposed;
 use harris_hdl::model::{self, Image};
 use harris_hdl::sim::{self, Driver, Rng, frame_inputs, frame_results};
 use harris_hdl::stages::arith::sign_extend;
-use harris_hdl::stages::ncdzp::{Ahead, Grads, Lookahead, Ncdzp};
-use harris_hdl::stages::tag::{Tag, ends, tag, tag_ends, untag};
+use harris_hdl::stages::ncdzp::{self, Ahead, Grads, Lookahead, Ncdzp};
+use harris_hdl::stages::tag::{Recount, Tag, ends, flags_of, tag, tag_ends, untag};
 use harris_hdl::top::{HarrisConventional, HarrisProposed, StreamIn};
 use rust_hdl::prelude::*;
 
@@ -236,16 +236,15 @@ fn random_look(rng: &mut Rng) -> Look {
 type Expected = std::collections::VecDeque<(usize, usize, (bool, bool), [(i32, i32); 3], bool)>;
 
 fn check_out(uut: &Ncdzp, expected: &mut Expected, checked: &mut usize) {
-    let (valid, x, y) = untag(uut.tag_out.val());
-    if !valid {
+    let flags = uut.tag_out.val();
+    if !flags.valid {
         return;
     }
-    let (ex, ey, want_ends, col, nc) = expected.pop_front().expect("a column nobody sent");
-    assert_eq!((x, y), (ex, ey), "columns leave in order");
+    let (x, y, want_ends, col, nc) = expected.pop_front().expect("a column nobody sent");
     assert_eq!(
-        ends(uut.tag_out.val()),
-        want_ends,
-        "end-of-row and end-of-frame bits of ({x}, {y})"
+        flags,
+        flags_of(ncdzp::FIRST_COLUMN, x, y, want_ends.0, want_ends.1),
+        "the flags of ({x}, {y}): the columns leave in order, with their ends"
     );
     for k in 0..3 {
         assert_eq!(
@@ -426,6 +425,7 @@ fn zeros_really_reach_the_product_stage() {
             }
         }
         let mut driver = Driver::new(top(&img, mode));
+        let mut recount = Recount::new(ncdzp::FIRST_COLUMN);
         let mut inputs = frame_inputs(&[&img, &img], T, || false);
         inputs.extend(std::iter::repeat_n(
             StreamIn {
@@ -437,7 +437,7 @@ fn zeros_really_reach_the_product_stage() {
         let (mut zeros, mut slots, mut second) = (std::collections::BTreeSet::new(), 0, false);
         for inp in &inputs {
             driver.step(inp);
-            let (valid, x, y) = untag(driver.uut().product_tag());
+            let (valid, x, y) = recount.step(driver.uut().product_flags());
             // Second frame, centre rows 2 ..= H-3 (trigger rows 4 ..).
             if valid && second && y >= 4 {
                 slots += 1;
@@ -497,10 +497,11 @@ fn product_inputs_are_the_model_columns_whatever_the_gaps() {
             harris_hdl::top::latency(Some(mode)) + 1,
         ));
         let mut driver = Driver::new(top(&img, mode));
+        let mut recount = Recount::new(ncdzp::FIRST_COLUMN);
         let (mut frame, mut checked) = (0, 0);
         for inp in &inputs {
             driver.step(inp);
-            let (valid, x, y) = untag(driver.uut().product_tag());
+            let (valid, x, y) = recount.step(driver.uut().product_flags());
             if !valid {
                 continue;
             }

@@ -8,7 +8,9 @@ use common::twos;
 use harris_hdl::model;
 use harris_hdl::sim::Rng;
 use harris_hdl::stages::arith::sign_extend;
-use harris_hdl::stages::tag::{tag, tag_ends, untag};
+use harris_hdl::stages::tag::{
+    Flags, Recount, Slim, Tag, TagCount, flags_of, tag, tag_ends, untag,
+};
 use harris_hdl::stages::{gradient, nms, product, response, smoothing, window};
 use rust_hdl::prelude::*;
 
@@ -92,6 +94,97 @@ fn row_window_holds_the_5x3_neighbourhood_of_each_pixel() {
     );
 }
 
+/// A tag made flags and counted back into a tag.
+#[derive(LogicBlock)]
+struct SlimCount {
+    clock: Signal<In, Clock>,
+    reset: Signal<In, bool>,
+    tag_in: Signal<In, Tag>,
+    tag_out: Signal<Out, Tag>,
+    slim: Slim,
+    count: TagCount,
+}
+
+impl Logic for SlimCount {
+    #[hdl_gen]
+    fn update(&mut self) {
+        self.slim.tag.next = self.tag_in.val();
+        self.count.clock.next = self.clock.val();
+        self.count.reset.next = self.reset.val();
+        self.count.flags.next = self.slim.flags.val();
+        self.tag_out.next = self.count.tag.val();
+    }
+}
+
+#[test]
+fn slimmed_tags_count_back_to_their_positions() {
+    // Rows from column x0 (0: every pixel; 2: NCDZP's columns), frames of
+    // changing sizes back to back, gaps with garbage in the invalid tags,
+    // frames cut short (the next starts at (x0, 0) without an end) and
+    // resets between frames.
+    for x0 in [0, 2] {
+        let mut uut = SlimCount {
+            clock: Default::default(),
+            reset: Default::default(),
+            tag_in: Default::default(),
+            tag_out: Default::default(),
+            slim: Slim::new(x0),
+            count: TagCount::new(x0),
+        };
+        uut.connect_all();
+        let mut rng = Rng::new(11 + x0 as u64);
+        // The software count (tests and probes) beside the hardware's.
+        let mut soft = Recount::new(x0);
+        let (mut checked, mut cut, mut resets) = (0, 0, 0);
+        for frame in 0..40 {
+            let (w, h) = (
+                7 + rng.next_u64() as usize % 6,
+                7 + rng.next_u64() as usize % 5,
+            );
+            let stop = if frame % 5 == 3 {
+                cut += 1;
+                1 + rng.next_u64() as usize % ((w - x0) * h - 1)
+            } else {
+                (w - x0) * h
+            };
+            let reset = frame % 7 == 5;
+            if reset {
+                resets += 1;
+            }
+            for n in 0..stop + usize::from(reset) {
+                if n == stop {
+                    // A reset after the frame (or its cut).
+                    uut.reset.next = true;
+                    uut.tag_in.next = tag(false, 0, 0);
+                    tick!(uut);
+                    uut.reset.next = false;
+                    soft = Recount::new(x0);
+                    assert!(!untag(uut.tag_out.val()).0);
+                    break;
+                }
+                while rng.chance(0.3) {
+                    let garbage = rng.next_u64() & !1 & ((1 << 27) - 1);
+                    uut.tag_in.next = garbage.into();
+                    assert!(simulate(&mut uut, 1000));
+                    assert!(!soft.step(uut.slim.flags.val()).0);
+                    tick!(uut);
+                    assert!(!untag(uut.tag_out.val()).0, "an invalid slot stays one");
+                }
+                let (x, y) = (x0 + n % (w - x0), n / (w - x0));
+                let t = tag_ends(true, x, y, x == w - 1, x == w - 1 && y == h - 1);
+                uut.tag_in.next = t;
+                // The count is combinational: read it before the edge.
+                assert!(simulate(&mut uut, 1000));
+                assert_eq!(uut.tag_out.val(), t, "x0 {x0}, frame {frame}, ({x}, {y})");
+                assert_eq!(soft.step(uut.slim.flags.val()), (true, x, y));
+                tick!(uut);
+                checked += 1;
+            }
+        }
+        assert!(checked > 2000 && cut > 5 && resets > 3);
+    }
+}
+
 #[test]
 fn gradient_matches_model_on_random_and_extreme_windows() {
     let mut uut = gradient::Gradient::default();
@@ -105,7 +198,7 @@ fn gradient_matches_model_on_random_and_extreme_windows() {
         for i in 0..15 {
             uut.window[i].next = (win[i] as u64).into();
         }
-        uut.tag_in.next = tag(true, n % 7, n % 5);
+        uut.tag_in.next = flags_of(0, n % 7, n % 5, false, false);
         tick!(uut);
         {
             let p = win;
@@ -201,7 +294,10 @@ fn smoothing_matches_model_with_gaps_and_negative_b() {
             uut.yy[k].next = (col[k].1 as u64).into();
             uut.xy[k].next = twos(col[k].2 as i64, 17).into();
         }
-        uut.tag_in.next = tag(valid, n % 100, 0);
+        uut.tag_in.next = Flags {
+            valid,
+            ..Default::default()
+        };
         if valid {
             cols.push(col);
         }
@@ -209,7 +305,7 @@ fn smoothing_matches_model_with_gaps_and_negative_b() {
         tick!(uut);
         if sent.len() >= smoothing::LATENCY {
             let (v, count) = sent[sent.len() - smoothing::LATENCY];
-            assert_eq!(untag(uut.tag_out.val()).0, v);
+            assert_eq!(uut.tag_out.val().valid, v);
             if v && count >= 3 {
                 let last = &cols[count - 3..count];
                 let window = |f: fn(&(i32, i32, i32)) -> i32| -> [[i32; 3]; 3] {
@@ -260,13 +356,14 @@ fn response_matches_model_threshold_and_centre_mask() {
         uut.threshold.next = (t as u64).into();
         // Each slot ends its own frame, so the next one takes a new T (the
         // stage holds T for the rest of a frame: tests/frame_size.rs).
-        uut.tag_in.next = tag_ends(true, x, y, false, true);
-        sent.push((a, b, c, x, y));
+        let sent_flags = flags_of(0, x, y, false, true);
+        uut.tag_in.next = sent_flags;
+        sent.push((a, b, c, x, y, sent_flags));
         thresholds.push(t);
         tick!(uut);
         let k = sent.len();
         if k >= response::LATENCY {
-            let (a, b, c, x, y) = sent[k - response::LATENCY];
+            let (a, b, c, x, y, sent_flags) = sent[k - response::LATENCY];
             // T is taken in the stage's third clock, a clock before its compare.
             let t = thresholds[k - response::LATENCY + 2];
             let want = if x >= 4 && y >= 4 {
@@ -280,7 +377,7 @@ fn response_matches_model_threshold_and_centre_mask() {
                 "a {a} b {b} c {c} T {t} at ({x}, {y})"
             );
             assert_eq!(uut.score_zero.val(), want == 0, "score_zero at ({x}, {y})");
-            assert_eq!(untag(uut.tag_out.val()), (true, x, y));
+            assert_eq!(uut.tag_out.val(), sent_flags);
         }
     }
 }

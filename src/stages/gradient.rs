@@ -9,10 +9,13 @@
 //! - Latency 1 (output registers). The differences alone, without the
 //!   registers, are [`Differences`] (NCDZP's `Lookahead` takes the same
 //!   differences of the window shifted by its entering column).
+//! - Flags: the slot's 5-bit [`Flags`] pass through beside the data, with
+//!   the same latency (the position is not needed until Non-Maximal
+//!   Suppression, see [`super::tag`]).
 //! - Border rule: defined for `1 <= x <= W-2`, `1 <= y <= H-2`; elsewhere
 //!   the outputs are whatever the window holds and are never used.
 
-use super::tag::{Tag, TagPipe};
+use super::tag::{FlagPipe, Flags};
 use super::window::Pixel;
 use super::{Part, Parts};
 use crate::params::{GRAD_BITS, PIXEL_BITS};
@@ -68,18 +71,18 @@ pub struct Gradient {
     pub reset: Signal<In, bool>,
     /// The 5x3 window, `[row * 3 + col]`.
     pub window: [Signal<In, Pixel>; 15],
-    /// The tag (valid, x, y) of the input slot.
-    pub tag_in: Signal<In, Tag>,
+    /// The flags of the input slot.
+    pub tag_in: Signal<In, Flags>,
     /// `Ix` of the window's middle column, window rows 1, 2, 3.
     pub ix: [Signal<Out, Grad>; 3],
     /// `Iy` of the window's middle column, window rows 1, 2, 3.
     pub iy: [Signal<Out, Grad>; 3],
-    /// The tag of the output slot.
-    pub tag_out: Signal<Out, Tag>,
+    /// The flags of the output slot.
+    pub tag_out: Signal<Out, Flags>,
     diff: Differences,
     ix_r: [DFF<Grad>; 3],
     iy_r: [DFF<Grad>; 3],
-    tags: TagPipe<LATENCY>,
+    tags: FlagPipe<LATENCY>,
 }
 
 impl Logic for Gradient {

@@ -45,20 +45,23 @@
 //!   carry), `t` only in the first four rows of a frame, the output row
 //!   only at a row's end; a register that does not load holds, and Quartus
 //!   gates the LAB clock of a held register. The slots in flight carry
-//!   eight flags, not their 27-bit tags: the tag of a column passed on is made from the last one
-//!   passed on (the next column of its row; after a row's last column,
-//!   column 2 of the next row; after a frame's last, column 2 of row 0),
-//!   since every pixel at `x >= 2` starts a column and the columns leave in
-//!   order. A row's last column leaves at its flush's last step.
+//!   eight flags, not their 27-bit tags, and so does the output: the
+//!   flags of a column passed on follow from the last one's (the next
+//!   column of its row; after a row's last column, column 2 of the next
+//!   row; after a frame's last, column 2 of row 0), since every pixel at
+//!   `x >= 2` starts a column and the columns leave in order, and a few
+//!   saturating counts say whether it is in the centre domain (`x >= 4`:
+//!   two columns of its row before it; `y >= 4`: four rows before it). A
+//!   row's last column leaves at its flush's last step.
 //! - Widths (unsigned): `|Ix|` 8 bits, column sums 10, the sum of the two
 //!   before a slot's 11 (so `a'`, `c'` are one addition from registers),
 //!   `a'`, `c'` 12, `q` and `t` 23 (`num` 12, the `>> 12` is wiring), pruned
 //!   count 24.
-//! - Output: the column with its tag (its trigger, as from Gradient
-//!   Computation), `nc_out` (the NC flag of that slot's centre, for RPG) and
-//!   the frame statistics `stat_*`, set a clock after each frame's last
-//!   centre. A slot without a column has its tag's valid bit low; its other
-//!   bits are the last column's.
+//! - Output: the column with its [`tag::Flags`] (of its trigger, as
+//!   Gradient Computation's output tag would give them; the frame's first
+//!   column is `(2, 0)`), `nc_out` (the NC flag of that slot's centre, for
+//!   RPG) and the frame statistics `stat_*`, set a clock after each frame's
+//!   last centre. A slot without a column has its flags all low.
 //! - Lookahead: the stage runs a clock ahead of the column on `col`. Its
 //!   slots are Gradient Computation's input slots (`tag_in`, the column on
 //!   `col` in the next clock), and the NC path takes its column sums from
@@ -79,7 +82,7 @@ use super::arith::{Mul, MulPipe};
 use super::gradient::Grad;
 use super::quiet::{Inputs, pending};
 use super::reg::{ClearDff, ClearEnDff};
-use super::tag::{Coord, Tag, TagFields, TagJoin};
+use super::tag::{self, Coord, Tag, TagFields};
 use super::window::Pixel;
 use super::{Part, Parts};
 use crate::design::Mode;
@@ -94,6 +97,10 @@ pub const fn latency(mode: Mode) -> usize {
     1 + if let Mode::Exact = mode { 2 } else { 1 }
 }
 
+/// The first column of each row that NCDZP passes on: every pixel at
+/// `x >= 2` starts a column.
+pub const FIRST_COLUMN: usize = 2;
+
 /// The prune threshold `t` on the statistics port.
 pub type PruneT = Bits<PRUNE_T_BITS>;
 /// A value of `q`.
@@ -101,7 +108,7 @@ pub type Q = Bits<Q_BITS>;
 
 /// The sub-blocks that are not plain data path (see [`Part`]).
 #[rustfmt::skip]
-pub const PARTS: Parts = &[("in_xy", Part::Control), ("out_join", Part::Control), ("mul_q", Part::Multiplier), ("mul_t", Part::Multiplier)];
+pub const PARTS: Parts = &[("in_xy", Part::Control), ("mul_q", Part::Multiplier), ("mul_t", Part::Multiplier)];
 
 pub use ports::{Ahead, Grads, Sums};
 
@@ -359,12 +366,20 @@ struct NcPair {
     py: Bits<11>,
 }
 
-/// The tag fields of the last column passed on, the output slot's skip
-/// flag, and two flags of the zeros and the flush.
+/// What the later stages know of the position of the last column passed
+/// on (its [`tag::Flags`]), the output slot's skip flag, and two flags of
+/// the zeros and the flush.
 #[derive(Clone, Copy, Debug, PartialEq, Default, LogicStruct)]
 struct OutTag {
-    x: Coord,
-    y: Coord,
+    /// A column of its row was passed on before it (`x >= 3`).
+    c1: bool,
+    /// Two were (`x >= 4`).
+    x4: bool,
+    /// The rows of its frame before its own, up to 3, and `y >= 4`.
+    ry: Bits<2>,
+    y4: bool,
+    /// It is its frame's first column, `(2, 0)`.
+    start: bool,
     eol: bool,
     eof: bool,
     /// The output slot's column is pruned (`skip_out`).
@@ -454,8 +469,9 @@ pub struct Ncdzp {
     pub ix_out: [Signal<Out, Grad>; 3],
     /// The `Iy` of the column passed on, zeroed or not.
     pub iy_out: [Signal<Out, Grad>; 3],
-    /// The tag of the output slot.
-    pub tag_out: Signal<Out, Tag>,
+    /// The flags of the output slot (its column's trigger, as Gradient
+    /// Computation's output tag would give them).
+    pub tag_out: Signal<Out, tag::Flags>,
     /// The NC flag of the centre of `tag_out`'s slot.
     pub nc_out: Signal<Out, bool>,
     /// The slot's column is pruned (zeros, or held when holding).
@@ -497,15 +513,15 @@ pub struct Ncdzp {
     older: DFF<Grads>,
     /// The output column.
     out: ClearEnDff<Grads>,
-    /// The tag of the last column passed on (the next one's is its
-    /// successor in the stream, see the module doc), and flags.
+    /// The position flags of the last column passed on (the next one's is
+    /// its successor in the stream, see the module doc), and flags.
     ot: DFF<OutTag>,
     ctl: ClearDff<Ctl>,
-    next_x: Signal<Local, Coord>,
-    next_y: Signal<Local, Coord>,
+    /// The next column passed on is its row's first, its frame's first.
+    new_row: Signal<Local, bool>,
+    new_frame: Signal<Local, bool>,
     /// A pixel's column leaves in this clock.
     pass: Signal<Local, bool>,
-    out_join: TagJoin,
     count: ClearDff<Count>,
     thr: ClearDff<Thr>,
     stat: ClearDff<Stat>,
@@ -518,8 +534,6 @@ pub struct Ncdzp {
     /// Pruned columns are held, not zeroed.
     hold: Constant<bool>,
     flush_len: Constant<Bits<2>>,
-    one: Constant<Coord>,
-    c2: Constant<Coord>,
     c3: Constant<Coord>,
     c4: Constant<Coord>,
     /// The bits of a coordinate above bit 0 (`x >= 2` iff one is set), and
@@ -531,6 +545,7 @@ pub struct Ncdzp {
     ones4: Constant<Bits<4>>,
     one_hi: Constant<Bits<{ COUNT_BITS - 4 }>>,
     one2: Constant<Bits<2>>,
+    three2: Constant<Bits<2>>,
     zero2: Constant<Bits<2>>,
 }
 
@@ -573,10 +588,9 @@ impl Ncdzp {
             out: Default::default(),
             ot: Default::default(),
             ctl: Default::default(),
-            next_x: Default::default(),
-            next_y: Default::default(),
+            new_row: Default::default(),
+            new_frame: Default::default(),
             pass: Default::default(),
-            out_join: Default::default(),
             count: Default::default(),
             thr: Default::default(),
             stat: Default::default(),
@@ -585,8 +599,6 @@ impl Ncdzp {
             exact: Constant::new(exact),
             hold: Constant::new(false),
             flush_len: Constant::new(if exact { 2 } else { 1 }.into()),
-            one: Constant::new(1.into()),
-            c2: Constant::new(2.into()),
             c3: Constant::new(3.into()),
             c4: Constant::new(4.into()),
             above0: Constant::new((((1u64 << COORD_BITS) - 1) & !1).into()),
@@ -596,6 +608,7 @@ impl Ncdzp {
             ones4: Constant::new(15.into()),
             one_hi: Constant::new(1.into()),
             one2: Constant::new(1.into()),
+            three2: Constant::new(3.into()),
             zero2: Constant::new(0.into()),
         }
     }
@@ -733,17 +746,10 @@ impl Logic for Ncdzp {
         if self.emit.val() & !self.zero.val() {
             self.ot.d.next.zeros = false;
         }
-        // The tag of the column passed on: the successor of the last one
-        // (the next column of its row, or the first of the next row or frame).
-        self.next_x.next = self.ot.q.val().x + self.one.val();
-        self.next_y.next = self.ot.q.val().y;
-        if !self.ctl.q.val().started | self.ot.q.val().eol {
-            self.next_x.next = self.c2.val();
-            self.next_y.next = self.ot.q.val().y + self.one.val();
-            if !self.ctl.q.val().started | self.ot.q.val().eof {
-                self.next_y.next = self.c0.val();
-            }
-        }
+        // The column passed on is the successor of the last one (the next
+        // column of its row, or the first of the next row or frame).
+        self.new_row.next = !self.ctl.q.val().started | self.ot.q.val().eol;
+        self.new_frame.next = !self.ctl.q.val().started | self.ot.q.val().eof;
         self.pass.next = false;
         if self.emit.val() {
             self.ot.d.next.skip = self.zero.val();
@@ -766,10 +772,20 @@ impl Logic for Ncdzp {
         if self.pass.val() {
             // A row's last column leaves at its flush's last step.
             self.ctl.d.next.started = true;
-            self.ot.d.next.x = self.next_x.val();
-            if !self.ctl.q.val().started | self.ot.q.val().eol {
-                self.ot.d.next.y = self.next_y.val();
+            self.ot.d.next.c1 = !self.new_row.val();
+            self.ot.d.next.x4 = !self.new_row.val() & self.ot.q.val().c1;
+            if self.new_row.val() {
+                if self.ot.q.val().ry == self.three2.val() {
+                    self.ot.d.next.y4 = true;
+                } else {
+                    self.ot.d.next.ry = self.ot.q.val().ry + self.one2.val();
+                }
             }
+            if self.new_frame.val() {
+                self.ot.d.next.ry = self.zero2.val();
+                self.ot.d.next.y4 = false;
+            }
+            self.ot.d.next.start = self.new_frame.val();
             self.ot.d.next.eol = self.ctl.q.val().flush == self.one2.val();
             self.ot.d.next.eof =
                 (self.ctl.q.val().flush == self.one2.val()) & self.ot.q.val().row_eof;
@@ -828,11 +844,6 @@ impl Logic for Ncdzp {
                 | bit_cast::<24, 4>(self.count.q.val().count_lo);
             self.stat.d.next.t_done = self.thr.q.val().t;
         }
-        self.out_join.valid.next = self.ctl.q.val().out_v;
-        self.out_join.x.next = self.ot.q.val().x;
-        self.out_join.y.next = self.ot.q.val().y;
-        self.out_join.eol.next = self.ot.q.val().eol;
-        self.out_join.eof.next = self.ot.q.val().eof;
         // The window's flush shift: on the clock after a row's last pixel
         // entered it (the next row's first pixel, if it comes then, is the
         // same shift; any later one enters after it).
@@ -843,7 +854,11 @@ impl Logic for Ncdzp {
         self.iy_out[0].next = self.out.q.val().iy0;
         self.iy_out[1].next = self.out.q.val().iy1;
         self.iy_out[2].next = self.out.q.val().iy2;
-        self.tag_out.next = self.out_join.tag.val();
+        self.tag_out.next.valid = self.ctl.q.val().out_v;
+        self.tag_out.next.eol = self.ctl.q.val().out_v & self.ot.q.val().eol;
+        self.tag_out.next.eof = self.ctl.q.val().out_v & self.ot.q.val().eof;
+        self.tag_out.next.start = self.ctl.q.val().out_v & self.ot.q.val().start;
+        self.tag_out.next.domain = self.ctl.q.val().out_v & self.ot.q.val().x4 & self.ot.q.val().y4;
         self.nc_out.next = self.ot.q.val().nc;
         self.skip_out.next = self.ot.q.val().skip;
         self.zeros_out.next = self.ot.q.val().zeros;

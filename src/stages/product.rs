@@ -10,11 +10,13 @@
 //!   are instead, a clock apart: clock enables (the gated architecture's
 //!   skipped columns, and the other proposed tops' zero holds, where the
 //!   registers hold zeros and take zeros; low on the conventional top).
+//! - Flags: the slot's 5-bit [`Flags`] pass through beside the data, with
+//!   the same latency (see [`super::tag`]).
 //! - Border rule: none (a product of whatever gradients come in).
 
 use super::arith::MulReg;
 use super::gradient::Grad;
-use super::tag::{Tag, TagPipe};
+use super::tag::{FlagPipe, Flags};
 use super::{Part, Parts};
 use crate::params::{CROSS_BITS, GRAD_BITS, SQ_BITS};
 use rust_hdl::prelude::*;
@@ -46,8 +48,8 @@ pub struct Product {
     pub ix: [Signal<In, Grad>; 3],
     /// `Iy` of three rows.
     pub iy: [Signal<In, Grad>; 3],
-    /// The tag (valid, x, y) of the input slot.
-    pub tag_in: Signal<In, Tag>,
+    /// The flags of the input slot.
+    pub tag_in: Signal<In, Flags>,
     /// Keep the output registers (the input column is skipped).
     pub hold: Signal<In, bool>,
     /// `Ix^2` of three rows.
@@ -56,8 +58,8 @@ pub struct Product {
     pub yy: [Signal<Out, Square>; 3],
     /// `Ix*Iy` of three rows.
     pub xy: [Signal<Out, Cross>; 3],
-    /// The tag of the output slot.
-    pub tag_out: Signal<Out, Tag>,
+    /// The flags of the output slot.
+    pub tag_out: Signal<Out, Flags>,
     mul_xx: [MulReg<GRAD_BITS, GRAD_BITS, SQ_BITS, 0>; 3],
     mul_yy: [MulReg<GRAD_BITS, GRAD_BITS, SQ_BITS, 0>; 3],
     mul_xy: [MulReg<GRAD_BITS, GRAD_BITS, CROSS_BITS, 0>; 3],
@@ -67,7 +69,7 @@ pub struct Product {
     xx_r: [DFF<Square>; 3],
     yy_r: [DFF<Square>; 3],
     xy_r: [DFF<Cross>; 3],
-    tags: TagPipe<LATENCY>,
+    tags: FlagPipe<LATENCY>,
 }
 
 impl Logic for Product {

@@ -9,6 +9,7 @@
 //! at the clock edge. The behaviour is the same as `DFF` plus a reset
 //! multiplexer in front of `d`.
 
+use super::tag::Flags;
 use rust_hdl::prelude::*;
 
 /// A flip-flop with a synchronous clear (see the module doc).
@@ -115,7 +116,7 @@ impl<T: Synth> Logic for ClearEnDff<T> {
 /// the previous frame's last slots, still in flight when the next frame's
 /// value arrives, keep their own.
 ///
-/// - Inputs: `tag` (bit 0 valid, bit 26 end of frame), `d`; output `q`,
+/// - Inputs: `tag` (the slot's [`Flags`]: valid, end of frame), `d`; output `q`,
 ///   combinational (latency 0), and `q_r`, the `q` of the clock before,
 ///   registered: the setting of a slot a clock after it was in `tag`.
 #[derive(LogicBlock)]
@@ -124,8 +125,8 @@ pub struct FrameLatch<const N: usize> {
     pub clock: Signal<In, Clock>,
     /// Synchronous reset, active high: the next valid slot starts a frame.
     pub reset: Signal<In, bool>,
-    /// The tag of the slot that uses the setting.
-    pub tag: Signal<In, super::tag::Tag>,
+    /// The flags of the slot that uses the setting.
+    pub tag: Signal<In, Flags>,
     /// The setting of the frame whose first slot is in `tag`.
     pub d: Signal<In, Bits<N>>,
     /// The setting of the slot in `tag`.
@@ -159,11 +160,11 @@ impl<const N: usize> Logic for FrameLatch<N> {
         self.in_frame.clear.next = self.reset.val();
         self.q.next = self.held.q.val();
         self.in_frame.d.next = self.in_frame.q.val();
-        if self.tag.val().get_bit(0) {
+        if self.tag.val().valid {
             if !self.in_frame.q.val() {
                 self.q.next = self.d.val();
             }
-            self.in_frame.d.next = !self.tag.val().get_bit(26);
+            self.in_frame.d.next = !self.tag.val().eof;
         }
         self.held.d.next = self.q.val();
         self.q_r.next = self.held.q.val();

@@ -25,12 +25,13 @@
 //!   of `a = b = c = 0` would give.
 //! - Border rule: the trigger `(x, y)` of the slot belongs to the centre
 //!   `(x-2, y-2)`, which is in the centre domain iff `x >= 4` and `y >= 4`
-//!   (the upper bounds hold for every pixel of the frame).
+//!   (the upper bounds hold for every pixel of the frame): the slot's
+//!   `domain` flag ([`Flags`]).
 
 use super::arith::MulReg;
 use super::reg::FrameLatch;
 use super::smoothing::{Ac, B};
-use super::tag::{Coord, Tag, TagFields, TagPipe};
+use super::tag::{FlagPipe, Flags};
 use super::{Part, Parts};
 use crate::params::{
     AC_BITS, B_BITS, K_SHIFT, KTERM_BITS, PROD_BITS, R_BITS, SCORE_BITS, TRACE_BITS,
@@ -49,7 +50,6 @@ pub const PARTS: Parts = &[
     ("mul_bb", Part::Multiplier),
     ("mul_kk", Part::Multiplier),
     ("tags", Part::Control),
-    ("cmp_xy", Part::Control),
     ("domain_r", Part::Control),
     ("frame_t", Part::Control),
 ];
@@ -114,8 +114,8 @@ pub struct Response {
     pub c: Signal<In, Ac>,
     /// The threshold `T`.
     pub threshold: Signal<In, Score>,
-    /// The tag (valid, x, y) of the input slot.
-    pub tag_in: Signal<In, Tag>,
+    /// The flags of the input slot.
+    pub tag_in: Signal<In, Flags>,
     /// The input slot's centre is NC: keep the products, score 0.
     pub hold: Signal<In, bool>,
     /// `S` of the centre `(x-2, y-2)` of the trigger in `tag_out`.
@@ -123,8 +123,8 @@ pub struct Response {
     /// `score` is 0 (the compare register low), for the zero holds of
     /// Non-Maximal Suppression.
     pub score_zero: Signal<Out, bool>,
-    /// The tag of the output slot.
-    pub tag_out: Signal<Out, Tag>,
+    /// The flags of the output slot.
+    pub tag_out: Signal<Out, Flags>,
     // Unsigned factors enter the signed multipliers zero-extended by a bit.
     mul_ac: MulReg<{ AC_BITS + 1 }, { AC_BITS + 1 }, PROD_BITS, 0>,
     mul_bb: MulReg<B_BITS, B_BITS, PROD_BITS, 0>,
@@ -147,9 +147,7 @@ pub struct Response {
     /// `hold` one and two clocks later.
     hold_r: [DFF<bool>; 2],
     en: Signal<Local, bool>,
-    tags: TagPipe<LATENCY>,
-    cmp_xy: TagFields,
-    four: Constant<Coord>,
+    tags: FlagPipe<LATENCY>,
     zero: Constant<Score>,
 }
 
@@ -184,8 +182,6 @@ impl Default for Response {
             hold_r: Default::default(),
             en: Default::default(),
             tags: Default::default(),
-            cmp_xy: Default::default(),
-            four: Constant::new(4.into()),
             zero: Constant::new(0.into()),
         }
     }
@@ -200,7 +196,6 @@ impl Logic for Response {
         self.tags.clock.next = self.clock.val();
         self.tags.reset.next = self.reset.val();
         self.tags.tag_in.next = self.tag_in.val();
-        self.cmp_xy.tag.next = self.tags.taps[1].val();
         // Clock 1: the factors of a*c, b*b and (a+c)^2 >> 4, and a+c.
         self.en.next = !self.hold.val();
         self.mul_ac.clock.next = self.clock.val();
@@ -231,9 +226,7 @@ impl Logic for Response {
         self.residual.ac.next = self.ac_r.q.val();
         self.residual.bb.next = self.bb_r.q.val();
         self.residual.kk.next = self.kk_r.q.val();
-        self.domain_r.d.next = (self.cmp_xy.x.val() >= self.four.val())
-            & (self.cmp_xy.y.val() >= self.four.val())
-            & !self.hold_r[1].q.val();
+        self.domain_r.d.next = self.tags.taps[1].val().domain & !self.hold_r[1].q.val();
         if !self.hold_r[1].q.val() {
             self.neg_r.d.next = self.residual.neg.val();
             self.low_r.d.next = self.residual.low.val();

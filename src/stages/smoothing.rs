@@ -19,6 +19,9 @@
 //!   complement (-65 025 ..= 65 025), at the centre `(x-2, y-2)`. The sums are
 //!   20 bits unsigned (`16 * 65 025 < 2^20`) and 21 bits two's complement.
 //! - Latency 2: the column-sum registers, then the sum registers.
+//! - Flags: the slot's 5-bit [`Flags`] pass through beside the data, with
+//!   the same latency; a valid slot shifts its column in (see
+//!   [`super::tag`]).
 //! - Holds (the gated architecture, and the other proposed tops' zero holds
 //!   where the registers would take the zeros they hold; low on the
 //!   conventional top): `hold_column`,
@@ -36,7 +39,7 @@
 use super::arith::Gauss3;
 use super::product::{Cross, Square};
 use super::reg::ClearEnDff;
-use super::tag::{Tag, TagPipe};
+use super::tag::{FlagPipe, Flags};
 use super::{Part, Parts};
 use crate::params::{
     AC_BITS, B_BITS, COL_CROSS_BITS, COL_SQ_BITS, CROSS_BITS, GAUSS_SHIFT, SQ_BITS, SUM_CROSS_BITS,
@@ -68,8 +71,8 @@ pub struct Smoothing {
     pub yy: [Signal<In, Square>; 3],
     /// `Ix*Iy` of three rows.
     pub xy: [Signal<In, Cross>; 3],
-    /// The tag (valid, x, y) of the input slot.
-    pub tag_in: Signal<In, Tag>,
+    /// The flags of the input slot.
+    pub tag_in: Signal<In, Flags>,
     /// Do not shift the input column in.
     pub hold_column: Signal<In, bool>,
     /// Keep the sum registers (the centre whose sums they would take is NC).
@@ -82,8 +85,8 @@ pub struct Smoothing {
     pub b: Signal<Out, B>,
     /// Smoothed `Iy^2`.
     pub c: Signal<Out, Ac>,
-    /// The tag of the output slot.
-    pub tag_out: Signal<Out, Tag>,
+    /// The flags of the output slot.
+    pub tag_out: Signal<Out, Flags>,
     /// The entering column's `[1,2,1]` sums.
     col_xx: Gauss3<SQ_BITS, COL_SQ_BITS, COL_SQ_BITS, 0, false>,
     col_yy: Gauss3<SQ_BITS, COL_SQ_BITS, COL_SQ_BITS, 0, false>,
@@ -99,7 +102,7 @@ pub struct Smoothing {
     a_r: ClearEnDff<Ac>,
     b_r: ClearEnDff<B>,
     c_r: ClearEnDff<Ac>,
-    tags: TagPipe<LATENCY>,
+    tags: FlagPipe<LATENCY>,
 }
 
 impl Logic for Smoothing {
@@ -121,7 +124,7 @@ impl Logic for Smoothing {
             self.yy_w[i].d.next = self.yy_w[i].q.val();
             self.xy_w[i].d.next = self.xy_w[i].q.val();
         }
-        if self.tag_in.val().get_bit(0) & !self.hold_column.val() {
+        if self.tag_in.val().valid & !self.hold_column.val() {
             self.xx_w[0].d.next = self.xx_w[1].q.val();
             self.xx_w[1].d.next = self.xx_w[2].q.val();
             self.xx_w[2].d.next = self.col_xx.out.val();

@@ -8,10 +8,23 @@
 //! frames in the tags. Each stage delays the tag by its latency, so a stage
 //! output always says whose result it is; `reset` clears the tags in flight,
 //! so nothing of an interrupted frame comes out after it.
+//!
+//! Between Gradient Computation and Non-Maximal Suppression no stage needs
+//! the position: Product and Smoothing read the valid bit, Response the
+//! valid and frame-end bits and whether the centre is in its domain. So
+//! those stages carry five [`Flags`] (valid, `eol`, `eof`, `start`, the
+//! frame's first slot, and `domain`, `x >= 4` and `y >= 4`), which
+//! [`Slim`] makes of a tag, and [`TagCount`] counts the position again
+//! for Non-Maximal Suppression, from the slots' order (every valid slot is
+//! the next column of its row, from a first column `x0`, in raster
+//! order): 5 bits in the registers of those stages instead of 27, and the
+//! column no longer counting in each of them.
 
 use super::reg::ClearDff;
 use crate::params::{COORD_BITS, SIZE_BITS, TAG_BITS, TAG_EOF, TAG_EOL};
 use rust_hdl::prelude::*;
+
+pub use flags::Flags;
 
 /// A stream tag.
 pub type Tag = Bits<TAG_BITS>;
@@ -52,21 +65,60 @@ pub fn untag(t: Tag) -> (bool, usize, usize) {
     )
 }
 
-/// `L` registers of tags: `taps[i]` is the input delayed by `i + 1` clocks.
+/// The flags of a slot (`LogicStruct` writes undocumented methods).
+#[allow(missing_docs)]
+mod flags {
+    use rust_hdl::prelude::*;
+
+    /// What the stages between Gradient Computation and Non-Maximal
+    /// Suppression know of a slot, bit 0 first.
+    #[derive(Clone, Copy, Debug, PartialEq, Eq, Default, LogicStruct)]
+    pub struct Flags {
+        /// The slot holds a pixel (a column, a centre).
+        pub valid: bool,
+        /// Valid, and its trigger is its row's last pixel.
+        pub eol: bool,
+        /// Valid, and its trigger is its frame's last pixel.
+        pub eof: bool,
+        /// Valid, and the frame's first slot (its trigger `(x0, 0)`).
+        pub start: bool,
+        /// Valid, and its centre `(x-2, y-2)` is in the centre domain
+        /// (`x >= 4` and `y >= 4`).
+        pub domain: bool,
+    }
+}
+
+/// The flags of a valid slot with trigger `(x, y)`, in a stream whose rows
+/// start at column `x0`.
+pub fn flags_of(x0: usize, x: usize, y: usize, eol: bool, eof: bool) -> Flags {
+    Flags {
+        valid: true,
+        eol,
+        eof,
+        start: (x, y) == (x0, 0),
+        domain: x >= 4 && y >= 4,
+    }
+}
+
+/// `L` registers of tags (or of any value, as [`Flags`]): `taps[i]` is the
+/// input delayed by `i + 1` clocks.
 #[derive(LogicBlock)]
-pub struct TagPipe<const L: usize> {
+pub struct TagPipe<const L: usize, T: Synth = Tag> {
     /// The clock.
     pub clock: Signal<In, Clock>,
     /// Synchronous: clears every tag in flight.
     pub reset: Signal<In, bool>,
     /// Tag of the slot entering the stage.
-    pub tag_in: Signal<In, Tag>,
+    pub tag_in: Signal<In, T>,
     /// The tag delayed by 1 ..= L clocks.
-    pub taps: [Signal<Out, Tag>; L],
-    regs: [ClearDff<Tag>; L],
+    pub taps: [Signal<Out, T>; L],
+    regs: [ClearDff<T>; L],
 }
 
-impl<const L: usize> Default for TagPipe<L> {
+/// `L` registers of [`Flags`].
+pub type FlagPipe<const L: usize> = TagPipe<L, Flags>;
+
+impl<const L: usize, T: Synth> Default for TagPipe<L, T> {
     fn default() -> Self {
         Self {
             clock: Default::default(),
@@ -78,7 +130,7 @@ impl<const L: usize> Default for TagPipe<L> {
     }
 }
 
-impl<const L: usize> Logic for TagPipe<L> {
+impl<const L: usize, T: Synth> Logic for TagPipe<L, T> {
     #[hdl_gen]
     fn update(&mut self) {
         for i in 0..L {
@@ -169,5 +221,165 @@ impl Logic for TagJoin {
     }
     fn hdl(&self) -> Verilog {
         Verilog::Custom("always @(*) tag = {eof, eol, y, x, valid};".into())
+    }
+}
+
+/// The [`Flags`] of a tag (wiring), in a stream whose rows start at column
+/// `x0`.
+#[derive(LogicBlock)]
+pub struct Slim {
+    /// A tag.
+    pub tag: Signal<In, Tag>,
+    /// Its flags.
+    pub flags: Signal<Out, Flags>,
+    fields: TagFields,
+    x0: Constant<Coord>,
+    zero: Constant<Coord>,
+    /// The bits above bit 1: `v >= 4` iff one of them is set (a bit
+    /// test, where yosys maps a compare with a constant to a carry chain).
+    above1: Constant<Coord>,
+}
+
+impl Slim {
+    /// The flags of a stream whose rows start at column `x0`.
+    pub fn new(x0: usize) -> Self {
+        Self {
+            tag: Default::default(),
+            flags: Default::default(),
+            fields: Default::default(),
+            x0: Constant::new((x0 as u64).into()),
+            zero: Constant::new(0.into()),
+            above1: Constant::new((((1u64 << COORD_BITS) - 1) & !3).into()),
+        }
+    }
+}
+
+impl Logic for Slim {
+    #[hdl_gen]
+    fn update(&mut self) {
+        self.fields.tag.next = self.tag.val();
+        self.flags.next.valid = self.tag.val().get_bit(0);
+        self.flags.next.eol = self.fields.eol.val();
+        self.flags.next.eof = self.fields.eof.val();
+        self.flags.next.start = self.tag.val().get_bit(0)
+            & (self.fields.x.val() == self.x0.val())
+            & (self.fields.y.val() == self.zero.val());
+        self.flags.next.domain = self.tag.val().get_bit(0)
+            & ((self.fields.x.val() & self.above1.val()) != self.zero.val())
+            & ((self.fields.y.val() & self.above1.val()) != self.zero.val());
+    }
+}
+
+/// The tag of each slot from its [`Flags`]: counts the position again, in
+/// a stream whose rows start at column `x0` (wiring and a register of the
+/// next position). A valid slot is at the next position, or at `(x0, 0)`
+/// when it starts a frame or follows a frame's end or `reset`; the one
+/// after it is the next column, or `x0` of the next row after a row's end.
+/// An invalid slot's tag has the next position.
+#[derive(LogicBlock)]
+pub struct TagCount {
+    /// The clock.
+    pub clock: Signal<In, Clock>,
+    /// Synchronous reset, active high: the next valid slot is `(x0, 0)`.
+    pub reset: Signal<In, bool>,
+    /// The slot's flags.
+    pub flags: Signal<In, Flags>,
+    /// Its tag.
+    pub tag: Signal<Out, Tag>,
+    next_x: DFF<Coord>,
+    next_y: DFF<Coord>,
+    /// Inside a frame: the next valid slot is at `next_x`, `next_y`.
+    run: ClearDff<bool>,
+    x: Signal<Local, Coord>,
+    y: Signal<Local, Coord>,
+    tag_join: TagJoin,
+    x0: Constant<Coord>,
+    zero: Constant<Coord>,
+    one: Constant<Coord>,
+}
+
+impl TagCount {
+    /// The positions of a stream whose rows start at column `x0`.
+    pub fn new(x0: usize) -> Self {
+        Self {
+            clock: Default::default(),
+            reset: Default::default(),
+            flags: Default::default(),
+            tag: Default::default(),
+            next_x: Default::default(),
+            next_y: Default::default(),
+            run: Default::default(),
+            x: Default::default(),
+            y: Default::default(),
+            tag_join: Default::default(),
+            x0: Constant::new((x0 as u64).into()),
+            zero: Constant::new(0.into()),
+            one: Constant::new(1.into()),
+        }
+    }
+}
+
+impl Logic for TagCount {
+    #[hdl_gen]
+    fn update(&mut self) {
+        dff_setup!(self, clock, next_x, next_y);
+        self.run.clock.next = self.clock.val();
+        self.run.clear.next = self.reset.val();
+        self.run.d.next = self.run.q.val();
+        self.x.next = self.next_x.q.val();
+        self.y.next = self.next_y.q.val();
+        if !self.run.q.val() | self.flags.val().start {
+            self.x.next = self.x0.val();
+            self.y.next = self.zero.val();
+        }
+        if self.flags.val().valid {
+            self.run.d.next = !self.flags.val().eof;
+            self.next_x.d.next = self.x.val() + self.one.val();
+            self.next_y.d.next = self.y.val();
+            if self.flags.val().eol {
+                self.next_x.d.next = self.x0.val();
+                self.next_y.d.next = self.y.val() + self.one.val();
+            }
+        }
+        self.tag_join.valid.next = self.flags.val().valid;
+        self.tag_join.x.next = self.x.val();
+        self.tag_join.y.next = self.y.val();
+        self.tag_join.eol.next = self.flags.val().eol;
+        self.tag_join.eof.next = self.flags.val().eof;
+        self.tag.next = self.tag_join.tag.val();
+    }
+}
+
+/// [`TagCount`] in software, for tests and probes: the position of each
+/// slot of a stream of [`Flags`] whose rows start at column `x0`.
+#[derive(Clone, Copy, Debug)]
+pub struct Recount {
+    x0: usize,
+    next: Option<(usize, usize)>,
+}
+
+impl Recount {
+    /// A stream whose rows start at column `x0`, after `reset`.
+    pub fn new(x0: usize) -> Self {
+        Self { x0, next: None }
+    }
+
+    /// The slot's `(valid, x, y)`; an invalid slot's position is the next
+    /// one.
+    pub fn step(&mut self, f: Flags) -> (bool, usize, usize) {
+        let (x, y) = match self.next {
+            Some(p) if !f.start => p,
+            _ => (self.x0, 0),
+        };
+        if f.valid {
+            self.next = if f.eof {
+                None
+            } else if f.eol {
+                Some((self.x0, y + 1))
+            } else {
+                Some((x + 1, y))
+            };
+        }
+        (f.valid, x, y)
     }
 }

@@ -5,6 +5,11 @@
 //!          (4 rows)     (3 pairs)    (9 muls)   (3 x 3x3)    (+ T)       (2 rows)  (32)
 //! ```
 //!
+//! The slots carry their tags (valid, position, ends) to the window;
+//! from Gradient Computation to Corner Response only five flags
+//! ([`crate::stages::tag::Slim`]), and a [`crate::stages::tag::TagCount`]
+//! counts the position again for Non-Maximal Suppression.
+//!
 //! Ports (all synchronous to `clock`):
 //! - `reset` in, 1 bit: synchronous, active high; clears the position
 //!   counter, every slot in flight and the event FIFO (pixels during
@@ -60,7 +65,7 @@ use crate::stages::{
     reg::{ClearDff, ClearEnDff},
     response::{self, Response, Score},
     smoothing::{self, Smoothing},
-    tag::{Coord, Size},
+    tag::{Coord, Size, Slim, TagCount},
     window::{self, Pixel, RowWindow},
 };
 use rust_hdl::prelude::*;
@@ -82,10 +87,12 @@ pub const STAGES: super::Stages = &[
     member("frame_t", "control", &[]),
     member("position", "row buffers and window", position::PARTS),
     member("window", "row buffers and window", window::PARTS),
+    member("tag_slim", "control", &[]),
     member("gradient", "gradient", gradient::PARTS),
     member("product", "product", product::PARTS),
     member("smoothing", "smoothing", smoothing::PARTS),
     member("response", "response", response::PARTS),
+    member("tag_count", "control", &[]),
     member("nms", "nms", nms::PARTS),
     member("done", "control", &[]),
     member("events", "control", &[]),
@@ -139,10 +146,15 @@ pub struct HarrisConventional {
     frame_t: ClearEnDff<Score>,
     position: PositionCounter,
     window: RowWindow,
+    /// The window's tags as the flags that Gradient Computation to Corner
+    /// Response carry.
+    tag_slim: Slim,
     gradient: Gradient,
     product: Product,
     smoothing: Smoothing,
     response: Response,
+    /// The position again, for Non-Maximal Suppression.
+    tag_count: TagCount,
     nms: Nms,
     done: ClearDff<bool>,
     events: EventFifo,
@@ -184,10 +196,12 @@ impl HarrisConventional {
             frame_t: Default::default(),
             position: Default::default(),
             window: RowWindow::new(width),
+            tag_slim: Slim::new(0),
             gradient: Default::default(),
             product: Default::default(),
             smoothing: Default::default(),
             response: Default::default(),
+            tag_count: TagCount::new(0),
             nms: Nms::new(width),
             done: Default::default(),
             events: EventFifo::new(LATENCY - events::LATENCY),
@@ -219,6 +233,7 @@ impl Logic for HarrisConventional {
         self.product.clock.next = self.clock.val();
         self.smoothing.clock.next = self.clock.val();
         self.response.clock.next = self.clock.val();
+        self.tag_count.clock.next = self.clock.val();
         self.nms.clock.next = self.clock.val();
         self.events.clock.next = self.clock.val();
         self.position.reset.next = self.inputs.reset_q.val();
@@ -227,6 +242,7 @@ impl Logic for HarrisConventional {
         self.product.reset.next = self.inputs.reset_q.val();
         self.smoothing.reset.next = self.inputs.reset_q.val();
         self.response.reset.next = self.inputs.reset_q.val();
+        self.tag_count.reset.next = self.inputs.reset_q.val();
         self.nms.reset.next = self.inputs.reset_q.val();
         self.events.reset.next = self.inputs.reset_q.val();
         // Input handshake -> tags.
@@ -247,7 +263,8 @@ impl Logic for HarrisConventional {
         for i in 0..15 {
             self.gradient.window[i].next = self.window.window[i].val();
         }
-        self.gradient.tag_in.next = self.window.tag_out.val();
+        self.tag_slim.tag.next = self.window.tag_out.val();
+        self.gradient.tag_in.next = self.tag_slim.flags.val();
         // Product of Gradients.
         for k in 0..3 {
             self.product.ix[k].next = self.gradient.ix[k].val();
@@ -276,7 +293,8 @@ impl Logic for HarrisConventional {
         // Non-Maximal Suppression.
         self.nms.score.next = self.response.score.val();
         self.nms.score_zero.next = self.response.score_zero.val();
-        self.nms.tag_in.next = self.response.tag_out.val();
+        self.tag_count.flags.next = self.response.tag_out.val();
+        self.nms.tag_in.next = self.tag_count.tag.val();
         self.events.corner_valid.next = self.nms.corner_valid.val();
         self.events.corner_x.next = self.nms.corner_x.val();
         self.events.corner_y.next = self.nms.corner_y.val();

@@ -38,6 +38,11 @@
 //! `event_frame_max` (23 bits, maximum `q`), `event_prune_threshold` (32
 //! bits, the `t` used).
 //!
+//! Tags: NCDZP's output carries the flags of its columns (the first of
+//! each row is column 2), which a [`crate::stages::tag::TagCount`] counts
+//! back into positions for Non-Maximal Suppression; Gradient
+//! Computation's flags are unused here.
+//!
 //! Latency: NCDZP adds two clocks (paper) or three (exact) between a
 //! column's window and Product of Gradients: a column waits for the NC
 //! flags of the centres one (paper) or two (exact) pixels to its right, or
@@ -63,7 +68,7 @@ use crate::stages::{
     response::{self, Response, Score},
     rpg::{self, Rpg},
     smoothing::{self, Smoothing},
-    tag::{Coord, Size, Tag},
+    tag::{Coord, Flags, Size, TagCount},
     window::{self, Pixel, RowWindow},
 };
 use rust_hdl::prelude::*;
@@ -84,6 +89,7 @@ pub const STAGES: super::Stages = &[
     member("rpg", "rpg", rpg::PARTS),
     member("holds", "rpg", &[]),
     member("response", "response", response::PARTS),
+    member("tag_count", "control", &[]),
     member("nms", "nms", nms::PARTS),
     member("done", "control", &[]),
     member("events", "control", &[]),
@@ -177,9 +183,14 @@ pub struct HarrisProposed {
     rpg: Rpg,
     /// Public for probing (tests, activity counts).
     pub response: Response,
+    /// The position again, for Non-Maximal Suppression.
+    tag_count: TagCount,
     nms: Nms,
     done: ClearDff<bool>,
     events: EventFifo,
+    /// Gradient Computation's flags (unused: NCDZP's output tags are the
+    /// columns').
+    no_flags: Constant<Flags>,
     /// GATED: the stages hold pruned columns and centres.
     gated: Constant<bool>,
     /// The delayed flags of the holds (see [`Holds`]).
@@ -237,9 +248,11 @@ impl HarrisProposed {
             smoothing: Default::default(),
             rpg: Default::default(),
             response: Default::default(),
+            tag_count: TagCount::new(ncdzp::FIRST_COLUMN),
             nms: Nms::new(width),
             done: Default::default(),
             events: EventFifo::new(super::latency(Some(mode)) - events::LATENCY),
+            no_flags: Constant::new(Flags::default()),
             gated: Constant::new(false),
             holds: Default::default(),
             zeros: Default::default(),
@@ -294,8 +307,8 @@ impl HarrisProposed {
             .all(|s| s.val().to_u64() == 0)
     }
 
-    /// Tag on the input of the Product of Gradients stage.
-    pub fn product_tag(&self) -> Tag {
+    /// The flags on the input of the Product of Gradients stage.
+    pub fn product_flags(&self) -> Flags {
         self.product.tag_in.val()
     }
 }
@@ -334,6 +347,8 @@ impl Logic for HarrisProposed {
         self.product.reset.next = self.inputs.reset_q.val();
         self.smoothing.reset.next = self.inputs.reset_q.val();
         self.response.reset.next = self.inputs.reset_q.val();
+        self.tag_count.clock.next = self.clock.val();
+        self.tag_count.reset.next = self.inputs.reset_q.val();
         self.nms.reset.next = self.inputs.reset_q.val();
         self.events.reset.next = self.inputs.reset_q.val();
         // Input handshake -> tags.
@@ -364,7 +379,7 @@ impl Logic for HarrisProposed {
             self.held.window[i].next = self.window.window[i].val();
             self.gradient.window[i].next = self.held.delayed[i].val();
         }
-        self.gradient.tag_in.next = self.window.tag_out.val();
+        self.gradient.tag_in.next = self.no_flags.val();
         // PROPOSED: NCDZP between Gradient Computation and Product of Gradients.
         // Its sums look ahead: the pixels of the window shifted by the
         // column entering it (which it is when the next slot is valid); its
@@ -423,7 +438,7 @@ impl Logic for HarrisProposed {
             self.holds.q.val().skip2 | (self.holds.q.val().z2 & self.window_zero.val());
         self.smoothing.hold_column.next = self.hold_column.val();
         // (A zero column never shifts into a window of zeros: zc stops at 3.)
-        if self.product.tag_out.val().get_bit(0) & !self.hold_column.val() {
+        if self.product.tag_out.val().valid & !self.hold_column.val() {
             self.holds.d.next.zc = self.holds.q.val().zc + self.zc_one.val();
             if !self.holds.q.val().z2 {
                 self.holds.d.next.zc = self.zc_zero.val();
@@ -454,7 +469,8 @@ impl Logic for HarrisProposed {
         // Non-Maximal Suppression.
         self.nms.score.next = self.response.score.val();
         self.nms.score_zero.next = self.response.score_zero.val();
-        self.nms.tag_in.next = self.response.tag_out.val();
+        self.tag_count.flags.next = self.response.tag_out.val();
+        self.nms.tag_in.next = self.tag_count.tag.val();
         self.events.corner_valid.next = self.nms.corner_valid.val();
         self.events.corner_x.next = self.nms.corner_x.val();
         self.events.corner_y.next = self.nms.corner_y.val();
