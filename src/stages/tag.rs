@@ -290,10 +290,13 @@ pub struct TagCount {
     next_y: DFF<Coord>,
     /// Inside a frame: the next valid slot is at `next_x`, `next_y`.
     run: ClearDff<bool>,
+    /// The slot is at `(x0, 0)`.
+    restart: Signal<Local, bool>,
     x: Signal<Local, Coord>,
     y: Signal<Local, Coord>,
     tag_join: TagJoin,
     x0: Constant<Coord>,
+    x1: Constant<Coord>,
     zero: Constant<Coord>,
     one: Constant<Coord>,
 }
@@ -309,10 +312,12 @@ impl TagCount {
             next_x: Default::default(),
             next_y: Default::default(),
             run: Default::default(),
+            restart: Default::default(),
             x: Default::default(),
             y: Default::default(),
             tag_join: Default::default(),
             x0: Constant::new((x0 as u64).into()),
+            x1: Constant::new((x0 as u64 + 1).into()),
             zero: Constant::new(0.into()),
             one: Constant::new(1.into()),
         }
@@ -326,19 +331,29 @@ impl Logic for TagCount {
         self.run.clock.next = self.clock.val();
         self.run.clear.next = self.reset.val();
         self.run.d.next = self.run.q.val();
+        self.restart.next = !self.run.q.val() | self.flags.val().start;
         self.x.next = self.next_x.q.val();
         self.y.next = self.next_y.q.val();
-        if !self.run.q.val() | self.flags.val().start {
+        if self.restart.val() {
             self.x.next = self.x0.val();
             self.y.next = self.zero.val();
         }
+        // The increments are of the registers, and the restart chooses
+        // after them (no multiplexer in front of a carry chain).
         if self.flags.val().valid {
             self.run.d.next = !self.flags.val().eof;
-            self.next_x.d.next = self.x.val() + self.one.val();
-            self.next_y.d.next = self.y.val();
+            self.next_x.d.next = self.next_x.q.val() + self.one.val();
+            self.next_y.d.next = self.next_y.q.val();
+            if self.restart.val() {
+                self.next_x.d.next = self.x1.val();
+                self.next_y.d.next = self.zero.val();
+            }
             if self.flags.val().eol {
                 self.next_x.d.next = self.x0.val();
-                self.next_y.d.next = self.y.val() + self.one.val();
+                self.next_y.d.next = self.next_y.q.val() + self.one.val();
+                if self.restart.val() {
+                    self.next_y.d.next = self.one.val();
+                }
             }
         }
         self.tag_join.valid.next = self.flags.val().valid;
