@@ -172,11 +172,15 @@ pub struct VideoIn {
     y: DFF<Coord>,
     last_x: DFF<Coord>,
     last_y: DFF<Coord>,
-    /// `x == last_x`, `y == last_y` and `x == y == 0`, kept as registers
-    /// beside the position (set at a frame start and at each pixel sent,
-    /// from the compares of the next position): the state machine reads
-    /// them, not the compares.
+    /// `x == last_x` and `x == y == 0`, kept as registers beside the
+    /// position (set at a frame start and at each pixel sent, from the
+    /// compares of the next position): the state machine reads them, not
+    /// the compares.
     eol_r: DFF<bool>,
+    /// `y == last_y` of the last clock, compared on every clock: `y` and
+    /// `last_y` change only at a row's end and a frame's start, and it is
+    /// read only with `eol_r`, at the end of the next row (at least seven
+    /// pixels later), so it needs no enable from the pixels sent.
     lasty_r: DFF<bool>,
     at_start_r: DFF<bool>,
     x_inc: Signal<Local, Coord>,
@@ -540,7 +544,6 @@ impl Logic for VideoIn {
             self.y.d.next = self.zero_coord.val();
             // (Frames are at least 7 x 7: (0, 0) ends no row.)
             self.eol_r.d.next = false;
-            self.lasty_r.d.next = false;
             self.at_start_r.d.next = true;
             self.last_x.d.next = bit_cast::<12, 13>(self.new_w.val() - self.one_size.val());
             self.last_y.d.next = bit_cast::<12, 13>(self.new_h.val() - self.one_size.val());
@@ -554,6 +557,7 @@ impl Logic for VideoIn {
         self.o_sof.d.next = self.emit.val() & self.at_start.val();
         self.x_inc.next = self.x.q.val() + self.one_coord.val();
         self.y_inc.next = self.y.q.val() + self.one_coord.val();
+        self.lasty_r.d.next = self.y.q.val() == self.last_y.q.val();
         if self.emit.val() {
             self.o_pixel.d.next = self.emit_pixel.val();
             self.at_start_r.d.next = false;
@@ -561,7 +565,6 @@ impl Logic for VideoIn {
                 self.x.d.next = self.zero_coord.val();
                 self.y.d.next = self.y_inc.val();
                 self.eol_r.d.next = false;
-                self.lasty_r.d.next = self.y_inc.val() == self.last_y.q.val();
             } else {
                 self.x.d.next = self.x_inc.val();
                 self.eol_r.d.next = self.x_inc.val() == self.last_x.q.val();
