@@ -207,13 +207,20 @@ struct Flags {
 /// The lookahead column's sums `sum |Ix|`, `sum |Iy|` over its three rows,
 /// from the pixels of [`Ahead`] (combinational), for NCDZP's `sums`: part
 /// of the NCDZP stage, a child of the top level beside it (so the pixels
-/// are one signal, not two). `|d|` is `(d ^ sign) + sign`, the signs added
-/// into the sums. A block of its own, in plain integers natively and plain
-/// Verilog when exported: rust-hdl would otherwise settle its eighteen
-/// intermediate values as signals in every pass. Its differences are wires
+/// are one signal, not two). A block of its own, in plain integers
+/// natively and plain Verilog when exported: rust-hdl would otherwise
+/// settle its intermediate values as signals in every pass. Its wires are
 /// of its Verilog alone, outside toggle coverage, as the multiplier's full
 /// product is: the RTL estimate counts its ports, the gate-level one its
 /// gates.
+///
+/// The Verilog of each sum `|d0| + |d1| + |d2|` (9-bit differences `dk`,
+/// signs `sk`): `|dk| = (dk ^ sk) + sk`, so with `tk = dk[7:0] ^ {8{sk}}`
+/// and `|d2|` made whole (an 8-bit increment), one row of full adders
+/// (`t0 + t1 + |d2| = sum + 2 * carry`, one 5-input function per bit) and
+/// one carry chain `sum + 2 * carry + s0 + s1` (`s1` as its carry-in, an
+/// operand one bit wider) add them. Left to yosys, the six-term sum is a
+/// tree of 6-input functions: 96 ALMs (estimate) against 73.
 #[derive(LogicBlock, Default)]
 pub struct Lookahead {
     /// The lookahead column's pixels.
@@ -247,20 +254,19 @@ impl Logic for Lookahead {
                 px(*m)
             );
         }
-        let sum = |r: std::ops::Range<usize>| {
-            let terms: Vec<String> = r
-                .clone()
-                .map(|i| format!("{{2'b0, d{i}[7:0] ^ {{8{{d{i}[8]}}}}}}"))
-                .chain(r.map(|i| format!("{{9'b0, d{i}[8]}}")))
-                .collect();
-            terms.join(" + ")
-        };
+        for (s, k) in [("x", 0), ("y", 3)] {
+            let (i, j, l) = (k, k + 1, k + 2);
+            v += &format!(
+                "wire [7:0] {s}0 = d{i}[7:0] ^ {{8{{d{i}[8]}}}};\n\
+                 wire [7:0] {s}1 = d{j}[7:0] ^ {{8{{d{j}[8]}}}};\n\
+                 wire [7:0] {s}2 = (d{l}[7:0] ^ {{8{{d{l}[8]}}}}) + {{7'b0, d{l}[8]}};\n\
+                 wire [7:0] {s}s = {s}0 ^ {s}1 ^ {s}2;\n\
+                 wire [7:0] {s}c = ({s}0 & {s}1) | ({s}0 & {s}2) | ({s}1 & {s}2);\n\
+                 wire [10:0] {s}f = {{2'b0, {s}s, 1'b1}} + {{1'b0, {s}c, d{i}[8], d{j}[8]}};\n"
+            );
+        }
         v += "/*verilator coverage_on*/\n";
-        v += &format!(
-            "always @(*) begin\n    sums[9:0] = {};\n    sums[19:10] = {};\nend",
-            sum(0..3),
-            sum(3..6)
-        );
+        v += "always @(*) begin\n    sums[9:0] = xf[10:1];\n    sums[19:10] = yf[10:1];\nend";
         Verilog::Custom(v)
     }
 }

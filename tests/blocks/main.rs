@@ -8,6 +8,7 @@ mod harness;
 mod clear_dff;
 mod gauss3;
 mod line_ram;
+mod lookahead;
 mod mul;
 mod residual;
 mod tag_fields;
