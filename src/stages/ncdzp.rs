@@ -220,8 +220,8 @@ struct Flags {
 /// (`t0 + t1 + |d2| = sum + 2 * carry`, one 5-input function per bit) and
 /// one carry chain `sum + 2 * carry + s0 + s1` (`s1` as its carry-in, an
 /// operand one bit wider) add them. Left to yosys, the six-term sum is a
-/// tree of 6-input functions: 98 ALMs (estimate, yosys on the module
-/// alone) against 73.
+/// tree of 6-input functions: NCDZP maps to 25 ALMs more by stage
+/// (`harris-hdl area --by-stage`).
 #[derive(LogicBlock, Default)]
 pub struct Lookahead {
     /// The lookahead column's pixels.
