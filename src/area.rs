@@ -225,7 +225,8 @@ pub(crate) fn synth_apart(
 }
 
 /// The Verilog of module `name` and of the modules named below it
-/// (`name$...`, its children in rust-hdl's naming), in the order of `verilog`.
+/// (`name$...`, its children in rust-hdl's naming), in the order of `verilog`,
+/// with the defines written before them (the register build's).
 fn modules_below(verilog: &str, name: &str) -> String {
     let mut out = String::new();
     let mut inside = false;
@@ -234,7 +235,8 @@ fn modules_below(verilog: &str, name: &str) -> String {
             let m = &rest[..rest.find(['(', ' ', ';']).unwrap_or(rest.len())];
             inside = m == name || m.strip_prefix(name).is_some_and(|r| r.starts_with('$'));
         }
-        if inside {
+        // A module's lines, and the export's defines before them.
+        if inside || line.starts_with("`define ") {
             out += line;
             out.push('\n');
         }

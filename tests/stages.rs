@@ -382,17 +382,26 @@ fn response_matches_model_threshold_and_centre_mask() {
     }
 }
 
+/// The corner events an NMS stage gave, each with the clock it came in,
+/// and the clocks of its frame ends.
+type NmsOutput = (Vec<(usize, usize, u32, u64)>, Vec<u64>);
+
 /// Records the NMS stage's corner event, if any, with the clock it came in,
-/// and checks its zero holds: each register held keeps the value it would
-/// have taken (the compares from the `checked` clock on, once the window
-/// has shifted), counted by register group in `held`.
+/// and its frame end (`got.1`), and checks its zero holds: each register
+/// held keeps the value it would have taken (the compares from the
+/// `checked` clock on, once the window has shifted), counted by register
+/// group in `held`.
 fn collect(
     uut: &nms::Nms,
     cycle: u64,
     checked: u64,
-    got: &mut Vec<(usize, usize, u32, u64)>,
+    got: &mut NmsOutput,
     held: &mut std::collections::BTreeMap<&'static str, usize>,
 ) {
+    if uut.frame_end.val() {
+        got.1.push(cycle);
+    }
+    let got = &mut got.0;
     if uut.corner_valid.val() {
         got.push((
             uut.corner_x.val().index(),
@@ -442,7 +451,7 @@ fn nms_matches_model_with_ties_gaps_and_two_frames() {
             data: plane,
         };
         let want = model::suppress(&plane);
-        let mut got = Vec::new();
+        let mut got = (Vec::new(), Vec::new());
         let mut held = std::collections::BTreeMap::new();
         let first = cycle;
         let mut sent: Vec<(u64, usize, usize)> = Vec::new();
@@ -470,7 +479,8 @@ fn nms_matches_model_with_ties_gaps_and_two_frames() {
                 } else {
                     0
                 };
-                uut.tag_in.next = tag(true, x, y);
+                uut.tag_in.next = tag_ends(true, x, y, x == w - 1, x == w - 1 && y == h - 1);
+                uut.start.next = (x, y) == (0, 0);
                 uut.score.next = (v as u64).into();
                 uut.score_zero.next = v == 0;
                 tick!(uut);
@@ -486,6 +496,12 @@ fn nms_matches_model_with_ties_gaps_and_two_frames() {
             cycle += 1;
             collect(&uut, cycle, checked, &mut got, &mut held);
         }
+        let (got, ends) = got;
+        assert_eq!(
+            ends,
+            vec![pixel_cycle[&(w - 1, h - 1)] + nms::LATENCY as u64 - 1],
+            "frame {frame}: its end"
+        );
         let corners: Vec<model::Corner> = got
             .iter()
             .map(|&(x, y, score, _)| model::Corner { x, y, score })

@@ -223,7 +223,7 @@ fn new_rejects_sizes_the_hardware_cannot_hold() {
 #[test]
 fn the_top_level_generates_checked_verilog() {
     use rust_hdl::prelude::*;
-    let mut uut = HarrisConventional::new(64, 48).unwrap();
+    let mut uut = HarrisConventional::new(60, 48).unwrap();
     uut.connect_all();
     // generate_verilog runs rust-hdl's connection and latch checks first.
     let v = generate_verilog(&uut);
@@ -250,10 +250,13 @@ fn the_top_level_generates_checked_verilog() {
             "{port}"
         );
     }
-    // Row buffers are memories as deep as the widest frame, not flip-flop
-    // chains, and start empty.
+    // Row buffers are memories, not flip-flop chains, and start empty: as
+    // deep as the widest frame in the register build, to the next power of
+    // two in block RAM (Gray-coded addresses, see stages::ram).
+    assert_eq!(v.matches("reg [7:0] mem [0:59];").count(), 4);
     assert_eq!(v.matches("reg [7:0] mem [0:63];").count(), 4);
     // The score rows keep each score with its zero flag (see stages::nms).
+    assert_eq!(v.matches("reg [32:0] mem [0:59];").count(), 2);
     assert_eq!(v.matches("reg [32:0] mem [0:63];").count(), 2);
     assert!(!v.contains("mem[0] ="), "no RAM initialisation");
 }

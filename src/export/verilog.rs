@@ -20,11 +20,17 @@ pub fn verilog(design: &Design) -> String {
         generate_verilog(&top)
     };
     let name = design.module_name();
-    let style = match design.row_buffers() {
-        RowBuffers::Bram => "",
-        RowBuffers::Registers => "(* ramstyle = \"logic\", mem2reg *) ",
+    // The register build: binary addresses (see `stages::ram`) and the
+    // attribute that builds the memories from registers.
+    let (define, style) = match design.row_buffers() {
+        RowBuffers::Bram => ("", ""),
+        RowBuffers::Registers => (
+            "`define HARRIS_HDL_ROW_REGISTERS\n",
+            "(* ramstyle = \"logic\", mem2reg *) ",
+        ),
     };
-    text.replace(STYLE_MARK, style)
+    format!("{define}{text}")
+        .replace(STYLE_MARK, style)
         .replace("module top(", &format!("module {name}("))
         .replace("endmodule // top\n", &format!("endmodule // {name}\n"))
         .replace("top$", &format!("{name}$"))

@@ -7,12 +7,22 @@
 //! - Input: `score` (`S`, 32-bit unsigned) of the centre `(x-2, y-2)` of the
 //!   trigger `(x, y)` in `tag_in`.
 //! - Input: `score_zero`, `S = 0` (Response's compare register).
+//! - Input: `tag_in`, the slot's tag, in raster order with its row- and
+//!   frame-end bits, and `start`, it is its frame's first slot, as
+//!   [`TagCount`] gives and takes them.
 //! - Storage: two row buffers of scores ([`LineRam`], 33 bits: the score
 //!   and its zero flag, as deep as the build's maximum width: up to 2048
 //!   words, as many M10K and DP16KD blocks as 32 bits would take, one more
 //!   beyond), addressed by the trigger column; a 3x3 window of registers.
 //! - Output: `corner_valid` with `corner_x = x-3`, `corner_y = y-3` (12 bits
-//!   each) and `corner_score` (32 bits), registered.
+//!   each) and `corner_score` (32 bits), registered (the coordinates load
+//!   only with a corner and hold otherwise); `frame_end`, the output slot
+//!   is its frame's last.
+//! - Tags: the slots in flight carry their flags, their column (the row
+//!   buffers' write addresses, the corner's column) and whether they
+//!   trigger a decision, not their 27-bit tags; the decision's row is
+//!   counted again from the flags ([`TagCount`], as the position counter
+//!   counted it), so that no row number passes through the registers.
 //! - Latency 5: row-buffer read (two clocks: the RAM's read and output
 //!   registers), window shift, the compares (each registered on its own),
 //!   decision register.
@@ -35,7 +45,7 @@
 use super::ram::{self, LineRam};
 use super::reg::ClearDff;
 use super::response::Score;
-use super::tag::{Coord, Tag, TagFields, TagPipe};
+use super::tag::{Coord, Tag, TagCount, TagFields, TagPipe};
 use super::{Part, Parts};
 use rust_hdl::prelude::*;
 
@@ -47,10 +57,8 @@ pub const PARTS: Parts = &[
     ("rows", Part::Ram),
     ("tags", Part::Control),
     ("in_xy", Part::Control),
-    ("tap0_xy", Part::Control),
-    ("tap1_xy", Part::Control),
-    ("tap2_xy", Part::Control),
-    ("tap3_xy", Part::Control),
+    ("out_pos", Part::Control),
+    ("out_xy", Part::Control),
 ];
 
 /// A score as the row buffers keep it, with its zero flag.
@@ -59,6 +67,20 @@ struct Word {
     score: Score,
     /// `score == 0`.
     zero: bool,
+}
+
+/// What the registers in flight keep of a slot: its flags (those
+/// [`TagCount`] reads but `start`, which has registers of its own), its column (the row buffers' write address, and
+/// the corner's), and whether it triggers a decision (`x >= 6` and `y >=
+/// 6`, see the border rule). Synthesis drops the bits that no later clock
+/// reads from the later registers.
+#[derive(Clone, Copy, Debug, PartialEq, Default, LogicStruct)]
+struct Slot {
+    valid: bool,
+    eol: bool,
+    eof: bool,
+    decides: bool,
+    x: Coord,
 }
 
 /// The zero holds' flags: the score is 0 one and two clocks later (beside
@@ -89,6 +111,8 @@ pub struct Nms {
     pub score_zero: Signal<In, bool>,
     /// The tag (valid, x, y) of the input slot.
     pub tag_in: Signal<In, Tag>,
+    /// The input slot is its frame's first.
+    pub start: Signal<In, bool>,
     /// A corner event, registered.
     pub corner_valid: Signal<Out, bool>,
     /// Its column.
@@ -97,8 +121,8 @@ pub struct Nms {
     pub corner_y: Signal<Out, Coord>,
     /// Its score.
     pub corner_score: Signal<Out, Score>,
-    /// The tag of the output slot.
-    pub tag_out: Signal<Out, Tag>,
+    /// The output slot is its frame's last.
+    pub frame_end: Signal<Out, bool>,
     rows: [LineRam<Word>; 2],
     /// The score one and two clocks later (beside its column's read).
     score_d: [DFF<Score>; 2],
@@ -121,13 +145,21 @@ pub struct Nms {
     x_r: DFF<Coord>,
     y_r: DFF<Coord>,
     score_r: DFF<Score>,
-    tags: TagPipe<LATENCY>,
-    /// Fields of the entering slot's tag and of taps 0 to 3.
+    /// The slots in flight.
+    tags: TagPipe<LATENCY, Slot>,
+    /// `start` a clock later (a register beside the input, so that no
+    /// logic is on its way from Corner Response), and its slot's `start`
+    /// flag in the clocks after (beside `tags`' taps 1 to 3).
+    start_r: DFF<bool>,
+    starts: TagPipe<3, bool>,
+    /// The fields of the entering slot's tag.
     in_xy: TagFields,
-    tap0_xy: TagFields,
-    tap1_xy: TagFields,
-    tap2_xy: TagFields,
-    tap3_xy: TagFields,
+    /// The row of the slot deciding in this clock, counted again (its
+    /// column is not read: synthesis drops the count).
+    out_pos: TagCount,
+    out_xy: TagFields,
+    /// The decision finds a corner.
+    corner: Signal<Local, bool>,
     three: Constant<Coord>,
     six: Constant<Coord>,
     zero: Constant<Score>,
@@ -146,11 +178,12 @@ impl Nms {
             score: Default::default(),
             score_zero: Default::default(),
             tag_in: Default::default(),
+            start: Default::default(),
             corner_valid: Default::default(),
             corner_x: Default::default(),
             corner_y: Default::default(),
             corner_score: Default::default(),
-            tag_out: Default::default(),
+            frame_end: Default::default(),
             rows: std::array::from_fn(|_| LineRam::new(max_width)),
             score_d: Default::default(),
             win: std::array::from_fn(|_| Default::default()),
@@ -167,11 +200,12 @@ impl Nms {
             y_r: Default::default(),
             score_r: Default::default(),
             tags: Default::default(),
+            start_r: Default::default(),
+            starts: Default::default(),
             in_xy: Default::default(),
-            tap0_xy: Default::default(),
-            tap1_xy: Default::default(),
-            tap2_xy: Default::default(),
-            tap3_xy: Default::default(),
+            out_pos: TagCount::new(0),
+            out_xy: Default::default(),
+            corner: Default::default(),
             three: Constant::new(3.into()),
             six: Constant::new(6.into()),
             zero: Constant::new(0.into()),
@@ -244,12 +278,19 @@ impl Logic for Nms {
         self.zh.clear.next = self.reset.val();
         self.tags.clock.next = self.clock.val();
         self.tags.reset.next = self.reset.val();
-        self.tags.tag_in.next = self.tag_in.val();
         self.in_xy.tag.next = self.tag_in.val();
-        self.tap0_xy.tag.next = self.tags.taps[0].val();
-        self.tap1_xy.tag.next = self.tags.taps[1].val();
-        self.tap2_xy.tag.next = self.tags.taps[2].val();
-        self.tap3_xy.tag.next = self.tags.taps[3].val();
+        self.tags.tag_in.next.valid = self.tag_in.val().get_bit(0);
+        self.tags.tag_in.next.eol = self.in_xy.eol.val();
+        self.tags.tag_in.next.eof = self.in_xy.eof.val();
+        self.start_r.clock.next = self.clock.val();
+        self.start_r.d.next = self.start.val();
+        self.starts.clock.next = self.clock.val();
+        self.starts.reset.next = self.reset.val();
+        self.starts.tag_in.next = self.start_r.q.val() & self.tags.taps[0].val().valid;
+        self.tags.tag_in.next.decides = self.tag_in.val().get_bit(0)
+            & (self.in_xy.x.val() >= self.six.val())
+            & (self.in_xy.y.val() >= self.six.val());
+        self.tags.tag_in.next.x = self.in_xy.x.val();
         // The score one and two clocks later; a 0 after a 0 is held.
         // (Each hold is written as an `if` that keeps the register, so that
         // an unknown flag in Verilog loads it, as without the holds.)
@@ -272,12 +313,12 @@ impl Logic for Nms {
             self.rows[k].clock.next = self.clock.val();
             self.rows[k].read_address.next = self.in_xy.x.val();
         }
-        self.rows[0].write_address.next = self.tap0_xy.x.val();
-        self.rows[0].write_enable.next = self.tags.taps[0].val().get_bit(0);
+        self.rows[0].write_address.next = self.tags.taps[0].val().x;
+        self.rows[0].write_enable.next = self.tags.taps[0].val().valid;
         self.rows[0].write_data.next.score = self.score_d[0].q.val();
         self.rows[0].write_data.next.zero = self.zh.q.val().z0;
-        self.rows[1].write_address.next = self.tap1_xy.x.val();
-        self.rows[1].write_enable.next = self.tags.taps[1].val().get_bit(0);
+        self.rows[1].write_address.next = self.tags.taps[1].val().x;
+        self.rows[1].write_enable.next = self.tags.taps[1].val().valid;
         self.rows[1].write_data.next = self.rows[0].read_data.val();
         // Clock 3: shift the column into the window; a row of zeros that a 0
         // enters holds.
@@ -285,7 +326,7 @@ impl Logic for Nms {
             self.win[i].clock.next = self.clock.val();
             self.win[i].d.next = self.win[i].q.val();
         }
-        self.shift.next = self.tags.taps[1].val().get_bit(0);
+        self.shift.next = self.tags.taps[1].val().valid;
         self.hold0.next =
             self.rows[1].read_data.val().zero & (self.zh.q.val().zc0 == self.zc_full.val());
         self.hold1.next =
@@ -355,12 +396,18 @@ impl Logic for Nms {
             self.cmp[8].d.next = self.win[4].q.val() > self.win[8].q.val();
             self.centre.d.next = self.win[4].q.val();
         }
-        self.decide.d.next = self.tags.taps[2].val().get_bit(0)
-            & (self.tap2_xy.x.val() >= self.six.val())
-            & (self.tap2_xy.y.val() >= self.six.val());
+        self.decide.d.next = self.tags.taps[2].val().decides;
         self.decide.clear.next = self.reset.val();
-        // Clock 5: the decision.
-        self.valid_r.d.next = self.decide.q.val()
+        // Clock 5: the decision, and its slot's position counted again.
+        self.out_pos.clock.next = self.clock.val();
+        self.out_pos.reset.next = self.reset.val();
+        self.out_pos.flags.next.valid = self.tags.taps[3].val().valid;
+        self.out_pos.flags.next.eol = self.tags.taps[3].val().eol;
+        self.out_pos.flags.next.eof = self.tags.taps[3].val().eof;
+        self.out_pos.flags.next.start = self.starts.taps[2].val();
+        self.out_pos.flags.next.domain = false;
+        self.out_xy.tag.next = self.out_pos.tag.val();
+        self.corner.next = self.decide.q.val()
             & self.cmp[0].q.val()
             & self.cmp[1].q.val()
             & self.cmp[2].q.val()
@@ -370,9 +417,12 @@ impl Logic for Nms {
             & self.cmp[6].q.val()
             & self.cmp[7].q.val()
             & self.cmp[8].q.val();
+        self.valid_r.d.next = self.corner.val();
         self.valid_r.clear.next = self.reset.val();
-        self.x_r.d.next = self.tap3_xy.x.val() - self.three.val();
-        self.y_r.d.next = self.tap3_xy.y.val() - self.three.val();
+        if self.corner.val() {
+            self.x_r.d.next = self.tags.taps[3].val().x - self.three.val();
+            self.y_r.d.next = self.out_xy.y.val() - self.three.val();
+        }
         if self.zh.q.val().moved2 {
             self.score_r.d.next = self.centre.q.val();
         }
@@ -380,6 +430,6 @@ impl Logic for Nms {
         self.corner_x.next = self.x_r.q.val();
         self.corner_y.next = self.y_r.q.val();
         self.corner_score.next = self.score_r.q.val();
-        self.tag_out.next = self.tags.taps[4].val();
+        self.frame_end.next = self.tags.taps[4].val().valid & self.tags.taps[4].val().eof;
     }
 }

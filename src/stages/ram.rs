@@ -15,10 +15,24 @@
 //!   buffer of up to [`ECP5_DEPTH`] words instantiates DP16KD blocks with
 //!   it (`REGMODE_B = "OUTREG"`); `tests/blocks/line_ram.rs` runs that
 //!   branch against a model of the primitive (`synth/cells/dp16kd_sim.v`).
-//! - Depth: the build's maximum frame width, not a power of two, so that a
-//!   1920-pixel row of 8-bit pixels takes two M10K blocks on Cyclone V and
-//!   not four. Addresses at or beyond the depth are never used by a frame
-//!   the core was built for (they read 0 in native simulation, X in Verilog).
+//! - Depth: the build's maximum frame width, so that a 1920-pixel row of
+//!   8-bit pixels takes two M10K blocks on Cyclone V and not four (the
+//!   12-bit address would give 4096 words). Addresses at or beyond the
+//!   depth are never used by a frame the core was built for (they read 0
+//!   in native simulation, X in Verilog).
+//! - Gray-coded addresses: in block RAM the memory is addressed by
+//!   `a ^ (a >> 1)` on both ports, a one-to-one map, so the words are the same and
+//!   only their places differ. The addresses count up by one a clock, and
+//!   a binary count flips two bits a clock on average, its Gray code one:
+//!   half the toggles at the block RAMs' address pins, the costliest pins
+//!   after the multipliers' (every M10K of a row buffer has its own, four
+//!   for the 33-bit score rows; [`crate::power::gate`]). The Gray code of
+//!   an address below the depth is below the next power of two, which the
+//!   memory spans: on Cyclone V the same M10K blocks, whose depths are
+//!   powers of two, and on ECP5 the 2048 words of a DP16KD. The register
+//!   build (`HARRIS_HDL_ROW_REGISTERS`, defined by the export) keeps binary
+//!   addresses and exactly the depth's words of flip-flops. Native
+//!   simulation addresses in binary: the behaviour is the same.
 //! - Built empty: the Verilog has no `initial` block, the shape that yosys
 //!   and Quartus infer as block RAM. Native simulation reads an unwritten
 //!   word as 0; no decision of the pipeline depends on one.
@@ -70,10 +84,7 @@ fn ecp5_blocks(bits: usize) -> String {
             let (wa, ra) = if a < 3 {
                 ("1'b0".to_string(), "1'b0".to_string())
             } else {
-                (
-                    format!("write_address[{}]", a - 3),
-                    format!("read_address[{}]", a - 3),
-                )
+                (format!("wa[{}]", a - 3), format!("ra[{}]", a - 3))
             };
             pins.push(format!(".ADA{a}({wa}), .ADB{a}({ra})"));
         }
@@ -154,31 +165,49 @@ impl<D: Synth> Logic for LineRam<D> {
     }
 
     fn hdl(&self) -> Verilog {
-        let generic = format!(
-            "\
+        let top = ADDR_BITS - 1;
+        let gray = format!(
+            "/*verilator coverage_off*/\n\
+             wire [{top}:0] ra = read_address ^ {{1'b0, read_address[{top}:1]}};\n\
+             wire [{top}:0] wa = write_address ^ {{1'b0, write_address[{top}:1]}};\n\
+             /*verilator coverage_on*/\n"
+        );
+        let body = |last: usize| {
+            format!(
+                "\
 /*verilator coverage_off*/
 {STYLE_MARK}reg [{msb}:0] mem [0:{last}];
 reg [{msb}:0] read_q;
 /*verilator coverage_on*/
 
 always @(posedge clock) begin
-   read_q <= mem[read_address];
+   read_q <= mem[ra];
    read_data <= read_q;
 end
 
 always @(posedge clock) begin
    if (write_enable) begin
-      mem[write_address] <= write_data;
+      mem[wa] <= write_data;
    end
 end",
-            msb = D::BITS - 1,
-            last = self.depth() - 1,
+                msb = D::BITS - 1,
+            )
+        };
+        let generic = format!(
+            "`ifdef HARRIS_HDL_ROW_REGISTERS\n\
+             /*verilator coverage_off*/\n\
+             wire [{top}:0] ra = read_address;\n\
+             wire [{top}:0] wa = write_address;\n\
+             /*verilator coverage_on*/\n\
+             {}\n`else\n{gray}{}\n`endif",
+            body(self.depth() - 1),
+            body(self.depth().next_power_of_two() - 1),
         );
         if self.depth() > ECP5_DEPTH {
             return Verilog::Custom(generic);
         }
         Verilog::Custom(format!(
-            "`ifdef HARRIS_HDL_ECP5\n{}\n`else\n{generic}\n`endif",
+            "`ifdef HARRIS_HDL_ECP5\n{gray}{}\n`else\n{generic}\n`endif",
             ecp5_blocks(D::BITS)
         ))
     }

@@ -471,13 +471,14 @@ impl Logic for HarrisProposed {
         self.nms.score_zero.next = self.response.score_zero.val();
         self.tag_count.flags.next = self.response.tag_out.val();
         self.nms.tag_in.next = self.tag_count.tag.val();
+        self.nms.start.next = self.response.tag_out.val().start;
         self.events.corner_valid.next = self.nms.corner_valid.val();
         self.events.corner_x.next = self.nms.corner_x.val();
         self.events.corner_y.next = self.nms.corner_y.val();
         self.events.corner_score.next = self.nms.corner_score.val();
         // End of frame, and (PROPOSED) its pruning statistics.
         // The decision of the frame's last pixel (valid, end of frame).
-        self.done.d.next = self.nms.tag_out.val().get_bit(0) & self.nms.tag_out.val().get_bit(26);
+        self.done.d.next = self.nms.frame_end.val();
         self.done.clear.next = self.inputs.reset_q.val();
         self.events.frame_done.next = self.done.q.val();
         self.events.pruned.next = self.ncdzp.stat_pruned.val();
