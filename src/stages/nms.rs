@@ -70,10 +70,11 @@ struct Word {
 }
 
 /// What the registers in flight keep of a slot: its flags (those
-/// [`TagCount`] reads but `start`, which has registers of its own), its column (the row buffers' write address, and
-/// the corner's), and whether it triggers a decision (`x >= 6` and `y >=
-/// 6`, see the border rule). Synthesis drops the bits that no later clock
-/// reads from the later registers.
+/// [`TagCount`] reads but `start`, which has registers of its own), its
+/// column (the row buffers' write address, and the corner's), and whether
+/// it triggers a decision (`x >= 6` and `y >= 6`, see the border rule).
+/// Synthesis drops the bits that no later clock reads from the later
+/// registers.
 #[derive(Clone, Copy, Debug, PartialEq, Default, LogicStruct)]
 struct Slot {
     valid: bool,

@@ -21,8 +21,8 @@
 //!   depth are never used by a frame the core was built for (they read 0
 //!   in native simulation, X in Verilog).
 //! - Gray-coded addresses: in block RAM the memory is addressed by
-//!   `a ^ (a >> 1)` on both ports, a one-to-one map, so the words are the same and
-//!   only their places differ. The addresses count up by one a clock, and
+//!   `a ^ (a >> 1)` on both ports, a one-to-one map, so the words are the
+//!   same and only their places differ. The addresses count up by one a clock, and
 //!   a binary count flips two bits a clock on average, its Gray code one:
 //!   half the toggles at the block RAMs' address pins, the costliest pins
 //!   after the multipliers' (every M10K of a row buffer has its own, four
