@@ -18,8 +18,9 @@
 //!   pointer.
 //! - Lossless: `space` (the `pixel_ready` port) is high while at most
 //!   `limit` records are stored. A source honours it with ready latency 1
-//!   (a pixel in clock `k + 1` only after `pixel_ready` in clock `k`), so
-//!   after `space` falls at most the pixels of two more clocks enter, and
+//!   or 2 (a pixel in clock `k + 1` or `k + 2` only after `pixel_ready` in
+//!   clock `k`; the video input registers it, so latency 2), so after
+//!   `space` falls at most the pixels of three more clocks enter, and
 //!   each pixel in the pipeline makes at most one record: with `limit` =
 //!   [`DEPTH`] minus the pipeline's latency before the FIFO minus
 //!   [`MARGIN`], no record is ever dropped, however long the sink stalls
@@ -41,10 +42,12 @@ use rust_hdl::prelude::*;
 /// Records the FIFO holds.
 pub const DEPTH: usize = 32;
 /// Records beyond the pipeline's latency that may still arrive after
-/// `space` falls: the pixels of the clock `pixel_ready` is read in and of the
-/// clock it is registered in, the frame-end record, NCDZP's end-of-row
-/// flush (two columns decided without a pixel) and one spare.
-pub const MARGIN: usize = 6;
+/// `space` falls: the pixels of the clock `pixel_ready` is read in, of the
+/// clock it is registered in and of the clock the video input registers it
+/// in (the wrapped tops' ready latency 2, [`super::video_in`]), the
+/// frame-end record, NCDZP's end-of-row flush (two columns decided without
+/// a pixel) and one spare.
+pub const MARGIN: usize = 7;
 /// Bits of a FIFO pointer and of the record count.
 const PTR_BITS: usize = 5;
 

@@ -44,14 +44,18 @@
 //!   their order); beats up to the next start of frame are dropped.
 //! - Output to the core, registered: `pixel`, `pixel_valid`, `sof` (at
 //!   `(0, 0)`), the frame's `width`, `height`, `threshold` and `prune_num`.
-//!   A pixel goes out only in a clock after one with the core's
-//!   `pixel_ready` high (`core_ready`), as the core requires.
+//!   `core_ready` (the core's `pixel_ready`) is registered on entry like
+//!   the beats, so a pixel goes out two clocks after a clock with it high
+//!   at the earliest (ready latency 2: the event FIFO's [`MARGIN`] counts
+//!   the clock of that register).
 //! - Latency: 3 clocks from a beat on the ports to its pixel on the core's
 //!   inputs when the core is ready (input register, FIFO, output register).
 //! - Reset (synchronous, active high): empties the FIFO, waits for a start
 //!   of frame, and sets the Avalon size to the core's maximum.
 
 use super::boundary::Num;
+#[cfg(doc)]
+use super::events::MARGIN;
 use super::response::Score;
 use super::tag::{Coord, Size};
 use super::window::Pixel;
@@ -143,6 +147,10 @@ pub struct VideoIn {
     in_first: DFF<bool>,
     in_last: DFF<bool>,
     ready_r: DFF<bool>,
+    /// The core's `pixel_ready`, registered on entry like the beats: the
+    /// emit that moves the FIFO and the position starts from a register
+    /// beside them, not from the core's event FIFO across the chip.
+    core_ready_r: DFF<bool>,
     fifo_data: [DFF<Pixel>; DEPTH],
     fifo_first: [DFF<bool>; DEPTH],
     fifo_last: [DFF<bool>; DEPTH],
@@ -168,6 +176,8 @@ pub struct VideoIn {
     h_first: Signal<Local, bool>,
     h_last: Signal<Local, bool>,
     state: DFF<State>,
+    /// The next pixel's column and row, 0 between frames; the column is
+    /// also 0 while `eol_r` marks the row's last one.
     x: DFF<Coord>,
     y: DFF<Coord>,
     last_x: DFF<Coord>,
@@ -188,6 +198,8 @@ pub struct VideoIn {
     eol: Signal<Local, bool>,
     eof: Signal<Local, bool>,
     emit: Signal<Local, bool>,
+    /// Between frames (the state register decoded).
+    idle: Signal<Local, bool>,
     at_start: Signal<Local, bool>,
     start_frame: Signal<Local, bool>,
     emit_pixel: Signal<Local, Pixel>,
@@ -272,6 +284,7 @@ impl VideoIn {
             in_first: Default::default(),
             in_last: Default::default(),
             ready_r: Default::default(),
+            core_ready_r: Default::default(),
             fifo_data: Default::default(),
             fifo_first: Default::default(),
             fifo_last: Default::default(),
@@ -303,6 +316,7 @@ impl VideoIn {
             eol: Default::default(),
             eof: Default::default(),
             emit: Default::default(),
+            idle: Default::default(),
             at_start: Default::default(),
             start_frame: Default::default(),
             emit_pixel: Default::default(),
@@ -358,6 +372,7 @@ impl Logic for VideoIn {
             o_pixel, o_valid, o_sof, o_width, o_height, o_t, o_num, o_started, o_short, o_long,
             o_control
         );
+        self.core_ready_r.clock.next = self.clock.val();
         for i in 0..DEPTH {
             self.fifo_data[i].clock.next = self.clock.val();
             self.fifo_first[i].clock.next = self.clock.val();
@@ -376,6 +391,7 @@ impl Logic for VideoIn {
         } else {
             self.in_valid.d.next = self.valid.val() & self.ready_r.q.val();
         }
+        self.core_ready_r.d.next = self.core_ready.val();
         // The FIFO: its head is entry 0, a register.
         self.push.next = self.in_valid.q.val();
         self.h_data.next = self.fifo_data[0].q.val();
@@ -400,6 +416,7 @@ impl Logic for VideoIn {
         }
         self.pop.next = false;
         self.emit.next = false;
+        self.idle.next = false;
         self.start_frame.next = false;
         self.emit_pixel.next = self.h_data.val();
         self.o_short.d.next = false;
@@ -407,6 +424,7 @@ impl Logic for VideoIn {
         self.o_control.d.next = false;
         match self.state.q.val() {
             State::Idle => {
+                self.idle.next = true;
                 if self.have.val() {
                     if self.h_first.val() {
                         if self.avalon.val() {
@@ -446,7 +464,7 @@ impl Logic for VideoIn {
                     // frame's own first pixel carries TUSER).
                     self.o_short.d.next = true;
                     self.state.d.next = State::Pad;
-                } else if self.have.val() & self.core_ready.val() {
+                } else if self.have.val() & self.core_ready_r.q.val() {
                     self.pop.next = true;
                     self.emit.next = true;
                     if self.avalon.val() {
@@ -478,7 +496,7 @@ impl Logic for VideoIn {
             }
             State::Pad => {
                 self.emit_pixel.next = self.zero_pixel.val();
-                if self.core_ready.val() {
+                if self.core_ready_r.q.val() {
                     self.emit.next = true;
                     if self.eof.val() {
                         self.state.d.next = State::Idle;
@@ -540,8 +558,6 @@ impl Logic for VideoIn {
         self.o_started.d.next = self.start_frame.val();
         if self.start_frame.val() {
             self.state.d.next = State::Video;
-            self.x.d.next = self.zero_coord.val();
-            self.y.d.next = self.zero_coord.val();
             // (Frames are at least 7 x 7: (0, 0) ends no row.)
             self.eol_r.d.next = false;
             self.at_start_r.d.next = true;
@@ -562,13 +578,22 @@ impl Logic for VideoIn {
             self.o_pixel.d.next = self.emit_pixel.val();
             self.at_start_r.d.next = false;
             if self.eol.val() {
-                self.x.d.next = self.zero_coord.val();
                 self.y.d.next = self.y_inc.val();
                 self.eol_r.d.next = false;
             } else {
                 self.x.d.next = self.x_inc.val();
                 self.eol_r.d.next = self.x_inc.val() == self.last_x.q.val();
             }
+        }
+        // Between frames the position is the origin; at a row's last column
+        // the column count goes back to 0 at once (it is read only off the
+        // row's end). So the counts' synchronous resets read registers, not
+        // the late `emit`.
+        if self.idle.val() | self.eol.val() {
+            self.x.d.next = self.zero_coord.val();
+        }
+        if self.idle.val() {
+            self.y.d.next = self.zero_coord.val();
         }
         // A pop moves every entry one toward the head; the pushed beat goes
         // into the first entry free after it.

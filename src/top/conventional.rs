@@ -16,8 +16,8 @@
 //!   `reset` are ignored).
 //! - `pixel` in, 8 bits unsigned, qualified by `pixel_valid` in, 1 bit
 //!   (may be low on any clock); `pixel_ready` out, 1 bit: a source may
-//!   present a pixel only in a clock after one with `pixel_ready` high
-//!   (ready latency 1). It is high whenever the event sink keeps up, so one
+//!   present a pixel only in one of the two clocks after one with
+//!   `pixel_ready` high (ready latency 1 or 2). It is high whenever the event sink keeps up, so one
 //!   pixel per clock is then sustained.
 //! - `sof` in, 1 bit: high with the first pixel of a frame; resynchronises
 //!   the position. Frames may also follow each other without it.
@@ -122,7 +122,8 @@ pub struct HarrisConventional {
     pub prune_num: Signal<In, Num>,
     /// The event sink takes the record on the outputs in this clock.
     pub event_ready: Signal<In, bool>,
-    /// A source may present a pixel in the next clock (ready latency 1).
+    /// A source may present a pixel in the next clock or the one after
+    /// (ready latency 1 or 2).
     pub pixel_ready: Signal<Out, bool>,
     /// A record: a corner event, in raster order, or a frame end.
     pub event_valid: Signal<Out, bool>,

@@ -144,7 +144,8 @@ pub struct HarrisProposed {
     pub prune_num: Signal<In, Num>,
     /// The event sink takes the record on the outputs in this clock.
     pub event_ready: Signal<In, bool>,
-    /// A source may present a pixel in the next clock (ready latency 1).
+    /// A source may present a pixel in the next clock or the one after
+    /// (ready latency 1 or 2).
     pub pixel_ready: Signal<Out, bool>,
     /// A record: a corner event, in raster order, or a frame end.
     pub event_valid: Signal<Out, bool>,
