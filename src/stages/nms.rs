@@ -56,6 +56,8 @@ pub const LATENCY: usize = 3 + ram::LATENCY;
 pub const PARTS: Parts = &[
     ("rows", Part::Ram),
     ("tags", Part::Control),
+    ("start_r", Part::Control),
+    ("starts", Part::Control),
     ("in_xy", Part::Control),
     ("out_pos", Part::Control),
     ("out_xy", Part::Control),
