@@ -82,6 +82,31 @@ fn frames_of_several_sizes_with_gaps_and_stalls_are_exact() {
     }
 }
 
+#[test]
+fn a_sink_that_cannot_keep_up_holds_the_video_input_and_loses_no_record() {
+    // Noise at T = 0: a corner for about one pixel in twenty, over 80 in
+    // two 40 x 30 frames, while a sink ready one clock in a hundred takes
+    // about 25 in the 2,400 clocks of their pixels. The 32-record event
+    // FIFO must fill, so the core lowers `pixel_ready`, which the video
+    // input registers (ready latency 2) and answers by holding its
+    // beats: every record must still arrive.
+    let img = random_image(40, 30, 7, 0);
+    for interface in WRAPPED {
+        for arch in CORES {
+            let design = Design::with_size(arch, 48, 32)
+                .unwrap()
+                .with_interface(interface);
+            let frames = [(&img, set(0, 205)), (&img, set(0, 205))];
+            let items = stream::frames_items(&design, &frames, || false);
+            let run = both(&design, &items, 0.99, frames.len());
+            let got = run.frames(design.mode().is_some(), &sizes(&frames));
+            assert_eq!(got, model(&design, &frames), "{}", design.label());
+            let corners: usize = got.iter().map(|f| f.corners.len()).sum();
+            assert!(corners > 80, "{}: {corners} corners", design.label());
+        }
+    }
+}
+
 /// `img` as the core receives it when only its first `n` pixels arrive:
 /// the rest of the frame is zeros.
 fn cut(img: &Image, n: usize) -> Image {
