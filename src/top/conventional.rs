@@ -17,8 +17,8 @@
 //! - `pixel` in, 8 bits unsigned, qualified by `pixel_valid` in, 1 bit
 //!   (may be low on any clock); `pixel_ready` out, 1 bit: a source may
 //!   present a pixel only in one of the two clocks after one with
-//!   `pixel_ready` high (ready latency 1 or 2). It is high whenever the event sink keeps up, so one
-//!   pixel per clock is then sustained.
+//!   `pixel_ready` high (ready latency 1 or 2). It is high whenever the
+//!   event sink keeps up, so one pixel per clock is then sustained.
 //! - `sof` in, 1 bit: high with the first pixel of a frame; resynchronises
 //!   the position. Frames may also follow each other without it.
 //! - `threshold` in, 32 bits unsigned: `T`; `prune_num` in, 12 bits
