@@ -21,6 +21,22 @@ pub enum Part {
 /// A stage's sub-blocks that are not plain data path, by field name.
 pub type Parts = &'static [(&'static str, Part)];
 
+/// `PartialEq` of a `LogicStruct` by its fields, every field compared
+/// (`&`, not `&&`) and inlined: native simulation compares each signal's
+/// value with its next in every settle pass, and a derived `eq` is a call
+/// with a branch per field.
+macro_rules! fields_eq {
+    ($name:ident: $($field:ident),+) => {
+        impl PartialEq for $name {
+            #[inline]
+            fn eq(&self, other: &Self) -> bool {
+                true $(& (self.$field == other.$field))+
+            }
+        }
+    };
+}
+pub(crate) use fields_eq;
+
 pub mod arith;
 pub mod boundary;
 pub mod csr;

@@ -120,7 +120,7 @@ mod ports {
     use rust_hdl::prelude::*;
 
     /// A gradient column: `Ix` and `Iy` of its three rows (`col`).
-    #[derive(Clone, Copy, Debug, PartialEq, Default, LogicStruct)]
+    #[derive(Clone, Copy, Debug, Default, LogicStruct)]
     pub struct Grads {
         /// `Ix` of the column's first row.
         pub ix0: Grad,
@@ -135,23 +135,25 @@ mod ports {
         /// `Iy` of its third row.
         pub iy2: Grad,
     }
+    crate::stages::fields_eq!(Grads: ix0, ix1, ix2, iy0, iy1, iy2);
 
     /// The column sums `sum |Ix|`, `sum |Iy|` of the lookahead column
     /// (`sums`, from [`super::Lookahead`]).
-    #[derive(Clone, Copy, Debug, PartialEq, Default, LogicStruct)]
+    #[derive(Clone, Copy, Debug, Default, LogicStruct)]
     pub struct Sums {
         /// `sum |Ix|` over its three rows.
         pub x: Bits<10>,
         /// `sum |Iy|` over its three rows.
         pub y: Bits<10>,
     }
+    crate::stages::fields_eq!(Sums: x, y);
 
     /// The lookahead's pixels ([`super::Lookahead`]'s `ahead`): of the
     /// row-buffer window shifted by its entering column, those that the
     /// differences of its middle column need (`Ix` of window rows 1 to 3,
     /// `Iy` of window rows 1 to 3, as
     /// [`crate::stages::gradient::Differences`] takes them).
-    #[derive(Clone, Copy, Debug, PartialEq, Default, LogicStruct)]
+    #[derive(Clone, Copy, Debug, Default, LogicStruct)]
     pub struct Ahead {
         /// The left column (column 1 of the window, counting from 0), row 1.
         pub left1: Pixel,
@@ -176,18 +178,20 @@ mod ports {
         /// The middle column, row 4.
         pub mid4: Pixel,
     }
+    crate::stages::fields_eq!(Ahead: left1, left2, left3, right1, right2, right3, mid0, mid1, mid2, mid3, mid4);
 }
 
 /// The NC flags that go with the held columns (newest first): the flag of
 /// the centre each was decided with.
-#[derive(Clone, Copy, Debug, PartialEq, Default, LogicStruct)]
+#[derive(Clone, Copy, Debug, Default, LogicStruct)]
 struct HeldNc {
     nc0: bool,
     nc1: bool,
 }
+crate::stages::fields_eq!(HeldNc: nc0, nc1);
 
 /// The flags of a slot, carried to the decision in place of its tag.
-#[derive(Clone, Copy, Debug, PartialEq, Default, LogicStruct)]
+#[derive(Clone, Copy, Debug, Default, LogicStruct)]
 struct Flags {
     valid: bool,
     /// `x >= 2`: it starts a column.
@@ -203,6 +207,7 @@ struct Flags {
     /// it short when `sof` resynchronised the position).
     start: bool,
 }
+crate::stages::fields_eq!(Flags: valid, starts, emits, centre, top, eol, eof, start);
 
 /// The lookahead column's sums `sum |Ix|`, `sum |Iy|` over its three rows,
 /// from the pixels of [`Ahead`] (combinational), for NCDZP's `sums`: part
@@ -273,56 +278,45 @@ impl Logic for Lookahead {
 }
 
 /// The held pixel column: rows 1 to 3 of the column that left the window.
-#[derive(Clone, Copy, Debug, PartialEq, Default, LogicStruct)]
+#[derive(Clone, Copy, Debug, Default, LogicStruct)]
 struct HeldPixels {
     a1: Pixel,
     a2: Pixel,
     a3: Pixel,
 }
+crate::stages::fields_eq!(HeldPixels: a1, a2, a3);
 
 /// The column NCDZP holds as pixels (part of the NCDZP stage, a child of
-/// the top level beside it): the row-buffer window seen one shift older,
-/// for Gradient Computation. So a gradient column that waits for its
-/// decision is computed a pixel later, and waits as the 24 bits of pixels
-/// it needs (rows 1 to 3 of the column that left the window: Gradient
-/// Computation's left column) rather than as 54 bits of gradients. The
-/// register shifts with the window (`shift`, from
-/// [`super::window::RowWindow::shift`]), whose row-end flush shift
-/// ([`Ncdzp::window_flush`]) brings a row's last column to Gradient
-/// Computation after its last pixel.
+/// the top level beside it), for Gradient Computation, which takes the
+/// row-buffer window one shift older: its left column is this one, its
+/// middle and right columns the window's two oldest. So a gradient column
+/// that waits for its decision is computed a pixel later, and waits as
+/// the 24 bits of pixels it needs (rows 1 to 3 of the column that left
+/// the window: Gradient Computation reads only rows 1 to 3 of its left
+/// column) rather than as 54 bits of gradients. The register shifts with
+/// the window (`shift`, from [`super::window::RowWindow::shift`]), whose
+/// row-end flush shift ([`Ncdzp::window_flush`]) brings a row's last
+/// column to Gradient Computation after its last pixel.
 ///
-/// - Input: the window (`window[r * 3 + c]`, as `RowWindow` gives it).
-/// - Output: `delayed`, the window Gradient Computation takes: columns
-///   `x-3 ..= x-1` of the window's trigger `(x, y)`. Rows 0 and 4 of its
-///   left and right columns are 0: Gradient Computation reads only rows 1
-///   to 3 of those.
+/// - Input: rows 1 to 3 of the window's oldest column (`window[3]`,
+///   `window[6]`, `window[9]` as `RowWindow` gives it).
+/// - Output: `held`, those rows as they were before the window's last
+///   shift. The top level wires Gradient Computation's window of them and
+///   of the window (only 3 ports each way: in native simulation every
+///   port is a signal settled in every pass).
 /// - Latency: none of its own; a column reaches Gradient Computation one
 ///   shift later than in the conventional top.
-#[derive(LogicBlock)]
+#[derive(LogicBlock, Default)]
 pub struct HeldColumn {
     /// The clock.
     pub clock: Signal<In, Clock>,
     /// The window shifts in this clock.
     pub shift: Signal<In, bool>,
-    /// The row-buffer window.
-    pub window: [Signal<In, Pixel>; 15],
-    /// The window, one shift older.
-    pub delayed: [Signal<Out, Pixel>; 15],
+    /// Rows 1 to 3 of the window's oldest column.
+    pub oldest: [Signal<In, Pixel>; 3],
+    /// The same rows, one shift older.
+    pub held: [Signal<Out, Pixel>; 3],
     regs: DFF<HeldPixels>,
-    zero: Constant<Pixel>,
-}
-
-impl Default for HeldColumn {
-    fn default() -> Self {
-        Self {
-            clock: Default::default(),
-            shift: Default::default(),
-            window: Default::default(),
-            delayed: Default::default(),
-            regs: Default::default(),
-            zero: Constant::new(0.into()),
-        }
-    }
 }
 
 impl Logic for HeldColumn {
@@ -330,24 +324,13 @@ impl Logic for HeldColumn {
     fn update(&mut self) {
         dff_setup!(self, clock, regs);
         if self.shift.val() {
-            self.regs.d.next.a1 = self.window[3].val();
-            self.regs.d.next.a2 = self.window[6].val();
-            self.regs.d.next.a3 = self.window[9].val();
+            self.regs.d.next.a1 = self.oldest[0].val();
+            self.regs.d.next.a2 = self.oldest[1].val();
+            self.regs.d.next.a3 = self.oldest[2].val();
         }
-        // Left: the held column; middle and right: the window's two oldest.
-        self.delayed[0].next = self.zero.val();
-        self.delayed[3].next = self.regs.q.val().a1;
-        self.delayed[6].next = self.regs.q.val().a2;
-        self.delayed[9].next = self.regs.q.val().a3;
-        self.delayed[12].next = self.zero.val();
-        for r in 0..5 {
-            self.delayed[r * 3 + 1].next = self.window[r * 3].val();
-        }
-        self.delayed[2].next = self.zero.val();
-        self.delayed[5].next = self.window[4].val();
-        self.delayed[8].next = self.window[7].val();
-        self.delayed[11].next = self.window[10].val();
-        self.delayed[14].next = self.zero.val();
+        self.held[0].next = self.regs.q.val().a1;
+        self.held[1].next = self.regs.q.val().a2;
+        self.held[2].next = self.regs.q.val().a3;
     }
 }
 
@@ -355,28 +338,30 @@ impl Logic for HeldColumn {
 /// sums (`x`, `y`, from the lookahead a clock before) and `q` of clock 1's
 /// centre. (A wider register would be several words in Verilator's C++,
 /// each field's load a masked write across them: see [`Ncdzp`].)
-#[derive(Clone, Copy, Debug, PartialEq, Default, LogicStruct)]
+#[derive(Clone, Copy, Debug, Default, LogicStruct)]
 struct NcPath {
     x: Bits<10>,
     y: Bits<10>,
     q: Q,
 }
+crate::stages::fields_eq!(NcPath: x, y, q);
 
 /// The NC path's registers loaded on starts: the column sums of the
 /// previous arrival (`wx`, `wy`) and those of the previous two added (`px`,
 /// `py`, so `a'` and `c'` are each one addition from the registers).
-#[derive(Clone, Copy, Debug, PartialEq, Default, LogicStruct)]
+#[derive(Clone, Copy, Debug, Default, LogicStruct)]
 struct NcPair {
     wx: Bits<10>,
     wy: Bits<10>,
     px: Bits<11>,
     py: Bits<11>,
 }
+crate::stages::fields_eq!(NcPair: wx, wy, px, py);
 
 /// What the later stages know of the position of the last column passed
 /// on (its [`tag::Flags`]), the output slot's skip flag, and two flags of
 /// the zeros and the flush.
-#[derive(Clone, Copy, Debug, PartialEq, Default, LogicStruct)]
+#[derive(Clone, Copy, Debug, Default, LogicStruct)]
 struct OutTag {
     /// A column of its row was passed on before it (`x >= 3`).
     c1: bool,
@@ -398,6 +383,7 @@ struct OutTag {
     /// The row being flushed is its frame's last.
     row_eof: bool,
 }
+crate::stages::fields_eq!(OutTag: c1, x4, ry, y4, start, eol, eof, skip, zeros, nc, row_eof);
 
 /// The output slot's valid bit, "a column has been passed on since
 /// `reset`", the flush steps still to make, the held columns' "a pixel's
@@ -405,7 +391,7 @@ struct OutTag {
 /// is inside a frame" (a frame start there cuts it short) and "the last
 /// clock decided a frame's last centre" (its statistics land now); `reset`
 /// clears them.
-#[derive(Clone, Copy, Debug, PartialEq, Default, LogicStruct)]
+#[derive(Clone, Copy, Debug, Default, LogicStruct)]
 struct Ctl {
     out_v: bool,
     started: bool,
@@ -415,33 +401,37 @@ struct Ctl {
     in_frame: bool,
     stat_load: bool,
 }
+crate::stages::fields_eq!(Ctl: out_v, started, flush, v0, v1, in_frame, stat_load);
 
 /// The frame statistics in progress: maximum `q` of this frame and the
 /// pruned count in two parts (the high part loads only when the low four
 /// bits carry).
-#[derive(Clone, Copy, Debug, PartialEq, Default, LogicStruct)]
+#[derive(Clone, Copy, Debug, Default, LogicStruct)]
 struct Count {
     m_cur: Q,
     count_lo: Bits<4>,
     count_hi: Bits<{ COUNT_BITS - 4 }>,
 }
+crate::stages::fields_eq!(Count: m_cur, count_lo, count_hi);
 
 /// The threshold: maximum `q` of the last finished frame, `num` of the
 /// frame at the decision, and `t` made of them.
-#[derive(Clone, Copy, Debug, PartialEq, Default, LogicStruct)]
+#[derive(Clone, Copy, Debug, Default, LogicStruct)]
 struct Thr {
     m_prev: Q,
     num: Bits<FRAC_NUM_BITS>,
     t: Q,
 }
+crate::stages::fields_eq!(Thr: m_prev, num, t);
 
 /// The statistics of the last finished frame besides its maximum `q`
 /// (`Thr::m_prev`): its pruned count and the `t` it used.
-#[derive(Clone, Copy, Debug, PartialEq, Default, LogicStruct)]
+#[derive(Clone, Copy, Debug, Default, LogicStruct)]
 struct Stat {
     pruned: Bits<COUNT_BITS>,
     t_done: Q,
 }
+crate::stages::fields_eq!(Stat: pruned, t_done);
 
 /// Non-corner detection and zero propagation (see the module doc).
 ///

@@ -64,12 +64,13 @@ pub const PARTS: Parts = &[
 ];
 
 /// A score as the row buffers keep it, with its zero flag.
-#[derive(Clone, Copy, Debug, PartialEq, Default, LogicStruct)]
+#[derive(Clone, Copy, Debug, Default, LogicStruct)]
 struct Word {
     score: Score,
     /// `score == 0`.
     zero: bool,
 }
+crate::stages::fields_eq!(Word: score, zero);
 
 /// What the registers in flight keep of a slot: its flags (those
 /// [`TagCount`] reads but `start`, which has registers of its own), its
@@ -77,7 +78,7 @@ struct Word {
 /// it triggers a decision (`x >= 6` and `y >= 6`, see the border rule).
 /// Synthesis drops the bits that no later clock reads from the later
 /// registers.
-#[derive(Clone, Copy, Debug, PartialEq, Default, LogicStruct)]
+#[derive(Clone, Copy, Debug, Default, LogicStruct)]
 struct Slot {
     valid: bool,
     eol: bool,
@@ -85,12 +86,13 @@ struct Slot {
     decides: bool,
     x: Coord,
 }
+crate::stages::fields_eq!(Slot: valid, eol, eof, decides, x);
 
 /// The zero holds' flags: the score is 0 one and two clocks later (beside
 /// `score_d`), per window row the zeros shifted in since its last other
 /// score (up to 3: the row is zeros), and the window and the centre changed
 /// at the last clock edge.
-#[derive(Clone, Copy, Debug, PartialEq, Default, LogicStruct)]
+#[derive(Clone, Copy, Debug, Default, LogicStruct)]
 struct Zeros {
     z0: bool,
     z1: bool,
@@ -100,6 +102,7 @@ struct Zeros {
     moved: bool,
     moved2: bool,
 }
+crate::stages::fields_eq!(Zeros: z0, z1, zc0, zc1, zc2, moved, moved2);
 
 /// Non-maximal suppression over a 3x3 window of scores.
 #[derive(LogicBlock)]

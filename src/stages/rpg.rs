@@ -24,12 +24,13 @@ pub const PARTS: Parts = &[];
 
 /// `nc_in` one to three clocks later, in one register (one block to
 /// simulate instead of three).
-#[derive(Clone, Copy, Debug, PartialEq, Default, LogicStruct)]
+#[derive(Clone, Copy, Debug, Default, LogicStruct)]
 struct Delayed {
     d1: bool,
     d2: bool,
     d3: bool,
 }
+crate::stages::fields_eq!(Delayed: d1, d2, d3);
 
 /// RPG: the reset of `a`, `b`, `c` at NC centres (proposed architecture).
 #[derive(LogicBlock, Default)]

@@ -72,7 +72,7 @@ mod flags {
 
     /// What the stages between Gradient Computation and Non-Maximal
     /// Suppression know of a slot, bit 0 first.
-    #[derive(Clone, Copy, Debug, PartialEq, Eq, Default, LogicStruct)]
+    #[derive(Clone, Copy, Debug, Eq, Default, LogicStruct)]
     pub struct Flags {
         /// The slot holds a pixel (a column, a centre).
         pub valid: bool,
@@ -86,6 +86,7 @@ mod flags {
         /// (`x >= 4` and `y >= 4`).
         pub domain: bool,
     }
+    crate::stages::fields_eq!(Flags: valid, eol, eof, start, domain);
 }
 
 /// The flags of a valid slot with trigger `(x, y)`, in a stream whose rows

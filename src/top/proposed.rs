@@ -106,7 +106,7 @@ pub const STAGES: super::Stages = &[
 /// the zero columns shifted into Smoothing's window since its last other
 /// column (`zc`, up to 3: the window is all zeros), Smoothing's sum
 /// registers hold zeros (`sz`).
-#[derive(Clone, Copy, Debug, PartialEq, Default, LogicStruct)]
+#[derive(Clone, Copy, Debug, Default, LogicStruct)]
 struct Holds {
     skip1: bool,
     skip2: bool,
@@ -119,6 +119,7 @@ struct Holds {
     zc: Bits<2>,
     sz: bool,
 }
+crate::stages::fields_eq!(Holds: skip1, skip2, nc1, nc2, nc3, nc4, z1, z2, zc, sz);
 
 /// The proposed detector, in paper or exact mode (see the module doc).
 #[derive(LogicBlock)]
@@ -192,6 +193,8 @@ pub struct HarrisProposed {
     /// Gradient Computation's flags (unused: NCDZP's output tags are the
     /// columns').
     no_flags: Constant<Flags>,
+    /// Gradient Computation's unread window pixels.
+    no_pixel: Constant<Pixel>,
     /// GATED: the stages hold pruned columns and centres.
     gated: Constant<bool>,
     /// The delayed flags of the holds (see [`Holds`]).
@@ -254,6 +257,7 @@ impl HarrisProposed {
             done: Default::default(),
             events: EventFifo::new(super::latency(Some(mode)) - events::LATENCY),
             no_flags: Constant::new(Flags::default()),
+            no_pixel: Constant::new(0.into()),
             gated: Constant::new(false),
             holds: Default::default(),
             zeros: Default::default(),
@@ -376,10 +380,21 @@ impl Logic for HarrisProposed {
         self.held.clock.next = self.clock.val();
         self.held.shift.next = self.window.shift.val();
         self.window.flush.next = self.ncdzp.window_flush.val();
-        for i in 0..15 {
-            self.held.window[i].next = self.window.window[i].val();
-            self.gradient.window[i].next = self.held.delayed[i].val();
+        // Gradient Computation's left column is the held one, its middle
+        // and right columns the window's two oldest (rows 0 and 4 of the
+        // left and right columns, which it does not read, are 0).
+        for r in 0..3 {
+            self.held.oldest[r].next = self.window.window[3 * r + 3].val();
+            self.gradient.window[3 * r + 3].next = self.held.held[r].val();
+            self.gradient.window[3 * r + 5].next = self.window.window[3 * r + 4].val();
         }
+        for r in 0..5 {
+            self.gradient.window[3 * r + 1].next = self.window.window[3 * r].val();
+        }
+        self.gradient.window[0].next = self.no_pixel.val();
+        self.gradient.window[2].next = self.no_pixel.val();
+        self.gradient.window[12].next = self.no_pixel.val();
+        self.gradient.window[14].next = self.no_pixel.val();
         self.gradient.tag_in.next = self.no_flags.val();
         // PROPOSED: NCDZP between Gradient Computation and Product of Gradients.
         // Its sums look ahead: the pixels of the window shifted by the
