@@ -10,7 +10,8 @@
 # DSP block (MULT18X18D input registers), `mul_q_out` q's product in the
 # DSP's output register, `compare` the result of `q <= t`. (t's multiply,
 # a cut of this probe until 7898a50, is registered in the design since:
-# `arith::MulPipe`.) Needs the flow of `harris-hdl timing` (run it once to
+# `arith::MulPipe`.) `sums` registers the lookahead's column sums too (two
+# clocks from the row buffers to `nc`: differences, then sums). Needs the flow of `harris-hdl timing` (run it once to
 # install its tools), and routes with its placer timing weight.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -65,15 +66,22 @@ def compare(s):
     assert cmp in s
     s = s.replace(cmp, "cmp_r", 1)
     return s.replace("    reg  [11:0] mul_q$a;", "    reg cmp_r;\n    always @(posedge clock) cmp_r <= " + cmp + ";\n    reg  [11:0] mul_q$a;", 1)
+def sums(s):
+    name = [m for m in re.findall(r"^module (\S+\$lookahead)\(", s, re.M)][0]
+    old = module(s, name)
+    assert old.count("always @(*) begin") == 1 and " = xf[10:1];" in old
+    new = old.replace("always @(*) begin", "always @(posedge clock) begin")
+    new = new.replace(" = xf[10:1];", " <= xf[10:1];").replace(" = yf[10:1];", " <= yf[10:1];")
+    return s.replace(old, new)
 steps = [("as exported", base)]
 for name, f in [("la_split", la_split), ("+ mul_q", mul_q),
-                ("+ mul_q_out", mul_q_out), ("+ compare", compare)]:
+                ("+ mul_q_out", mul_q_out), ("+ compare", compare), ("+ sums", sums)]:
     steps.append((name, f(steps[-1][1])))
 for i, (name, v) in enumerate(steps):
     open(f"{out}/v{i}.v", "w").write(v)
     open(f"{out}/v{i}.name", "w").write(name)
 PY
-for i in $(seq 0 4); do
+for i in $(seq 0 5); do
     d=$dir/run$i
     mkdir -p "$d"
     cp "$dir/v$i.v" "$d/top.v"
