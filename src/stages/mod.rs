@@ -24,12 +24,14 @@ pub type Parts = &'static [(&'static str, Part)];
 /// `PartialEq` of a `LogicStruct` by its fields, every field compared
 /// (`&`, not `&&`) and inlined: native simulation compares each signal's
 /// value with its next in every settle pass, and a derived `eq` is a call
-/// with a branch per field.
+/// with a branch per field. The list must name every field: an exhaustive
+/// pattern of them checks it when it compiles.
 macro_rules! fields_eq {
     ($name:ident: $($field:ident),+) => {
         impl PartialEq for $name {
             #[inline]
             fn eq(&self, other: &Self) -> bool {
+                let $name { $($field: _),+ } = self;
                 true $(& (self.$field == other.$field))+
             }
         }
