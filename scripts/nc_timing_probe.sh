@@ -11,8 +11,9 @@
 # DSP's output register, `compare` the result of `q <= t`. (t's multiply,
 # a cut of this probe until 7898a50, is registered in the design since:
 # `arith::MulPipe`.) `sums` registers the lookahead's column sums too (two
-# clocks from the row buffers to `nc`: differences, then sums). Needs the flow of `harris-hdl timing` (run it once to
-# install its tools), and routes with its placer timing weight.
+# clocks from the row buffers to `nc`: differences, then sums). Needs the
+# flow of `harris-hdl timing` (run it once to install its tools), and
+# routes with its placer timing weight.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 arch=${1:-proposed}

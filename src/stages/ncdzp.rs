@@ -22,10 +22,11 @@
 //!   centre domain: NC), in the slots of the next row's first two pixels,
 //!   which start no column of any centre: nothing waits for the next row.
 //! - Held columns: the newest held column waits as pixels, before Gradient
-//!   Computation: [`HeldColumn`] gives Gradient Computation the row-buffer
-//!   window one shift older (24 bits held, not 54 bits of gradients), so
-//!   the column on `col` at a step is the one that leaves in paper mode; in
-//!   exact mode one more waits as gradients (`older`). For the row-end
+//!   Computation: with [`HeldColumn`]'s pixels, Gradient Computation takes
+//!   the row-buffer window one shift older (24 bits held, not 54 bits of
+//!   gradients), so the column on `col` at a step is the one that leaves in
+//!   paper mode; in exact mode one more waits as gradients (`older`). For
+//!   the row-end
 //!   flush the window shifts once more on the clock after a row's last
 //!   pixel entered it (`window_flush`, [`super::window::RowWindow::flush`]):
 //!   a next row's first pixel on that clock is the same shift, and any
