@@ -26,9 +26,8 @@
 //!   the row-buffer window one shift older (24 bits held, not 54 bits of
 //!   gradients), so the column on `col` at a step is the one that leaves in
 //!   paper mode; in exact mode one more waits as gradients (`older`). For
-//!   the row-end
-//!   flush the window shifts once more on the clock after a row's last
-//!   pixel entered it (`window_flush`, [`super::window::RowWindow::flush`]):
+//!   the row-end flush the window shifts once more on the clock after a
+//!   row's last pixel entered it (`window_flush`, [`super::window::RowWindow::flush`]):
 //!   a next row's first pixel on that clock is the same shift, and any
 //!   later one enters after it, so the next row's windows are untouched.
 //! - A frame cut short (`sof` resynchronised the position inside a frame,
