@@ -9,8 +9,9 @@
 # the row buffers' output registers), `mul_q` registers q's factors in the
 # DSP block (MULT18X18D input registers), `mul_q_out` q's product in the
 # DSP's output register, `compare` the result of `q <= t`. (t's multiply,
-# a cut of this probe until 7898a50, is registered in the design since:
-# `arith::MulPipe`.) `sums` registers the lookahead's column sums too (two
+# a cut of this probe until 7898a50, is registered in the design since,
+# and has its factors in the DSP blocks' input registers too: the ECP5
+# form of `arith::MulPipe`.) `sums` registers the lookahead's column sums too (two
 # clocks from the row buffers to `nc`: differences, then sums). Needs the
 # flow of `harris-hdl timing` (run it once to install its tools), and
 # routes with its placer timing weight.

@@ -51,30 +51,37 @@ impl<const A: usize, const B: usize, const P: usize, const SHIFT: usize> Logic
     }
 }
 
-/// Unsigned multiplier with a registered product: `p` takes bits `SHIFT ..
-/// SHIFT+P` of `a * b` at each rising edge with `en` high and holds
-/// otherwise (latency 1; 0 until the first load). For a product whose
-/// factors change seldom (NCDZP's `t`), the register takes the multiply off
-/// the path into its reader.
+/// Unsigned multiplier with registered factors and a registered product:
+/// at each rising edge with `en` high the factor registers take `a`, `b`
+/// and `p` takes bits `SHIFT .. SHIFT+P` of the product of the factors
+/// they held; otherwise all hold. So `p` is the product of the factors of
+/// two loads before (0 until the second load). For a product whose factors
+/// change seldom (NCDZP's `t`), the registers take the multiply off the
+/// paths into it and out of it.
 ///
-/// Quartus can pack the register into the Cyclone V DSP block's output
-/// register. With `HARRIS_HDL_ECP5` defined (the ECP5 flow of `harris-hdl
-/// timing`) the Verilog registers instead the two partial products of `a`'s
-/// low `A - A/2` and high `A/2` bits, each small enough for one MULT18X18D,
-/// and `p` is their sum: the same value on every clock, without the adder
-/// that joins two DSP blocks on the path into the register.
+/// Quartus packs the registers into the Cyclone V DSP block's input and
+/// output registers. With `HARRIS_HDL_ECP5` defined (the ECP5 flow of
+/// `harris-hdl timing`) the Verilog instantiates two MULT18X18D, one for
+/// `a`'s low `A - A/2` bits and one for its high `A/2` bits, each with its
+/// input and output registers (`REG_INPUTA_CLK`, `REG_INPUTB_CLK`,
+/// `REG_OUTPUT_CLK` = `"CLK0"`, clock enable `CE0`), and `p` is the sum of
+/// their registered partial products: the same value on every clock, with
+/// no path from the fabric into a multiplier array or out of it to a
+/// register.
 #[derive(LogicBlock, Default)]
 pub struct MulPipe<const A: usize, const B: usize, const P: usize, const SHIFT: usize> {
     /// The clock.
     pub clock: Signal<In, Clock>,
-    /// Load the product in this clock (a clock enable).
+    /// Load the registers in this clock (a clock enable).
     pub en: Signal<In, bool>,
     /// First factor, unsigned.
     pub a: Signal<In, Bits<A>>,
     /// Second factor, unsigned.
     pub b: Signal<In, Bits<B>>,
-    /// Product bits `SHIFT .. SHIFT+P` of the factors at the last load.
+    /// Product bits `SHIFT .. SHIFT+P` of the factors two loads before.
     pub p: Signal<Out, Bits<P>>,
+    a_r: Signal<Local, Bits<A>>,
+    b_r: Signal<Local, Bits<B>>,
     p_r: Signal<Local, Bits<P>>,
 }
 
@@ -83,8 +90,10 @@ impl<const A: usize, const B: usize, const P: usize, const SHIFT: usize> Logic
 {
     fn update(&mut self) {
         if self.clock.pos_edge() && self.en.val() {
-            let p = (self.a.val().to_u64() * self.b.val().to_u64()) >> SHIFT;
+            let p = (self.a_r.val().to_u64() * self.b_r.val().to_u64()) >> SHIFT;
             self.p_r.next = (p & mask(P)).into();
+            self.a_r.next = self.a.val();
+            self.b_r.next = self.b.val();
         }
         self.p.next = self.p_r.val();
     }
@@ -97,29 +106,59 @@ impl<const A: usize, const B: usize, const P: usize, const SHIFT: usize> Logic
             "pipelined multiplier widths"
         );
         self.p.connect();
+        self.a_r.connect();
+        self.b_r.connect();
         self.p_r.connect();
     }
     fn hdl(&self) -> Verilog {
+        let n = DSP_FACTOR_BITS;
+        let split = A - A / 2;
+        // A MULT18X18D of `a[lo..hi]` (zero-extended) and `b`, registered.
+        let dsp = |name: &str, lo: usize, hi: usize| {
+            let mut pins = Vec::new();
+            // Bit `i` of `v`, or 0 from bit `end` on.
+            let bit = |v: &str, i: usize, end: usize| {
+                if i < end {
+                    format!("{v}[{i}]")
+                } else {
+                    "1'b0".to_string()
+                }
+            };
+            for i in 0..n {
+                let (a, b) = (bit("a", lo + i, hi), bit("b", i, B));
+                pins.push(format!(".A{i}({a}), .B{i}({b}), .C{i}(1'b0)"));
+            }
+            for i in 0..2 * n {
+                pins.push(format!(".P{i}({name}[{i}])"));
+            }
+            for k in 1..4 {
+                pins.push(format!(".CLK{k}(1'b0), .CE{k}(1'b0), .RST{k}(1'b0)"));
+            }
+            format!(
+                "wire [{top}:0] {name};\n\
+                 MULT18X18D #(.REG_INPUTA_CLK(\"CLK0\"), .REG_INPUTB_CLK(\"CLK0\"), .REG_OUTPUT_CLK(\"CLK0\"), .GSR(\"DISABLED\"))\n\
+                 dsp_{name} (.SIGNEDA(1'b0), .SIGNEDB(1'b0), .SOURCEA(1'b0), .SOURCEB(1'b0),\n\
+                 .CLK0(clock), .CE0(en), .RST0(1'b0), {pins});\n",
+                top = 2 * n - 1,
+                pins = pins.join(", ")
+            )
+        };
         Verilog::Custom(format!(
             "`ifdef HARRIS_HDL_ECP5\n\
-             reg [{lo_top}:0] lo; reg [{hi_top}:0] hi;\n\
-             initial begin lo = 0; hi = 0; end\n\
-             always @(posedge clock) if (en) begin lo <= a[{split_top}:0] * b; hi <= a[{a_top}:{split}] * b; end\n\
-             wire [{full}:0] product = lo + ({{{{{pad}{{1'b0}}}}, hi}} << {split});\n\
+             {lo}{hi}\
+             wire [{full}:0] product = lo[{lo_top}:0] + ({{{{{split}{{1'b0}}}}, hi[{hi_top}:0]}} << {split});\n\
              always @(*) p = product[{SHIFT} +: {P}];\n\
              `else\n\
-             initial p_r = 0;\n\
-             wire [{full}:0] product = a * b;\n\
-             always @(posedge clock) if (en) p_r <= product[{SHIFT} +: {P}];\n\
+             initial begin a_r = 0; b_r = 0; p_r = 0; end\n\
+             wire [{full}:0] product = a_r * b_r;\n\
+             always @(posedge clock) if (en) begin a_r <= a; b_r <= b; p_r <= product[{SHIFT} +: {P}]; end\n\
              always @(*) p = p_r;\n\
              `endif",
+            lo = dsp("lo", 0, split),
+            hi = dsp("hi", split, A),
             full = A + B - 1,
-            a_top = A - 1,
-            split = A - A / 2,
-            split_top = A - A / 2 - 1,
-            lo_top = A - A / 2 + B - 1,
+            lo_top = split + B - 1,
             hi_top = A / 2 + B - 1,
-            pad = A - A / 2,
         ))
     }
 }

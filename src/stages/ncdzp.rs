@@ -10,8 +10,9 @@
 //!   clock after its last, and `num` from the
 //!   `prune_num` input, taken with the frame's first slot at the decision
 //!   (as [`super::reg::FrameLatch`] takes a setting). `t` is loaded on the
-//!   slots of a frame's first four rows, from a registered product
-//!   ([`super::arith::MulPipe`]: no multiply on the path into `t`).
+//!   slots of a frame's first four rows, from a product whose factors and
+//!   result are registered ([`super::arith::MulPipe`]: no multiply on the
+//!   paths into it or into `t`).
 //! - Zero propagation: each gradient column (three pairs, 9-bit two's
 //!   complement) is passed on after the NC flags of the centres using it are
 //!   known, replaced by zeros when `NC(left) & NC(here)` (paper mode) or
@@ -700,10 +701,11 @@ impl Logic for Ncdzp {
         }
         // t changes only when a frame ends; it is loaded on every slot of the
         // first four rows of each frame, long before the first centre needs
-        // it, from the product registered at the slot before, of the
-        // registered `num` (its frame's from the frame's first slot on: a
-        // frame's first four rows hold at least four slots, and the last
-        // loads have this frame's).
+        // it, from the product of the factors registered two slots before
+        // (`MulPipe`), of the registered `num` (its frame's from the frame's
+        // first slot on, in the factor registers from the second, in the
+        // product from the third and in `t` from the fourth: a frame's first
+        // four rows hold at least 4 x `MIN_SIDE` = 28 slots).
         self.mul_t.b.next = self.thr.q.val().num;
         self.mul_t.clock.next = self.clock.val();
         self.mul_t.en.next = self.s2_f.q.val().valid & self.s2_f.q.val().top;

@@ -1,8 +1,10 @@
-// A behavioural model of the Lattice ECP5 MULT18X18D in the one
-// configuration harris-hdl instantiates (stages::arith::MulReg, with
-// HARRIS_HDL_ECP5 defined): A and B registered on CLK0 with clock enable
-// CE0 (REG_INPUTA_CLK, REG_INPUTB_CLK = "CLK0"), no pipeline or output
-// register, C, the cascade and the shift ports unused. yosys ships the
+// A behavioural model of the Lattice ECP5 MULT18X18D in the two
+// configurations harris-hdl instantiates (with HARRIS_HDL_ECP5 defined):
+// A and B registered on CLK0 with clock enable CE0 (REG_INPUTA_CLK,
+// REG_INPUTB_CLK = "CLK0"), and either no output register
+// (stages::arith::MulReg) or the product registered on CLK0 with CE0 too
+// (REG_OUTPUT_CLK = "CLK0", stages::arith::MulPipe); no pipeline register,
+// C, the cascade and the shift ports unused. yosys ships the
 // primitive as a black box only; tests/blocks/mul.rs runs the ECP5 branch
 // of the Verilog against this model, and the model refuses any other
 // configuration. After Lattice's sysDSP usage guide (FPGA-TN-02205):
@@ -26,10 +28,14 @@ module MULT18X18D(A17, A16, A15, A14, A13, A12, A11, A10, A9, A8, A7, A6, A5, A4
     wire signed [18:0] fa = {SIGNEDA & a_r[17], a_r};
     wire signed [18:0] fb = {SIGNEDB & b_r[17], b_r};
     wire signed [37:0] product = fa * fb;
-    assign {P35, P34, P33, P32, P31, P30, P29, P28, P27, P26, P25, P24, P23, P22, P21, P20, P19, P18, P17, P16, P15, P14, P13, P12, P11, P10, P9, P8, P7, P6, P5, P4, P3, P2, P1, P0} = product[35:0];
+    reg [35:0] p_r = 36'd0;
+    always @(posedge CLK0) if (CE0) p_r <= product[35:0];
+    wire [35:0] p = REG_OUTPUT_CLK == "CLK0" ? p_r : product[35:0];
+    assign {P35, P34, P33, P32, P31, P30, P29, P28, P27, P26, P25, P24, P23, P22, P21, P20, P19, P18, P17, P16, P15, P14, P13, P12, P11, P10, P9, P8, P7, P6, P5, P4, P3, P2, P1, P0} = p;
     initial begin
         if (REG_INPUTA_CLK != "CLK0" || REG_INPUTB_CLK != "CLK0"
-            || REG_PIPELINE_CLK != "NONE" || REG_OUTPUT_CLK != "NONE") begin
+            || REG_PIPELINE_CLK != "NONE"
+            || (REG_OUTPUT_CLK != "NONE" && REG_OUTPUT_CLK != "CLK0")) begin
             $display("MULT18X18D model: unsupported configuration");
             $finish;
         end

@@ -90,8 +90,10 @@ fn every_registered_multiplier_as_the_ecp5_dsp_primitive() {
 #[test]
 fn the_pipelined_multiplier_of_ncdzps_threshold() {
     // `t = (M_prev * num) >> 12`, as Quartus and as the ECP5 flow build it
-    // (two registered partial products there).
+    // (two MULT18X18D with input and output registers there, against the
+    // primitive's behavioural model).
     type T = MulPipe<Q_BITS, FRAC_NUM_BITS, Q_BITS, FRAC_SHIFT>;
+    let model = concat!(env!("CARGO_MANIFEST_DIR"), "/synth/cells/mult18x18d_sim.v");
     clocked_check!(T, Q_BITS, FRAC_NUM_BITS, 16, &[]);
-    clocked_check!(T, Q_BITS, FRAC_NUM_BITS, 17, &["-DHARRIS_HDL_ECP5"]);
+    clocked_check!(T, Q_BITS, FRAC_NUM_BITS, 17, &["-DHARRIS_HDL_ECP5", model]);
 }
