@@ -111,36 +111,24 @@ impl<const A: usize, const B: usize, const P: usize, const SHIFT: usize> Logic
         self.p_r.connect();
     }
     fn hdl(&self) -> Verilog {
-        let n = DSP_FACTOR_BITS;
         let split = A - A / 2;
-        // A MULT18X18D of `a[lo..hi]` (zero-extended) and `b`, registered.
+        // Bit `i` of `v`, or 0 from bit `end` on (zero extension).
+        let bit = |v: &str, i: usize, end: usize| {
+            if i < end {
+                format!("{v}[{i}]")
+            } else {
+                "1'b0".to_string()
+            }
+        };
+        // The partial product of `a[lo..hi]` and `b`, registered.
         let dsp = |name: &str, lo: usize, hi: usize| {
-            let mut pins = Vec::new();
-            // Bit `i` of `v`, or 0 from bit `end` on.
-            let bit = |v: &str, i: usize, end: usize| {
-                if i < end {
-                    format!("{v}[{i}]")
-                } else {
-                    "1'b0".to_string()
-                }
-            };
-            for i in 0..n {
-                let (a, b) = (bit("a", lo + i, hi), bit("b", i, B));
-                pins.push(format!(".A{i}({a}), .B{i}({b}), .C{i}(1'b0)"));
-            }
-            for i in 0..2 * n {
-                pins.push(format!(".P{i}({name}[{i}])"));
-            }
-            for k in 1..4 {
-                pins.push(format!(".CLK{k}(1'b0), .CE{k}(1'b0), .RST{k}(1'b0)"));
-            }
-            format!(
-                "wire [{top}:0] {name};\n\
-                 MULT18X18D #(.REG_INPUTA_CLK(\"CLK0\"), .REG_INPUTB_CLK(\"CLK0\"), .REG_OUTPUT_CLK(\"CLK0\"), .GSR(\"DISABLED\"))\n\
-                 dsp_{name} (.SIGNEDA(1'b0), .SIGNEDB(1'b0), .SOURCEA(1'b0), .SOURCEB(1'b0),\n\
-                 .CLK0(clock), .CE0(en), .RST0(1'b0), {pins});\n",
-                top = 2 * n - 1,
-                pins = pins.join(", ")
+            mult18x18d(
+                &format!("dsp_{name}"),
+                name,
+                false,
+                true,
+                |i| bit("a", lo + i, hi),
+                |i| bit("b", i, B),
             )
         };
         Verilog::Custom(format!(
@@ -161,6 +149,47 @@ impl<const A: usize, const B: usize, const P: usize, const SHIFT: usize> Logic
             hi_top = A / 2 + B - 1,
         ))
     }
+}
+
+/// The Verilog of an ECP5 MULT18X18D instance `inst` (for the ECP5 flow,
+/// `HARRIS_HDL_ECP5`): its factors in its input registers, clocked by
+/// `clock` with enable `en`, and with `output_reg` its product in its
+/// output register too (on the same clock and enable); the 36-bit product
+/// on the wire `out`, declared here. `a(i)`, `b(i)` name the net on factor
+/// pin `i`, `signed` makes both factors two's complement.
+fn mult18x18d(
+    inst: &str,
+    out: &str,
+    signed: bool,
+    output_reg: bool,
+    a: impl Fn(usize) -> String,
+    b: impl Fn(usize) -> String,
+) -> String {
+    let n = DSP_FACTOR_BITS;
+    let mut pins = Vec::new();
+    for i in 0..n {
+        pins.push(format!(".A{i}({}), .B{i}({}), .C{i}(1'b0)", a(i), b(i)));
+    }
+    for i in 0..2 * n {
+        pins.push(format!(".P{i}({out}[{i}])"));
+    }
+    for k in 1..4 {
+        pins.push(format!(".CLK{k}(1'b0), .CE{k}(1'b0), .RST{k}(1'b0)"));
+    }
+    let output = if output_reg {
+        ", .REG_OUTPUT_CLK(\"CLK0\")"
+    } else {
+        ""
+    };
+    let s = if signed { "1'b1" } else { "1'b0" };
+    format!(
+        "wire [{top}:0] {out};\n\
+         MULT18X18D #(.REG_INPUTA_CLK(\"CLK0\"), .REG_INPUTB_CLK(\"CLK0\"){output}, .GSR(\"DISABLED\"))\n\
+         {inst} (.SIGNEDA({s}), .SIGNEDB({s}), .SOURCEA(1'b0), .SOURCEB(1'b0),\n\
+         .CLK0(clock), .CE0(en), .RST0(1'b0), {pins});\n",
+        top = 2 * n - 1,
+        pins = pins.join(", ")
+    )
 }
 
 /// The largest two's complement factor of a DSP block's input register on
@@ -216,26 +245,19 @@ impl<const A: usize, const B: usize, const P: usize, const SHIFT: usize> Logic
         self.b_r.connect();
     }
     fn hdl(&self) -> Verilog {
-        let n = DSP_FACTOR_BITS;
+        // Sign extension: the factor's top bit on the pins above it.
         let ext = |v: &str, w: usize, i: usize| format!("{v}[{}]", i.min(w - 1));
-        let mut pins = Vec::new();
-        for i in 0..n {
-            pins.push(format!(".A{i}({})", ext("a", A, i)));
-            pins.push(format!(".B{i}({})", ext("b", B, i)));
-            pins.push(format!(".C{i}(1'b0)"));
-        }
-        for i in 0..2 * n {
-            pins.push(format!(".P{i}(dsp_p[{i}])"));
-        }
-        for k in 1..4 {
-            pins.push(format!(".CLK{k}(1'b0), .CE{k}(1'b0), .RST{k}(1'b0)"));
-        }
+        let dsp = mult18x18d(
+            "dsp",
+            "dsp_p",
+            true,
+            false,
+            |i| ext("a", A, i),
+            |i| ext("b", B, i),
+        );
         Verilog::Custom(format!(
             "`ifdef HARRIS_HDL_ECP5\n\
-             wire [{top}:0] dsp_p;\n\
-             MULT18X18D #(.REG_INPUTA_CLK(\"CLK0\"), .REG_INPUTB_CLK(\"CLK0\"), .GSR(\"DISABLED\"))\n\
-             dsp (.SIGNEDA(1'b1), .SIGNEDB(1'b1), .SOURCEA(1'b0), .SOURCEB(1'b0),\n\
-             .CLK0(clock), .CE0(en), .RST0(1'b0), {pins});\n\
+             {dsp}\
              always @(*) p = dsp_p[{SHIFT} +: {P}];\n\
              `else\n\
              initial begin a_r = 0; b_r = 0; end\n\
@@ -243,9 +265,7 @@ impl<const A: usize, const B: usize, const P: usize, const SHIFT: usize> Logic
              wire signed [{full}:0] product = $signed(a_r) * $signed(b_r);\n\
              always @(*) p = product[{SHIFT} +: {P}];\n\
              `endif",
-            top = 2 * n - 1,
             full = A + B - 1,
-            pins = pins.join(", ")
         ))
     }
 }
