@@ -181,6 +181,16 @@ pub(crate) fn stage_modules(verilog: &str, top: &str) -> Vec<String> {
 /// follows the names made in every module before it, so the same stage
 /// maps to other cells when another changes. Returns the stems, the
 /// stages' first, the top's last.
+///
+/// Each part's files are cached ([`crate::verilator::cached`], beside the
+/// Verilator models) under the hash of what decides them: its Verilog with
+/// the top's name taken out of its modules' names, `tail`, and the yosys
+/// binary. yosys's netlist of a module does not depend on the names of the
+/// modules it is in (the same stage of two tops maps to the same cells,
+/// names apart), so a stage that several tops share, or two commands, is
+/// synthesised once: `area --all`, `power --all --level gate` and the
+/// register build's row buffers and score rows (the same in every top)
+/// reuse it. The parts not yet cached run side by side, one yosys per core.
 pub(crate) fn synth_apart(
     dir: &std::path::Path,
     top: &str,
@@ -189,39 +199,108 @@ pub(crate) fn synth_apart(
 ) -> Result<Vec<String>> {
     let verilog = std::fs::read_to_string(dir.join("top.v"))
         .with_context(|| format!("cannot read {}", dir.join("top.v").display()))?;
-    let mut stems = Vec::new();
-    for (i, part) in stages.iter().map(String::as_str).chain([top]).enumerate() {
-        let stem = format!("part{i}");
-        // A stage's run reads only its own modules (its children are named
-        // below it), since yosys's hash tables follow the order in which
-        // it first met each name; the top's reads everything, the stages
-        // as black boxes.
-        let (source, boxes) = if part == top {
-            (
-                "top.v".to_string(),
-                format!("blackbox {}; ", stages.join(" ")),
-            )
-        } else {
-            let own = format!("{stem}_in.v");
-            std::fs::write(dir.join(&own), modules_below(&verilog, part))?;
-            (own, String::new())
-        };
-        let script = format!(
-            "read_verilog {source}; hierarchy -top {part}; {boxes}\
-             synth_intel_alm -family cyclonev -top {part}; {}",
-            tail.replace("{part}", &stem)
-        );
+    let version = Command::new("yosys")
+        .arg("-V")
+        .output()
+        .context("yosys is not installed (Debian: apt-get install yosys)")?
+        .stdout;
+    // The files `tail` writes, as `part.EXT` in a cache entry.
+    let files: Vec<String> = tail
+        .split([' ', ';'])
+        .filter(|w| w.contains("{part}"))
+        .map(|w| w.replace("{part}", "part"))
+        .collect();
+    let parts: Vec<&str> = stages.iter().map(String::as_str).chain([top]).collect();
+    let stems: Vec<String> = (0..parts.len()).map(|i| format!("part{i}")).collect();
+    let next = std::sync::atomic::AtomicUsize::new(0);
+    let threads = std::thread::available_parallelism()
+        .map_or(1, |n| n.get())
+        .min(parts.len());
+    let failures: Vec<anyhow::Error> = std::thread::scope(|s| {
+        let workers: Vec<_> = (0..threads)
+            .map(|_| {
+                s.spawn(|| {
+                    let mut failed = Vec::new();
+                    loop {
+                        let i = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                        let Some(part) = parts.get(i) else { break };
+                        let run = synth_part(&verilog, top, stages, part, tail, &files, &version)
+                            .and_then(|entry| {
+                                for f in &files {
+                                    let text = std::fs::read_to_string(entry.join(f))?;
+                                    let own = f.replacen("part", &stems[i], 1);
+                                    std::fs::write(dir.join(own), text.replace(ANON, top))?;
+                                }
+                                Ok(())
+                            });
+                        failed.extend(run.err());
+                    }
+                    failed
+                })
+            })
+            .collect();
+        workers
+            .into_iter()
+            .flat_map(|w| w.join().unwrap_or_default())
+            .collect()
+    });
+    match failures.into_iter().next() {
+        Some(e) => Err(e),
+        None => Ok(stems),
+    }
+}
+
+/// The top's name in a stage's cached synthesis (see [`synth_apart`]).
+const ANON: &str = "harris_part_of";
+
+/// One part's yosys run of [`synth_apart`] into a cache entry, whose folder
+/// it returns: a stage from its own modules (`name` and those below it),
+/// the top name in them replaced by [`ANON`]; the top from the whole
+/// Verilog, the stages as black boxes.
+fn synth_part(
+    verilog: &str,
+    top: &str,
+    stages: &[String],
+    part: &str,
+    tail: &str,
+    files: &[String],
+    version: &[u8],
+) -> Result<std::path::PathBuf> {
+    // A stage's run reads only its own modules (its children are named
+    // below it), since yosys's hash tables follow the order in which it
+    // first met each name; the top's reads everything, the stages as black
+    // boxes.
+    let (source, name, boxes) = if part == top {
+        (
+            verilog.to_string(),
+            top.to_string(),
+            format!("blackbox {}; ", stages.join(" ")),
+        )
+    } else {
+        let own = modules_below(verilog, part).replace(&format!("{top}$"), &format!("{ANON}$"));
+        (own, part.replacen(top, ANON, 1), String::new())
+    };
+    let script = format!(
+        "read_verilog part_in.v; hierarchy -top {name}; {boxes}\
+         synth_intel_alm -family cyclonev -top {name}; {}",
+        tail.replace("{part}", "part")
+    );
+    let mut h = std::collections::hash_map::DefaultHasher::new();
+    std::hash::Hash::hash(&(&source, &script, version, "yosys-part-1"), &mut h);
+    let key = format!("yosys-{:016x}", std::hash::Hasher::finish(&h));
+    let files: Vec<&str> = files.iter().map(String::as_str).collect();
+    crate::verilator::cached(&key, &files, |work| {
+        std::fs::write(work.join("part_in.v"), &source)?;
         let out = Command::new("yosys")
-            .current_dir(dir)
+            .current_dir(work)
             .args(["-q", "-p", &script])
             .output()
             .context("cannot run yosys")?;
         if !out.status.success() {
             bail!("yosys failed on {part}: {}", yosys_error(&out.stderr));
         }
-        stems.push(stem);
-    }
-    Ok(stems)
+        Ok(())
+    })
 }
 
 /// The Verilog of module `name` and of the modules named below it
