@@ -110,3 +110,46 @@ fn by_stage_the_proposed_tops_add_ncdzp_and_rpg_to_the_same_stages() {
 fn area_stdout(args: &[&str]) -> String {
     common::harris_stdout(&[&["area"], args].concat())
 }
+
+#[test]
+fn a_stage_that_tops_share_is_synthesised_once() {
+    let cache = tempfile::tempdir().unwrap();
+    let run = |arch: &str| -> (serde_json::Value, usize) {
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_harris-hdl"))
+            .args([
+                "area",
+                "--arch",
+                arch,
+                "--json",
+                "--max-size",
+                "24x20",
+                "--by-stage",
+            ])
+            .env("HARRIS_HDL_CACHE", cache.path())
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let entries = std::fs::read_dir(cache.path())
+            .unwrap()
+            .filter(|e| {
+                let name = e.as_ref().unwrap().file_name();
+                name.to_string_lossy().starts_with("yosys-")
+            })
+            .count();
+        (serde_json::from_slice(&out.stdout).unwrap(), entries)
+    };
+    let (_, conventional) = run("conventional");
+    let (proposed, both) = run("proposed");
+    // The proposed top's own parts: NCDZP, its lookahead and held column,
+    // RPG, the holds, its frame counter, its event FIFO, its tag count and
+    // the top; every other stage is the conventional top's netlist.
+    assert!(both - conventional <= 9, "{conventional} then {both}");
+    assert!(both < 2 * conventional, "{conventional} then {both}");
+    // Again from the cache: the same figures, nothing new synthesised.
+    let (again, entries) = run("proposed");
+    assert_eq!((again, entries), (proposed, both));
+}
