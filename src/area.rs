@@ -254,8 +254,8 @@ pub(crate) fn synth_apart(
 const ANON: &str = "harris_part_of";
 
 /// One part's yosys run of [`synth_apart`] into a cache entry, whose folder
-/// it returns: a stage from its own modules (`name` and those below it),
-/// the top name in them replaced by [`ANON`]; the top from the whole
+/// it returns: a stage from its own modules (`part` and those below it),
+/// the top's name in them replaced by [`ANON`]; the top from the whole
 /// Verilog, the stages as black boxes.
 fn synth_part(
     verilog: &str,
