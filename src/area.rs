@@ -199,11 +199,7 @@ pub(crate) fn synth_apart(
 ) -> Result<Vec<String>> {
     let verilog = std::fs::read_to_string(dir.join("top.v"))
         .with_context(|| format!("cannot read {}", dir.join("top.v").display()))?;
-    let version = Command::new("yosys")
-        .arg("-V")
-        .output()
-        .context("yosys is not installed (Debian: apt-get install yosys)")?
-        .stdout;
+    let version = crate::verilator::tool_version("yosys")?;
     // The files `tail` writes, as `part.EXT` in a cache entry.
     let files: Vec<String> = tail
         .split([' ', ';'])

@@ -31,6 +31,17 @@ pub fn cache_root() -> PathBuf {
         .unwrap_or_else(|| std::env::temp_dir().join("harris-hdl-verilator"))
 }
 
+/// What `tool` says of its version (`yosys -V`, `TOOL --version`), for
+/// the cache keys of what it builds.
+pub(crate) fn tool_version(tool: &str) -> Result<Vec<u8>> {
+    let flag = if tool == "yosys" { "-V" } else { "--version" };
+    Command::new(tool)
+        .arg(flag)
+        .output()
+        .map(|o| o.stdout)
+        .map_err(|_| anyhow::anyhow!("{tool} is not installed (Debian: apt-get install {tool})"))
+}
+
 /// Builds (or finds in the cache) the Verilator model of a design's top
 /// level; returns the simulator binary.
 pub fn build(design: &Design) -> Result<PathBuf> {

@@ -71,7 +71,6 @@ use serde_json::Value;
 use std::collections::{BTreeMap, HashMap};
 use std::hash::{Hash, Hasher};
 use std::path::PathBuf;
-use std::process::Command;
 
 /// Energy per net toggle, driver and routing, femtojoules.
 pub const FJ_WIRE: u64 = 5;
@@ -170,15 +169,6 @@ fn cell_dir() -> Result<PathBuf> {
     Ok(dir)
 }
 
-fn tool_version(tool: &str) -> Result<Vec<u8>> {
-    let flag = if tool == "yosys" { "-V" } else { "--version" };
-    Command::new(tool)
-        .arg(flag)
-        .output()
-        .map(|o| o.stdout)
-        .map_err(|_| anyhow::anyhow!("{tool} is not installed (Debian: apt-get install {tool})"))
-}
-
 /// The netlist of `arch` and its coverage simulator, built once and cached
 /// beside the Verilator models; returns the simulator and the netlist JSON.
 pub fn build(design: &Design) -> Result<(PathBuf, PathBuf)> {
@@ -191,8 +181,8 @@ pub fn build(design: &Design) -> Result<(PathBuf, PathBuf)> {
         &verilog,
         HARNESS,
         RAM_MODEL,
-        tool_version("yosys")?,
-        tool_version("verilator")?,
+        crate::verilator::tool_version("yosys")?,
+        crate::verilator::tool_version("verilator")?,
         "gate-6",
     )
         .hash(&mut h);
